@@ -1,0 +1,7 @@
+//! sgltc: one-bounce glossy interreflection with spherical Gaussians (SGs) and linearly
+//! transformed cosines (LTCs), after Okada & Iwasaki, on WebGPU.
+//!
+//! - [`math`]: the integrals, in f64, with no GPU dependency;
+//! - [`gpu`]: the same integrals in WGSL (`wgsl/`), run through wgpu.
+
+pub mod math;

@@ -1,0 +1,68 @@
+//! The integrators of `I = ∫_P exp(λ(μ·ω − 1)) dω`, by name.
+
+use super::polygon::Case;
+use super::sg::lobe_total;
+use super::table::{SgLtcTable, TAYLOR_TERMS};
+use super::{broad, exact, ltc};
+use std::f64::consts::PI;
+
+/// An integration method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// Edge integrals with adaptive quadrature: exact to ~1e-12 of the lobe total.
+    Exact,
+    /// The paper: one LTC `diag(a, a, 1)` per λ, normalised by the SG's sphere integral.
+    Ltc,
+    /// sgltc's method: five Taylor lobes of the LTC family (one shared clip, one `atan2` per
+    /// edge) fitted on the worst-case region error, plus solid-angle and first-moment terms
+    /// for broad lobes. The recommended real-time method.
+    Taylor,
+}
+
+impl Method {
+    pub const ALL: [Method; 3] = [Method::Exact, Method::Ltc, Method::Taylor];
+    /// The recommended real-time method.
+    pub const BEST: Method = Method::Taylor;
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Exact => "exact",
+            Method::Ltc => "ltc",
+            Method::Taylor => "taylor",
+        }
+    }
+
+    /// Parses a method name; `best` names [`Method::BEST`].
+    pub fn parse(s: &str) -> Option<Method> {
+        match s {
+            "exact" => Some(Method::Exact),
+            "ltc" | "paper" => Some(Method::Ltc),
+            "taylor" => Some(Method::Taylor),
+            "best" => Some(Method::BEST),
+            _ => None,
+        }
+    }
+}
+
+/// Evaluates one case with `method`.
+pub fn integrate(method: Method, case: &Case, table: &SgLtcTable) -> f64 {
+    let poly = case.local_polygon();
+    if poly.is_empty() {
+        return 0.0;
+    }
+    let lambda = case.lambda;
+    match method {
+        Method::Exact => exact::integral(&poly, lambda),
+        Method::Ltc => lobe_total(lambda) * ltc::clipped_integral(&poly, table.paper_a(lambda)),
+        Method::Taylor => {
+            let p = table.taylor(lambda);
+            let e: [f64; TAYLOR_TERMS] = ltc::clipped_series(&poly, p.u0);
+            let mut v: f64 = (0..TAYLOR_TERMS).map(|k| p.w[k] * e[k]).sum();
+            if p.solid_w != 0.0 || p.moment_w != 0.0 {
+                v += p.solid_w * broad::solid_angle(&poly) / (4.0 * PI)
+                    + p.moment_w * broad::first_moment(&poly) / PI;
+            }
+            lobe_total(lambda) * v
+        }
+    }
+}

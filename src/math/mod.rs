@@ -1,0 +1,24 @@
+//! The mathematics of sgltc, in f64, with no GPU dependency.
+//!
+//! Everything the WGSL shaders compute has its mirror here, formula for formula, so the
+//! two can be tested against each other (`tests/wgsl_vs_rust.rs`). The pieces:
+//!
+//! - [`sg`]: spherical Gaussians (evaluation, product, sphere integral, NDF warp);
+//! - [`frame`]: the orthonormal frame whose z axis is a lobe axis;
+//! - [`polygon`]: input validation, orientation and horizon clipping of polygons;
+//! - [`ltc`]: the clamped-cosine integral of a polygon under `M = diag(a, a, 1)`, with
+//!   its Taylor expansion in the LTC parameter (the basis of the `best` method);
+//! - [`exact`]: the SG integral over a spherical polygon to rounding (edge integrals);
+//! - [`broad`]: solid angle and first moment of a polygon (broad-lobe terms);
+//! - [`table`]: the fitted SG→LTC tables and their interpolated lookup;
+//! - [`method`]: the integrators users call (`exact`, `ltc`, `best`, ...).
+
+pub mod broad;
+pub mod exact;
+pub mod frame;
+pub mod jet;
+pub mod ltc;
+pub mod method;
+pub mod polygon;
+pub mod sg;
+pub mod table;
