@@ -4,4 +4,7 @@
 //! - [`math`]: the integrals, in f64, with no GPU dependency;
 //! - [`gpu`]: the same integrals in WGSL (`wgsl/`), run through wgpu.
 
+pub mod accuracy;
+pub mod gpu;
 pub mod math;
+pub mod plot;

@@ -77,32 +77,28 @@ fn lower_kernel(z: f64, rho2: f64, lambda: f64) -> f64 {
 }
 
 /// `∫_arc kernel(z, ρ²) dφ` along the great arc from `a` to `b` (any lengths).
+///
+/// The arc is parametrised from `m`, the point of its great circle nearest the lobe axis:
+/// with `n` the unit normal, `z(τ) = √(1 − n_z²) cos τ` and `ρ²(τ) = n_z² + (1 − n_z²) sin² τ`,
+/// both free of cancellation near the poles. `wgsl/exact.wgsl` uses the same parametrisation.
 fn arc_integral(a: DVec3, b: DVec3, tol: f64, kernel: impl Fn(f64, f64) -> f64 + Copy) -> f64 {
-    let a = a.normalize();
-    let b = b.normalize();
-    let c = a.cross(b);
-    let sin_len = c.length();
-    if !(sin_len > 0.0) {
+    let Some(arc) = Arc::new(a, b) else {
         return 0.0;
-    }
-    let len = sin_len.atan2(a.dot(b));
-    let n = c / sin_len;
-    let e = n.cross(a);
-    let integrand = move |t: f64| {
-        let (s, co) = t.sin_cos();
-        let w = a * co + e * s;
-        let rho2 = w.x * w.x + w.y * w.y;
-        n.z * kernel(w.z, rho2)
     };
-    // z(t) = R cos(t − t*): split where the arc comes nearest a pole.
-    let t_star = e.z.atan2(a.z);
-    let mut cuts = vec![0.0, len];
+    let integrand = move |tau: f64| {
+        let (z, rho2) = arc.at(tau);
+        arc.nz * kernel(z, rho2)
+    };
+    // Split where the arc is nearest a pole (τ = 0 or ±π), where the integrand peaks.
+    let (lo, hi) = (arc.tau_a, arc.tau_a + arc.len);
+    let mut cuts = vec![lo, hi];
     for tp in [
-        t_star,
-        t_star + std::f64::consts::PI,
-        t_star - std::f64::consts::PI,
+        0.0,
+        std::f64::consts::PI,
+        -std::f64::consts::PI,
+        2.0 * std::f64::consts::PI,
     ] {
-        if tp > 0.0 && tp < len {
+        if tp > lo && tp < hi {
             cuts.push(tp);
         }
     }
@@ -110,6 +106,55 @@ fn arc_integral(a: DVec3, b: DVec3, tol: f64, kernel: impl Fn(f64, f64) -> f64 +
     cuts.windows(2)
         .map(|w| adaptive(&integrand, w[0], w[1], tol, 0))
         .sum()
+}
+
+/// A great arc in the parametrisation of [`arc_integral`].
+#[derive(Clone, Copy)]
+pub struct Arc {
+    /// `n_z` of the unit normal `a × b / |a × b|`.
+    pub nz: f64,
+    /// `√(1 − n_z²)`: the largest `z` on the great circle.
+    pub m_z: f64,
+    /// Parameter of `a`; `b` is at `tau_a + len`.
+    pub tau_a: f64,
+    pub len: f64,
+}
+
+impl Arc {
+    pub fn new(a: DVec3, b: DVec3) -> Option<Arc> {
+        let a = a.normalize();
+        let b = b.normalize();
+        let c = a.cross(b);
+        let sin_len = c.length();
+        if !(sin_len > 0.0) {
+            return None;
+        }
+        let len = sin_len.atan2(a.dot(b));
+        let n = c / sin_len;
+        let m_z = (n.x * n.x + n.y * n.y).sqrt();
+        // m = (ẑ − n_z n)/|ẑ − n_z n|; any point of the circle if the circle is the equator.
+        let m = if m_z > 1e-12 {
+            (DVec3::Z - n.z * n) / m_z
+        } else {
+            a
+        };
+        let e = n.cross(m);
+        Some(Arc {
+            nz: n.z,
+            m_z,
+            tau_a: a.dot(e).atan2(a.dot(m)),
+            len,
+        })
+    }
+
+    /// `(z, ρ²)` at parameter τ.
+    pub fn at(&self, tau: f64) -> (f64, f64) {
+        let (s, c) = tau.sin_cos();
+        (
+            self.m_z * c,
+            self.nz * self.nz + self.m_z * self.m_z * s * s,
+        )
+    }
 }
 
 // Gauss–Kronrod 7–15 nodes and weights on [−1, 1].

@@ -8,7 +8,7 @@ use glam::DVec3;
 /// (JCGT 2017): continuous everywhere except across `n.z = 0`, no normalisation needed.
 /// `wgsl/frame.wgsl` computes the same frame. `n` must be unit length.
 pub fn basis(n: DVec3) -> (DVec3, DVec3) {
-    let sign = 1.0f64.copysign(n.z);
+    let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
     let a = -1.0 / (sign + n.z);
     let b = n.x * n.y * a;
     let t = DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);

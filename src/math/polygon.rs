@@ -130,17 +130,19 @@ enum Orientation {
 /// `Σ det(u0, u_i, u_{i+1})` is six times the signed volume of the fan of tetrahedra from
 /// the origin; its sign is the winding for any polygon within a hemisphere, which is what a
 /// planar polygon not through the origin subtends. Zero (to rounding) means the origin lies
-/// in the polygon's plane.
+/// in the polygon's plane. Each determinant is taken as `det(u0, u_i − u0, u_{i+1} − u0)`,
+/// which keeps its precision for tiny polygons (`wgsl/polygon.wgsl` does the same), and
+/// compared with `Σ |u_i − u0| |u_{i+1} − u0|`: the ratio is the sine of the polygon's tilt
+/// away from the origin, so the test does not depend on its size.
 fn orientation(units: &[DVec3]) -> Orientation {
     let mut volume = 0.0;
     let mut scale = 0.0;
     for i in 1..units.len() - 1 {
-        let d = units[0].dot(units[i].cross(units[i + 1]));
-        volume += d;
-        scale += d.abs();
+        let (e1, e2) = (units[i] - units[0], units[i + 1] - units[0]);
+        volume += units[0].dot(e1.cross(e2));
+        scale += e1.length() * e2.length();
     }
-    // The scale term keeps the test meaningful for non-convex fans.
-    if volume.abs() <= 1e-14 * (1.0 + scale) {
+    if !(volume.abs() > 1e-12 * scale) {
         Orientation::Degenerate
     } else if volume > 0.0 {
         Orientation::CounterClockwise

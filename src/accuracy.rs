@@ -1,0 +1,108 @@
+//! Random integration cases on the scale of the lobe, for `bench-accuracy` and the tests.
+//!
+//! A deterministic generator (SplitMix64), so every run sees the same triangles.
+
+use crate::math::frame;
+use crate::math::polygon::Case;
+use glam::DVec3;
+use std::f64::consts::PI;
+
+/// The λ bands accuracy is reported in.
+pub const BANDS: [(f64, f64); 4] = [(0.5, 2.0), (2.0, 10.0), (10.0, 100.0), (100.0, 1e4)];
+
+/// SplitMix64 (Steele et al. 2014): tiny, fast, and good enough for test geometry.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+
+    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.range(lo.ln(), hi.ln()).exp()
+    }
+
+    pub fn normal(&mut self) -> f64 {
+        let u = 1.0 - self.uniform();
+        (-2.0 * u.ln()).sqrt() * (2.0 * PI * self.uniform()).cos()
+    }
+
+    pub fn unit_vector(&mut self) -> DVec3 {
+        let z = self.range(-1.0, 1.0);
+        let phi = self.range(0.0, 2.0 * PI);
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        DVec3::new(r * phi.cos(), r * phi.sin(), z)
+    }
+}
+
+/// A random triangle for a lobe of sharpness λ with a random axis. Most are on the lobe's
+/// scale `1/√λ` (centred within a few widths of the axis, sized 0.2–3 widths); one in
+/// seven is large (0.3–1.4 rad across, anywhere on the sphere). Winding is random and
+/// vertices sit at random distances (0.1–10).
+pub fn random_triangle(rng: &mut Rng, lambda: f64) -> Case {
+    let axis = rng.unit_vector();
+    let (t, b) = frame::basis(axis);
+    let to_world = |v: DVec3| t * v.x + b * v.y + axis * v.z;
+    let width = (1.0 / lambda.sqrt()).min(1.5);
+    let (centre, radius) = if rng.uniform() < 1.0 / 7.0 {
+        (rng.unit_vector(), rng.range(0.3, 1.4))
+    } else {
+        let theta = (1.5 * width * rng.normal().abs()).min(PI);
+        let phi = rng.range(0.0, 2.0 * PI);
+        let c = DVec3::new(
+            theta.sin() * phi.cos(),
+            theta.sin() * phi.sin(),
+            theta.cos(),
+        );
+        (c, (width * rng.log_uniform(0.2, 3.0)).min(1.4))
+    };
+    let (ct, cb) = frame::basis(centre);
+    let vertices = (0..3)
+        .map(|_| {
+            let phi = rng.range(0.0, 2.0 * PI);
+            let r = radius.tan() * rng.range(0.5, 1.0);
+            let dir = (centre + (ct * phi.cos() + cb * phi.sin()) * r).normalize();
+            to_world(dir) * rng.log_uniform(0.1, 10.0)
+        })
+        .collect();
+    // The axis is passed un-normalised on purpose: Case::new must normalise it.
+    Case::new(lambda, axis * rng.log_uniform(0.5, 2.0), vertices)
+        .expect("generated cases are valid")
+}
+
+/// `count` cases per band, λ log-uniform in the band.
+pub fn band_cases(seed: u64, band: (f64, f64), count: usize) -> Vec<Case> {
+    let mut rng = Rng::new(seed);
+    (0..count)
+        .map(|_| {
+            let lambda = rng.log_uniform(band.0, band.1);
+            random_triangle(&mut rng, lambda)
+        })
+        .collect()
+}
+
+/// RMS and maximum of a list of errors.
+pub fn rms_max(errors: &[f64]) -> (f64, f64) {
+    if errors.is_empty() {
+        return (0.0, 0.0);
+    }
+    let rms = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt();
+    (rms, errors.iter().fold(0.0f64, |m, e| m.max(*e)))
+}

@@ -1,0 +1,261 @@
+//! Batch evaluation of SG-over-polygon integrals with the WGSL integrators
+//! (`wgsl/batch.wgsl`): one compute invocation per case.
+
+use super::{shader, table, Gpu, GpuError};
+use crate::math::method::Method;
+use crate::math::polygon::Case;
+use crate::math::table::SgLtcTable;
+use bytemuck::{Pod, Zeroable};
+use std::time::{Duration, Instant};
+use wgpu::util::DeviceExt;
+
+/// Vertices per polygon the WGSL batch entry accepts (`MAX_POLY_VERTS`).
+pub const MAX_POLY_VERTS: usize = 16;
+const WORKGROUP: u32 = 64;
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct GpuCase {
+    axis_lambda: [f32; 4],
+    first_vertex: u32,
+    vertex_count: u32,
+    pad: [u32; 2],
+}
+
+/// Compiled pipelines for every WGSL integrator, and the uploaded table.
+pub struct BatchIntegrator {
+    layout: wgpu::BindGroupLayout,
+    pipelines: Vec<(Method, wgpu::ComputePipeline)>,
+    table: wgpu::Buffer,
+}
+
+/// Results of one batch, and how long the GPU took.
+pub struct BatchRun {
+    pub values: Vec<f64>,
+    /// GPU time of the dispatch (timestamp queries) or, without them, wall time of
+    /// submit-and-wait.
+    pub elapsed: Duration,
+    pub timed_on_gpu: bool,
+}
+
+fn entry_point(method: Method) -> &'static str {
+    match method {
+        Method::Exact => "integrate_exact",
+        Method::Ltc => "integrate_ltc",
+        Method::Taylor => "integrate_taylor",
+    }
+}
+
+impl BatchIntegrator {
+    pub fn new(gpu: &Gpu, sg_table: &SgLtcTable) -> Result<BatchIntegrator, GpuError> {
+        let device = &gpu.device;
+        let module =
+            shader::create_module(device, "batch").map_err(|e| GpuError::Device(e.to_string()))?;
+        let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let uniform = |binding| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("batch"),
+            entries: &[
+                uniform(0),
+                uniform(1),
+                storage(2, true),
+                storage(3, true),
+                storage(4, false),
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("batch"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipelines = Method::ALL
+            .iter()
+            .map(|&m| {
+                let p = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(entry_point(m)),
+                    layout: Some(&pipeline_layout),
+                    module: &module,
+                    entry_point: Some(entry_point(m)),
+                    compilation_options: Default::default(),
+                    cache: None,
+                });
+                (m, p)
+            })
+            .collect();
+        let table = table::create_buffer(device, sg_table).map_err(GpuError::Unsupported)?;
+        Ok(BatchIntegrator {
+            layout,
+            pipelines,
+            table,
+        })
+    }
+
+    /// Evaluates every case with `method` on the GPU.
+    ///
+    /// Vertices are sent as unit directions (computed in f64): the spherical polygon depends
+    /// on directions only, and this keeps points at any distance within f32 range.
+    pub fn run(&self, gpu: &Gpu, method: Method, cases: &[Case]) -> Result<BatchRun, GpuError> {
+        let max_cases =
+            WORKGROUP as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
+        if cases.len() > max_cases {
+            return Err(GpuError::Unsupported(format!(
+                "{} cases in one batch (at most {max_cases})",
+                cases.len()
+            )));
+        }
+        let mut gpu_cases = Vec::with_capacity(cases.len().max(1));
+        let mut verts: Vec<[f32; 4]> = Vec::new();
+        for (i, c) in cases.iter().enumerate() {
+            if c.vertices.len() > MAX_POLY_VERTS {
+                return Err(GpuError::Unsupported(format!(
+                    "case {i} has {} vertices; the GPU backend takes at most {MAX_POLY_VERTS}",
+                    c.vertices.len()
+                )));
+            }
+            gpu_cases.push(GpuCase {
+                axis_lambda: [
+                    c.axis.x as f32,
+                    c.axis.y as f32,
+                    c.axis.z as f32,
+                    c.lambda as f32,
+                ],
+                first_vertex: verts.len() as u32,
+                vertex_count: c.vertices.len() as u32,
+                pad: [0; 2],
+            });
+            for v in &c.vertices {
+                let u = (*v / v.abs().max_element()).normalize();
+                verts.push([u.x as f32, u.y as f32, u.z as f32, 0.0]);
+            }
+        }
+        if gpu_cases.is_empty() {
+            return Ok(BatchRun {
+                values: Vec::new(),
+                elapsed: Duration::ZERO,
+                timed_on_gpu: false,
+            });
+        }
+        if verts.is_empty() {
+            verts.push([0.0; 4]);
+        }
+        let device = &gpu.device;
+        let init = |label, contents: &[u8], usage| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage,
+            })
+        };
+        let params = init(
+            "params",
+            bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]),
+            wgpu::BufferUsages::UNIFORM,
+        );
+        let case_buf = init(
+            "cases",
+            bytemuck::cast_slice(&gpu_cases),
+            wgpu::BufferUsages::STORAGE,
+        );
+        let vert_buf = init(
+            "vertices",
+            bytemuck::cast_slice(&verts),
+            wgpu::BufferUsages::STORAGE,
+        );
+        let size = (cases.len() * 4) as u64;
+        let out = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("results"),
+            size,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("batch"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: self.table.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: params.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: case_buf.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: vert_buf.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: out.as_entire_binding(),
+                },
+            ],
+        });
+        let pipeline = &self
+            .pipelines
+            .iter()
+            .find(|(m, _)| *m == method)
+            .expect("every method has a pipeline")
+            .1;
+        let timer = gpu.timestamps.then(|| super::context::Timer::new(gpu));
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("integrate"),
+                timestamp_writes: timer.as_ref().map(|t| t.compute_writes()),
+            });
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &bind, &[]);
+            pass.dispatch_workgroups((cases.len() as u32).div_ceil(WORKGROUP), 1, 1);
+        }
+        if let Some(t) = &timer {
+            t.resolve(&mut encoder);
+        }
+        encoder.copy_buffer_to_buffer(&out, 0, &readback, 0, size);
+        let start = Instant::now();
+        gpu.queue.submit([encoder.finish()]);
+        gpu.wait()?;
+        let wall = start.elapsed();
+        let bytes = gpu.read_buffer(&readback)?;
+        let values = bytemuck::cast_slice::<u8, f32>(&bytes)
+            .iter()
+            .map(|&v| v as f64)
+            .collect();
+        let (elapsed, timed_on_gpu) = match &timer {
+            Some(t) => (t.read(gpu)?, true),
+            None => (wall, false),
+        };
+        Ok(BatchRun {
+            values,
+            elapsed,
+            timed_on_gpu,
+        })
+    }
+}

@@ -1,0 +1,129 @@
+//! WGSL modules, composed at load time.
+//!
+//! Each file in `wgsl/` is a small module; an entry shader lists what it needs with
+//! `// #import name` lines, and [`compose`] prepends those modules (depth first, each once).
+//! WGSL's module-scope declarations are order-independent, so a module may use constants
+//! that its importer declares (`MAX_POLY_VERTS`, the table's binding).
+
+use std::fmt;
+
+/// Every WGSL module, by name. Sources are embedded so that the browser build needs no files.
+pub const MODULES: &[(&str, &str)] = &[
+    ("frame", include_str!("../../wgsl/frame.wgsl")),
+    ("polygon", include_str!("../../wgsl/polygon.wgsl")),
+    ("ltc", include_str!("../../wgsl/ltc.wgsl")),
+    ("broad", include_str!("../../wgsl/broad.wgsl")),
+    ("sg_table", include_str!("../../wgsl/sg_table.wgsl")),
+    ("exact", include_str!("../../wgsl/exact.wgsl")),
+    ("sg_integrals", include_str!("../../wgsl/sg_integrals.wgsl")),
+    ("batch", include_str!("../../wgsl/batch.wgsl")),
+];
+
+/// The modules that are entry shaders (they declare what the library modules expect).
+pub const ENTRY_POINTS: &[&str] = &["batch"];
+
+#[derive(Debug, PartialEq)]
+pub struct ShaderError(pub String);
+
+impl fmt::Display for ShaderError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "WGSL composition: {}", self.0)
+    }
+}
+
+impl std::error::Error for ShaderError {}
+
+fn source(name: &str) -> Result<&'static str, ShaderError> {
+    MODULES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, s)| *s)
+        .ok_or_else(|| ShaderError(format!("no WGSL module named {name:?}")))
+}
+
+fn imports(src: &str) -> impl Iterator<Item = &str> {
+    src.lines()
+        .filter_map(|l| l.trim().strip_prefix("// #import ").map(str::trim))
+}
+
+/// The full WGSL source of entry module `entry`.
+pub fn compose(entry: &str) -> Result<String, ShaderError> {
+    let entry = MODULES
+        .iter()
+        .find(|(n, _)| *n == entry)
+        .map(|(n, _)| *n)
+        .ok_or_else(|| ShaderError(format!("no WGSL module named {entry:?}")))?;
+    let mut order = Vec::new();
+    visit(entry, &mut order, &mut Vec::new())?;
+    let mut out = String::new();
+    for name in order {
+        out.push_str(&format!("// ---- module {name} ----\n"));
+        out.push_str(source(name)?);
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+fn visit(
+    name: &'static str,
+    order: &mut Vec<&'static str>,
+    stack: &mut Vec<&'static str>,
+) -> Result<(), ShaderError> {
+    if order.contains(&name) {
+        return Ok(());
+    }
+    if stack.contains(&name) {
+        return Err(ShaderError(format!("import cycle through {name:?}")));
+    }
+    stack.push(name);
+    let src = source(name)?;
+    for dep in imports(src) {
+        let dep = MODULES
+            .iter()
+            .find(|(n, _)| *n == dep)
+            .map(|(n, _)| *n)
+            .ok_or_else(|| ShaderError(format!("{name:?} imports unknown module {dep:?}")))?;
+        visit(dep, order, stack)?;
+    }
+    stack.pop();
+    order.push(name);
+    Ok(())
+}
+
+/// Creates a shader module from a composed entry.
+pub fn create_module(
+    device: &wgpu::Device,
+    entry: &str,
+) -> Result<wgpu::ShaderModule, ShaderError> {
+    let code = compose(entry)?;
+    Ok(device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(entry),
+        source: wgpu::ShaderSource::Wgsl(code.into()),
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn batch_imports_every_integrator_once() {
+        let code = compose("batch").unwrap();
+        for m in [
+            "frame",
+            "polygon",
+            "ltc",
+            "broad",
+            "sg_table",
+            "exact",
+            "sg_integrals",
+        ] {
+            assert_eq!(
+                code.matches(&format!("// ---- module {m} ----")).count(),
+                1,
+                "{m}"
+            );
+        }
+        assert!(compose("nope").is_err());
+    }
+}

@@ -1,0 +1,53 @@
+//! Packs the SG→LTC table into the uniform buffer layout of `wgsl/sg_table.wgsl`.
+
+use crate::math::table::SgLtcTable;
+
+/// Entries the uniform can hold (`SG_TABLE_MAX_ENTRIES` in WGSL).
+pub const MAX_ENTRIES: usize = 192;
+
+/// `header` then three `vec4` rows per entry, padded to the WGSL array's fixed length.
+pub fn pack(table: &SgLtcTable) -> Result<Vec<[f32; 4]>, String> {
+    let n = table.entries.len();
+    if n > MAX_ENTRIES {
+        return Err(format!(
+            "SG→LTC table has {n} entries; the GPU layout holds {MAX_ENTRIES}"
+        ));
+    }
+    let mut rows = vec![[0.0f32; 4]; 1 + 3 * MAX_ENTRIES];
+    rows[0] = [
+        table.log2_lambda_min as f32,
+        table.samples_per_octave as f32,
+        n as f32,
+        0.0,
+    ];
+    for (i, e) in table.entries.iter().enumerate() {
+        let base = 1 + 3 * i;
+        rows[base] = [
+            (e.paper_a * e.lambda.sqrt()) as f32,
+            (e.taylor_u0 / e.lambda) as f32,
+            e.solid_w as f32,
+            e.moment_w as f32,
+        ];
+        rows[base + 1] = [
+            e.taylor_w[0] as f32,
+            e.taylor_w[1] as f32,
+            e.taylor_w[2] as f32,
+            e.taylor_w[3] as f32,
+        ];
+        rows[base + 2] = [e.taylor_w[4] as f32, 0.0, 0.0, 0.0];
+    }
+    Ok(rows)
+}
+
+/// A uniform buffer holding the packed table.
+pub fn create_buffer(device: &wgpu::Device, table: &SgLtcTable) -> Result<wgpu::Buffer, String> {
+    use wgpu::util::DeviceExt;
+    let rows = pack(table)?;
+    Ok(
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sg_ltc_table"),
+            contents: bytemuck::cast_slice(&rows),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        }),
+    )
+}

@@ -1,0 +1,71 @@
+// #import frame
+// #import polygon
+// #import ltc
+// #import broad
+// #import sg_table
+// #import exact
+// #import sg_integrals
+//
+// Batch evaluation of SG-over-polygon integrals: one invocation per case, one entry point
+// per method. Used by `sgltc integrate --backend gpu`, `bench-accuracy` and the tests.
+
+const MAX_POLY_VERTS: u32 = 16u;
+const SG_TABLE_GROUP: u32 = 0u;
+const SG_TABLE_BINDING: u32 = 0u;
+
+struct BatchCase {
+    // axis (unit) and λ
+    axis_lambda: vec4f,
+    first_vertex: u32,
+    vertex_count: u32,
+    pad0: u32,
+    pad1: u32,
+}
+
+struct BatchParams {
+    count: u32,
+    pad0: u32,
+    pad1: u32,
+    pad2: u32,
+}
+
+@group(0) @binding(1) var<uniform> params: BatchParams;
+@group(0) @binding(2) var<storage, read> cases: array<BatchCase>;
+@group(0) @binding(3) var<storage, read> vertices: array<vec4f>;
+@group(0) @binding(4) var<storage, read_write> results: array<f32>;
+
+fn batch_polygon(c: BatchCase) -> Polygon {
+    var p: Polygon;
+    p.n = min(c.vertex_count, MAX_POLY_VERTS);
+    for (var i = 0u; i < p.n; i++) {
+        p.v[i] = vertices[c.first_vertex + i].xyz;
+    }
+    return p;
+}
+
+@compute @workgroup_size(64)
+fn integrate_ltc(@builtin(global_invocation_id) id: vec3u) {
+    if (id.x >= params.count) {
+        return;
+    }
+    let c = cases[id.x];
+    results[id.x] = sg_integral_ltc(c.axis_lambda.w, c.axis_lambda.xyz, batch_polygon(c));
+}
+
+@compute @workgroup_size(64)
+fn integrate_taylor(@builtin(global_invocation_id) id: vec3u) {
+    if (id.x >= params.count) {
+        return;
+    }
+    let c = cases[id.x];
+    results[id.x] = sg_integral_taylor(c.axis_lambda.w, c.axis_lambda.xyz, batch_polygon(c));
+}
+
+@compute @workgroup_size(64)
+fn integrate_exact(@builtin(global_invocation_id) id: vec3u) {
+    if (id.x >= params.count) {
+        return;
+    }
+    let c = cases[id.x];
+    results[id.x] = sg_integral_exact(c.axis_lambda.w, c.axis_lambda.xyz, batch_polygon(c));
+}

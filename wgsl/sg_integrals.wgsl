@@ -1,0 +1,52 @@
+// I = ∫_P exp(λ(μ·ω - 1)) dω by each method (src/math/method.rs). `world` holds the
+// polygon's points relative to the shading point; `axis` is unit length.
+
+const SG_PI: f32 = 3.141592653589793;
+
+// 2π/λ (1 - e^{-2λ}): the SG's sphere integral, the methods' normalisation.
+fn sg_lobe_total(lambda: f32) -> f32 {
+    let x = 2.0 * lambda;
+    var one_minus_exp = 1.0 - exp(-x);
+    if (x < 1e-3) {
+        one_minus_exp = x * (1.0 - 0.5 * x);
+    }
+    return 2.0 * SG_PI * one_minus_exp / lambda;
+}
+
+// The paper: one LTC diag(a, a, 1) with a from the table.
+fn sg_integral_ltc(lambda: f32, axis: vec3f, world: Polygon) -> f32 {
+    let local = polygon_local(world, axis);
+    if (local.n == 0u) {
+        return 0.0;
+    }
+    let up = polygon_clip(local, true);
+    let a = sg_table_paper_a(lambda);
+    return sg_lobe_total(lambda) * ltc_integral(up, 1.0 / (a * a));
+}
+
+// sgltc's method: five Taylor lobes, plus broad-lobe terms where the table has them.
+fn sg_integral_taylor(lambda: f32, axis: vec3f, world: Polygon) -> f32 {
+    let local = polygon_local(world, axis);
+    if (local.n == 0u) {
+        return 0.0;
+    }
+    let up = polygon_clip(local, true);
+    let p = sg_table_taylor(lambda);
+    let e = ltc_series(up, p.u0);
+    var v = 0.0;
+    for (var k = 0u; k < LTC_TERMS; k++) {
+        v += p.w[k] * e[k];
+    }
+    if (p.solid_w != 0.0 || p.moment_w != 0.0) {
+        v += p.solid_w * broad_solid_angle(local) / (4.0 * SG_PI) + p.moment_w * broad_first_moment(local) / SG_PI;
+    }
+    return sg_lobe_total(lambda) * v;
+}
+
+fn sg_integral_exact(lambda: f32, axis: vec3f, world: Polygon) -> f32 {
+    let local = polygon_local(world, axis);
+    if (local.n == 0u) {
+        return 0.0;
+    }
+    return exact_integral(local, lambda);
+}
