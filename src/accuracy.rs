@@ -66,11 +66,7 @@ pub fn random_triangle(rng: &mut Rng, lambda: f64) -> Case {
     } else {
         let theta = (1.5 * width * rng.normal().abs()).min(PI);
         let phi = rng.range(0.0, 2.0 * PI);
-        let c = DVec3::new(
-            theta.sin() * phi.cos(),
-            theta.sin() * phi.sin(),
-            theta.cos(),
-        );
+        let c = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
         (c, (width * rng.log_uniform(0.2, 3.0)).min(1.4))
     };
     let (ct, cb) = frame::basis(centre);
@@ -83,8 +79,7 @@ pub fn random_triangle(rng: &mut Rng, lambda: f64) -> Case {
         })
         .collect();
     // The axis is passed un-normalised on purpose: Case::new must normalise it.
-    Case::new(lambda, axis * rng.log_uniform(0.5, 2.0), vertices)
-        .expect("generated cases are valid")
+    Case::new(lambda, axis * rng.log_uniform(0.5, 2.0), vertices).expect("generated cases are valid")
 }
 
 /// `count` cases per band, λ log-uniform in the band.

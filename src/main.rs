@@ -1,1 +1,7 @@
-fn main() {}
+//! `sgltc`: the command-line front end (see `sgltc --help`).
+
+mod cli;
+
+fn main() -> std::process::ExitCode {
+    cli::main()
+}

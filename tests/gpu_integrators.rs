@@ -26,46 +26,14 @@ fn cases() -> Vec<Case> {
     let z = DVec3::Z;
     let mut extra = vec![
         Case::new(5.0, z, vec![DVec3::X, DVec3::Y, -DVec3::X]).unwrap(),
-        Case::new(
-            50.0,
-            z,
-            vec![
-                DVec3::new(0.1, 0.0, -1.0),
-                DVec3::new(0.0, 0.1, -1.0),
-                DVec3::new(-0.1, -0.1, -1.0),
-            ],
-        )
-        .unwrap(),
-        Case::new(
-            20.0,
-            z,
-            vec![
-                DVec3::new(0.0, 0.0, 1.0),
-                DVec3::new(0.3, 0.0, 1.0),
-                DVec3::new(0.6, 1e-7, 1.0),
-            ],
-        )
-        .unwrap(),
-        Case::new(
-            300.0,
-            z,
-            vec![
-                DVec3::new(0.0, 0.0, 2.0),
-                DVec3::new(0.05, 0.0, 1.0),
-                DVec3::new(0.0, 0.05, 1.0),
-            ],
-        )
-        .unwrap(),
-        Case::new(
-            0.7,
-            z,
-            vec![
-                DVec3::new(0.0, 0.0, -1.0),
-                DVec3::new(1.0, 0.0, 0.2),
-                DVec3::new(0.0, 1.0, 0.3),
-            ],
-        )
-        .unwrap(),
+        Case::new(50.0, z, vec![DVec3::new(0.1, 0.0, -1.0), DVec3::new(0.0, 0.1, -1.0), DVec3::new(-0.1, -0.1, -1.0)])
+            .unwrap(),
+        Case::new(20.0, z, vec![DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.3, 0.0, 1.0), DVec3::new(0.6, 1e-7, 1.0)])
+            .unwrap(),
+        Case::new(300.0, z, vec![DVec3::new(0.0, 0.0, 2.0), DVec3::new(0.05, 0.0, 1.0), DVec3::new(0.0, 0.05, 1.0)])
+            .unwrap(),
+        Case::new(0.7, z, vec![DVec3::new(0.0, 0.0, -1.0), DVec3::new(1.0, 0.0, 0.2), DVec3::new(0.0, 1.0, 0.3)])
+            .unwrap(),
     ];
     let pentagon = (0..5)
         .map(|k| {
@@ -91,22 +59,13 @@ fn wgsl_integrators_agree_with_rust() {
         for (i, c) in cases.iter().enumerate() {
             let cpu = integrate(method, c, &table);
             let err = (run.values[i] - cpu).abs() / lobe_total(c.lambda);
-            assert!(
-                run.values[i].is_finite(),
-                "{} case {i}: GPU gave {}",
-                method.name(),
-                run.values[i]
-            );
+            assert!(run.values[i].is_finite(), "{} case {i}: GPU gave {}", method.name(), run.values[i]);
             if err > worst.0 {
                 worst = (err, i);
             }
         }
         let (err, i) = worst;
-        eprintln!(
-            "{}: max |GPU − Rust| / total = {err:.2e} (case {i}, λ = {})",
-            method.name(),
-            cases[i].lambda
-        );
+        eprintln!("{}: max |GPU − Rust| / total = {err:.2e} (case {i}, λ = {})", method.name(), cases[i].lambda);
         assert!(
             err <= 1e-4,
             "{}: case {i} {:?}: GPU {} vs Rust {}",

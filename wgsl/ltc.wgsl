@@ -41,18 +41,20 @@ fn ltc_edge_series(a: vec3f, b: vec3f, u0: f32) -> array<f32, LTC_TERMS> {
     let x0 = p * u0 + q;
     let x1 = p * u0;
     // r = S^(-1/2): k s0 r_k = (-1/2 - (k-1)) s1 r_{k-1} + (-1 - (k-2)) s2 r_{k-2}.
+    let inv_s0 = 1.0 / s.x;
     var r: array<f32, LTC_TERMS>;
-    r[0] = inverseSqrt(s.x);
+    r[0] = sqrt(inv_s0);
     for (var k = 1u; k < LTC_TERMS; k++) {
         let kf = f32(k);
         var acc = (0.5 - kf) * s.y * r[k - 1u];
         if (k >= 2u) {
             acc += (1.0 - kf) * s.z * r[k - 2u];
         }
-        r[k] = acc / (kf * s.x);
+        r[k] = acc * inv_s0 / kf;
     }
     // w = 1 / (X² + S).
     let qq = vec3f(x0 * x0 + s.x, 2.0 * x0 * x1 + s.y, x1 * x1 + s.z);
+    let inv_q0 = 1.0 / qq.x;
     var w: array<f32, LTC_TERMS>;
     for (var k = 0u; k < LTC_TERMS; k++) {
         var acc = select(0.0, 1.0, k == 0u);
@@ -62,7 +64,7 @@ fn ltc_edge_series(a: vec3f, b: vec3f, u0: f32) -> array<f32, LTC_TERMS> {
         if (k >= 2u) {
             acc -= qq.z * w[k - 2u];
         }
-        w[k] = acc / qq.x;
+        w[k] = acc * inv_q0;
     }
     // dθ/dt = u0 L w r with L = (q h² + (2 q c.z² - p h²) u) / 2; θ = θ0 + ∫.
     let l1 = (2.0 * q * cz2 - p * h2) * u0 * 0.5;

@@ -24,9 +24,8 @@ pub const SAMPLES_PER_OCTAVE: u32 = 8;
 /// Fits every entry of the table. Deterministic: the same inputs give the same bits.
 pub fn fit_table(mut progress: impl FnMut(usize, usize)) -> SgLtcTable {
     let count = ((LOG2_LAMBDA_MAX - LOG2_LAMBDA_MIN) * SAMPLES_PER_OCTAVE as f64) as usize + 1;
-    let lambdas: Vec<f64> = (0..count)
-        .map(|i| (LOG2_LAMBDA_MIN + i as f64 / SAMPLES_PER_OCTAVE as f64).exp2())
-        .collect();
+    let lambdas: Vec<f64> =
+        (0..count).map(|i| (LOG2_LAMBDA_MIN + i as f64 / SAMPLES_PER_OCTAVE as f64).exp2()).collect();
     // The Taylor fit runs from sharp to broad, each λ starting from its neighbour's optimum,
     // so that the parameters vary smoothly and interpolate well.
     let mut taylor_fits = vec![None; count];

@@ -6,10 +6,7 @@ pub fn solve(a: &[f64], b: &[f64], rows: usize, cols: usize) -> Vec<f64> {
     let mut a = a.to_vec();
     let mut b = b.to_vec();
     for k in 0..cols {
-        let norm: f64 = (k..rows)
-            .map(|i| a[i * cols + k].powi(2))
-            .sum::<f64>()
-            .sqrt();
+        let norm: f64 = (k..rows).map(|i| a[i * cols + k].powi(2)).sum::<f64>().sqrt();
         if norm == 0.0 {
             continue;
         }
@@ -40,11 +37,7 @@ pub fn solve(a: &[f64], b: &[f64], rows: usize, cols: usize) -> Vec<f64> {
         for j in k + 1..cols {
             s -= a[k * cols + j] * x[j];
         }
-        x[k] = if a[k * cols + k] != 0.0 {
-            s / a[k * cols + k]
-        } else {
-            0.0
-        };
+        x[k] = if a[k * cols + k] != 0.0 { s / a[k * cols + k] } else { 0.0 };
     }
     x
 }

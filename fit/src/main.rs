@@ -22,11 +22,7 @@ fn main() -> ExitCode {
 fn flag(args: &[String], name: &str) -> Result<Option<String>, String> {
     match args.iter().position(|a| a == name) {
         None => Ok(None),
-        Some(i) => args
-            .get(i + 1)
-            .cloned()
-            .map(Some)
-            .ok_or_else(|| format!("{name} needs a value")),
+        Some(i) => args.get(i + 1).cloned().map(Some).ok_or_else(|| format!("{name} needs a value")),
     }
 }
 
@@ -45,8 +41,7 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         Some("report") => {
             let path = flag(args, "--table")?.unwrap_or_else(|| DEFAULT_TABLE.into());
-            let text = std::fs::read_to_string(&path)
-                .map_err(|e| format!("cannot read table {path}: {e}"))?;
+            let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read table {path}: {e}"))?;
             let table = SgLtcTable::from_json(&text).map_err(|e| format!("{path}: {e}"))?;
             let plots = flag(args, "--plots")?.map(PathBuf::from);
             let json = report_json(&table, plots.as_deref())?;

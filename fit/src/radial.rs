@@ -18,11 +18,7 @@ impl Radial {
             segments.push((core, PI / 2.0, density));
         }
         segments.push((PI / 2.0, PI, density));
-        let mut r = Radial {
-            z: Vec::new(),
-            theta: Vec::new(),
-            weight: Vec::new(),
-        };
+        let mut r = Radial { z: Vec::new(), theta: Vec::new(), weight: Vec::new() };
         for (lo, hi, n) in segments {
             let h = (hi - lo) / n as f64;
             for i in 0..n {

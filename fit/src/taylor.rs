@@ -35,12 +35,7 @@ pub struct TaylorFit {
 
 impl TaylorFit {
     pub fn params(&self) -> TaylorParams {
-        TaylorParams {
-            u0: self.u0,
-            w: self.w,
-            solid_w: self.solid_w,
-            moment_w: self.moment_w,
-        }
+        TaylorParams { u0: self.u0, w: self.w, solid_w: self.solid_w, moment_w: self.moment_w }
     }
 }
 
@@ -116,24 +111,11 @@ pub fn weights(lambda: f64, u0: f64, nodes: &Radial) -> TaylorFit {
         }
     }
     let l1: f64 = (0..n)
-        .map(|i| {
-            nodes.weight[i]
-                * (y[i] - (0..cols).map(|j| basis[i * cols + j] * x[j]).sum::<f64>()).abs()
-        })
+        .map(|i| nodes.weight[i] * (y[i] - (0..cols).map(|j| basis[i * cols + j] * x[j]).sum::<f64>()).abs())
         .sum();
     let mut w = [0.0; TAYLOR_TERMS];
     w[1..TAYLOR_TERMS].copy_from_slice(&x[..TAYLOR_TERMS - 1]);
-    let (solid_w, moment_w) = if broad {
-        (x[TAYLOR_TERMS - 1], x[TAYLOR_TERMS])
-    } else {
-        (0.0, 0.0)
-    };
+    let (solid_w, moment_w) = if broad { (x[TAYLOR_TERMS - 1], x[TAYLOR_TERMS]) } else { (0.0, 0.0) };
     w[0] = 1.0 - solid_w;
-    TaylorFit {
-        u0,
-        w,
-        solid_w,
-        moment_w,
-        l1_half: 0.5 * l1,
-    }
+    TaylorFit { u0, w, solid_w, moment_w, l1_half: 0.5 * l1 }
 }

@@ -23,9 +23,14 @@ struct GpuCase {
 }
 
 /// Compiled pipelines for every WGSL integrator, and the uploaded table.
+///
+/// Each method has two pipelines: one specialised for triangles (`MAX_POLY_VERTS = 3`,
+/// the renderer's case, whose small polygon arrays stay in registers) and one for general
+/// polygons of up to [`MAX_POLY_VERTS`] vertices.
 pub struct BatchIntegrator {
     layout: wgpu::BindGroupLayout,
-    pipelines: Vec<(Method, wgpu::ComputePipeline)>,
+    triangles: Vec<(Method, wgpu::ComputePipeline)>,
+    polygons: Vec<(Method, wgpu::ComputePipeline)>,
     table: wgpu::Buffer,
 }
 
@@ -49,8 +54,6 @@ fn entry_point(method: Method) -> &'static str {
 impl BatchIntegrator {
     pub fn new(gpu: &Gpu, sg_table: &SgLtcTable) -> Result<BatchIntegrator, GpuError> {
         let device = &gpu.device;
-        let module =
-            shader::create_module(device, "batch").map_err(|e| GpuError::Device(e.to_string()))?;
         let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::COMPUTE,
@@ -73,39 +76,34 @@ impl BatchIntegrator {
         };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("batch"),
-            entries: &[
-                uniform(0),
-                uniform(1),
-                storage(2, true),
-                storage(3, true),
-                storage(4, false),
-            ],
+            entries: &[uniform(0), uniform(1), storage(2, true), storage(3, true), storage(4, false)],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("batch"),
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipelines = Method::ALL
-            .iter()
-            .map(|&m| {
-                let p = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                    label: Some(entry_point(m)),
-                    layout: Some(&pipeline_layout),
-                    module: &module,
-                    entry_point: Some(entry_point(m)),
-                    compilation_options: Default::default(),
-                    cache: None,
-                });
-                (m, p)
-            })
-            .collect();
+        let pipelines = |max_verts: usize| -> Result<Vec<(Method, wgpu::ComputePipeline)>, GpuError> {
+            let max = format!("{max_verts}u");
+            let module = shader::create_module(device, "batch", &[("MAX_POLY_VERTS", &max)])
+                .map_err(|e| GpuError::Device(e.to_string()))?;
+            Ok(Method::ALL
+                .iter()
+                .map(|&m| {
+                    let p = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                        label: Some(entry_point(m)),
+                        layout: Some(&pipeline_layout),
+                        module: &module,
+                        entry_point: Some(entry_point(m)),
+                        compilation_options: Default::default(),
+                        cache: None,
+                    });
+                    (m, p)
+                })
+                .collect())
+        };
         let table = table::create_buffer(device, sg_table).map_err(GpuError::Unsupported)?;
-        Ok(BatchIntegrator {
-            layout,
-            pipelines,
-            table,
-        })
+        Ok(BatchIntegrator { layout, triangles: pipelines(3)?, polygons: pipelines(MAX_POLY_VERTS)?, table })
     }
 
     /// Evaluates every case with `method` on the GPU.
@@ -113,13 +111,9 @@ impl BatchIntegrator {
     /// Vertices are sent as unit directions (computed in f64): the spherical polygon depends
     /// on directions only, and this keeps points at any distance within f32 range.
     pub fn run(&self, gpu: &Gpu, method: Method, cases: &[Case]) -> Result<BatchRun, GpuError> {
-        let max_cases =
-            WORKGROUP as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
+        let max_cases = WORKGROUP as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
         if cases.len() > max_cases {
-            return Err(GpuError::Unsupported(format!(
-                "{} cases in one batch (at most {max_cases})",
-                cases.len()
-            )));
+            return Err(GpuError::Unsupported(format!("{} cases in one batch (at most {max_cases})", cases.len())));
         }
         let mut gpu_cases = Vec::with_capacity(cases.len().max(1));
         let mut verts: Vec<[f32; 4]> = Vec::new();
@@ -131,12 +125,7 @@ impl BatchIntegrator {
                 )));
             }
             gpu_cases.push(GpuCase {
-                axis_lambda: [
-                    c.axis.x as f32,
-                    c.axis.y as f32,
-                    c.axis.z as f32,
-                    c.lambda as f32,
-                ],
+                axis_lambda: [c.axis.x as f32, c.axis.y as f32, c.axis.z as f32, c.lambda as f32],
                 first_vertex: verts.len() as u32,
                 vertex_count: c.vertices.len() as u32,
                 pad: [0; 2],
@@ -147,38 +136,18 @@ impl BatchIntegrator {
             }
         }
         if gpu_cases.is_empty() {
-            return Ok(BatchRun {
-                values: Vec::new(),
-                elapsed: Duration::ZERO,
-                timed_on_gpu: false,
-            });
+            return Ok(BatchRun { values: Vec::new(), elapsed: Duration::ZERO, timed_on_gpu: false });
         }
         if verts.is_empty() {
             verts.push([0.0; 4]);
         }
         let device = &gpu.device;
         let init = |label, contents: &[u8], usage| {
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents,
-                usage,
-            })
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
         };
-        let params = init(
-            "params",
-            bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]),
-            wgpu::BufferUsages::UNIFORM,
-        );
-        let case_buf = init(
-            "cases",
-            bytemuck::cast_slice(&gpu_cases),
-            wgpu::BufferUsages::STORAGE,
-        );
-        let vert_buf = init(
-            "vertices",
-            bytemuck::cast_slice(&verts),
-            wgpu::BufferUsages::STORAGE,
-        );
+        let params = init("params", bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]), wgpu::BufferUsages::UNIFORM);
+        let case_buf = init("cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
+        let vert_buf = init("vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
         let size = (cases.len() * 4) as u64;
         let out = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("results"),
@@ -196,34 +165,16 @@ impl BatchIntegrator {
             label: Some("batch"),
             layout: &self.layout,
             entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: self.table.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: params.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: case_buf.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 3,
-                    resource: vert_buf.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 4,
-                    resource: out.as_entire_binding(),
-                },
+                wgpu::BindGroupEntry { binding: 0, resource: self.table.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: params.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: case_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: vert_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
             ],
         });
-        let pipeline = &self
-            .pipelines
-            .iter()
-            .find(|(m, _)| *m == method)
-            .expect("every method has a pipeline")
-            .1;
+        let all_triangles = cases.iter().all(|c| c.vertices.len() == 3);
+        let set = if all_triangles { &self.triangles } else { &self.polygons };
+        let pipeline = &set.iter().find(|(m, _)| *m == method).expect("every method has a pipeline").1;
         let timer = gpu.timestamps.then(|| super::context::Timer::new(gpu));
         let mut encoder = device.create_command_encoder(&Default::default());
         {
@@ -244,18 +195,11 @@ impl BatchIntegrator {
         gpu.wait()?;
         let wall = start.elapsed();
         let bytes = gpu.read_buffer(&readback)?;
-        let values = bytemuck::cast_slice::<u8, f32>(&bytes)
-            .iter()
-            .map(|&v| v as f64)
-            .collect();
+        let values = bytemuck::cast_slice::<u8, f32>(&bytes).iter().map(|&v| v as f64).collect();
         let (elapsed, timed_on_gpu) = match &timer {
             Some(t) => (t.read(gpu)?, true),
             None => (wall, false),
         };
-        Ok(BatchRun {
-            values,
-            elapsed,
-            timed_on_gpu,
-        })
+        Ok(BatchRun { values, elapsed, timed_on_gpu })
     }
 }

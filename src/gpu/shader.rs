@@ -42,12 +42,17 @@ fn source(name: &str) -> Result<&'static str, ShaderError> {
 }
 
 fn imports(src: &str) -> impl Iterator<Item = &str> {
-    src.lines()
-        .filter_map(|l| l.trim().strip_prefix("// #import ").map(str::trim))
+    src.lines().filter_map(|l| l.trim().strip_prefix("// #import ").map(str::trim))
 }
 
 /// The full WGSL source of entry module `entry`.
 pub fn compose(entry: &str) -> Result<String, ShaderError> {
+    compose_with(entry, &[])
+}
+
+/// [`compose`], with the values of some of the entry module's `const` declarations
+/// replaced: e.g. `("MAX_POLY_VERTS", "3u")` specialises polygon code for triangles.
+pub fn compose_with(entry: &str, constants: &[(&str, &str)]) -> Result<String, ShaderError> {
     let entry = MODULES
         .iter()
         .find(|(n, _)| *n == entry)
@@ -58,17 +63,31 @@ pub fn compose(entry: &str) -> Result<String, ShaderError> {
     let mut out = String::new();
     for name in order {
         out.push_str(&format!("// ---- module {name} ----\n"));
-        out.push_str(source(name)?);
+        if name == entry {
+            out.push_str(&override_constants(source(name)?, constants)?);
+        } else {
+            out.push_str(source(name)?);
+        }
         out.push('\n');
     }
     Ok(out)
 }
 
-fn visit(
-    name: &'static str,
-    order: &mut Vec<&'static str>,
-    stack: &mut Vec<&'static str>,
-) -> Result<(), ShaderError> {
+fn override_constants(src: &str, constants: &[(&str, &str)]) -> Result<String, ShaderError> {
+    let mut lines: Vec<String> = src.lines().map(str::to_string).collect();
+    for (name, value) in constants {
+        let prefix = format!("const {name}:");
+        let line = lines
+            .iter_mut()
+            .find(|l| l.trim_start().starts_with(&prefix))
+            .ok_or_else(|| ShaderError(format!("no const {name} to override")))?;
+        let ty = line.split(':').nth(1).and_then(|r| r.split('=').next()).unwrap_or("").trim().to_string();
+        *line = format!("const {name}: {ty} = {value};");
+    }
+    Ok(lines.join("\n"))
+}
+
+fn visit(name: &'static str, order: &mut Vec<&'static str>, stack: &mut Vec<&'static str>) -> Result<(), ShaderError> {
     if order.contains(&name) {
         return Ok(());
     }
@@ -94,8 +113,9 @@ fn visit(
 pub fn create_module(
     device: &wgpu::Device,
     entry: &str,
+    constants: &[(&str, &str)],
 ) -> Result<wgpu::ShaderModule, ShaderError> {
-    let code = compose(entry)?;
+    let code = compose_with(entry, constants)?;
     Ok(device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(entry),
         source: wgpu::ShaderSource::Wgsl(code.into()),
@@ -109,21 +129,12 @@ mod tests {
     #[test]
     fn batch_imports_every_integrator_once() {
         let code = compose("batch").unwrap();
-        for m in [
-            "frame",
-            "polygon",
-            "ltc",
-            "broad",
-            "sg_table",
-            "exact",
-            "sg_integrals",
-        ] {
-            assert_eq!(
-                code.matches(&format!("// ---- module {m} ----")).count(),
-                1,
-                "{m}"
-            );
+        for m in ["frame", "polygon", "ltc", "broad", "sg_table", "exact", "sg_integrals"] {
+            assert_eq!(code.matches(&format!("// ---- module {m} ----")).count(), 1, "{m}");
         }
         assert!(compose("nope").is_err());
+        let tri = compose_with("batch", &[("MAX_POLY_VERTS", "3u")]).unwrap();
+        assert!(tri.contains("const MAX_POLY_VERTS: u32 = 3u;"));
+        assert!(compose_with("batch", &[("NO_SUCH", "1u")]).is_err());
     }
 }

@@ -9,17 +9,10 @@ pub const MAX_ENTRIES: usize = 192;
 pub fn pack(table: &SgLtcTable) -> Result<Vec<[f32; 4]>, String> {
     let n = table.entries.len();
     if n > MAX_ENTRIES {
-        return Err(format!(
-            "SG→LTC table has {n} entries; the GPU layout holds {MAX_ENTRIES}"
-        ));
+        return Err(format!("SG→LTC table has {n} entries; the GPU layout holds {MAX_ENTRIES}"));
     }
     let mut rows = vec![[0.0f32; 4]; 1 + 3 * MAX_ENTRIES];
-    rows[0] = [
-        table.log2_lambda_min as f32,
-        table.samples_per_octave as f32,
-        n as f32,
-        0.0,
-    ];
+    rows[0] = [table.log2_lambda_min as f32, table.samples_per_octave as f32, n as f32, 0.0];
     for (i, e) in table.entries.iter().enumerate() {
         let base = 1 + 3 * i;
         rows[base] = [
@@ -28,12 +21,7 @@ pub fn pack(table: &SgLtcTable) -> Result<Vec<[f32; 4]>, String> {
             e.solid_w as f32,
             e.moment_w as f32,
         ];
-        rows[base + 1] = [
-            e.taylor_w[0] as f32,
-            e.taylor_w[1] as f32,
-            e.taylor_w[2] as f32,
-            e.taylor_w[3] as f32,
-        ];
+        rows[base + 1] = [e.taylor_w[0] as f32, e.taylor_w[1] as f32, e.taylor_w[2] as f32, e.taylor_w[3] as f32];
         rows[base + 2] = [e.taylor_w[4] as f32, 0.0, 0.0, 0.0];
     }
     Ok(rows)
@@ -43,11 +31,9 @@ pub fn pack(table: &SgLtcTable) -> Result<Vec<[f32; 4]>, String> {
 pub fn create_buffer(device: &wgpu::Device, table: &SgLtcTable) -> Result<wgpu::Buffer, String> {
     use wgpu::util::DeviceExt;
     let rows = pack(table)?;
-    Ok(
-        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("sg_ltc_table"),
-            contents: bytemuck::cast_slice(&rows),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        }),
-    )
+    Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("sg_ltc_table"),
+        contents: bytemuck::cast_slice(&rows),
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+    }))
 }

@@ -64,12 +64,7 @@ fn lower_kernel(z: f64, rho2: f64, lambda: f64) -> f64 {
     let v = lambda * rho2 / one_minus_z; // λ(1 + z)
     let e = if v < 1.0 {
         // e^{−2λ} (e^v − 1)/v without overflow or cancellation.
-        (-2.0 * lambda).exp()
-            * if v < 1e-8 {
-                1.0 + 0.5 * v
-            } else {
-                v.exp_m1() / v
-            }
+        (-2.0 * lambda).exp() * if v < 1e-8 { 1.0 + 0.5 * v } else { v.exp_m1() / v }
     } else {
         ((v - 2.0 * lambda).exp() - (-2.0 * lambda).exp()) / v
     };
@@ -92,20 +87,13 @@ fn arc_integral(a: DVec3, b: DVec3, tol: f64, kernel: impl Fn(f64, f64) -> f64 +
     // Split where the arc is nearest a pole (τ = 0 or ±π), where the integrand peaks.
     let (lo, hi) = (arc.tau_a, arc.tau_a + arc.len);
     let mut cuts = vec![lo, hi];
-    for tp in [
-        0.0,
-        std::f64::consts::PI,
-        -std::f64::consts::PI,
-        2.0 * std::f64::consts::PI,
-    ] {
+    for tp in [0.0, std::f64::consts::PI, -std::f64::consts::PI, 2.0 * std::f64::consts::PI] {
         if tp > lo && tp < hi {
             cuts.push(tp);
         }
     }
     cuts.sort_by(|x, y| x.total_cmp(y));
-    cuts.windows(2)
-        .map(|w| adaptive(&integrand, w[0], w[1], tol, 0))
-        .sum()
+    cuts.windows(2).map(|w| adaptive(&integrand, w[0], w[1], tol, 0)).sum()
 }
 
 /// A great arc in the parametrisation of [`arc_integral`].
@@ -133,27 +121,15 @@ impl Arc {
         let n = c / sin_len;
         let m_z = (n.x * n.x + n.y * n.y).sqrt();
         // m = (ẑ − n_z n)/|ẑ − n_z n|; any point of the circle if the circle is the equator.
-        let m = if m_z > 1e-12 {
-            (DVec3::Z - n.z * n) / m_z
-        } else {
-            a
-        };
+        let m = if m_z > 1e-12 { (DVec3::Z - n.z * n) / m_z } else { a };
         let e = n.cross(m);
-        Some(Arc {
-            nz: n.z,
-            m_z,
-            tau_a: a.dot(e).atan2(a.dot(m)),
-            len,
-        })
+        Some(Arc { nz: n.z, m_z, tau_a: a.dot(e).atan2(a.dot(m)), len })
     }
 
     /// `(z, ρ²)` at parameter τ.
     pub fn at(&self, tau: f64) -> (f64, f64) {
         let (s, c) = tau.sin_cos();
-        (
-            self.m_z * c,
-            self.nz * self.nz + self.m_z * self.m_z * s * s,
-        )
+        (self.m_z * c, self.nz * self.nz + self.m_z * self.m_z * s * s)
     }
 }
 
@@ -221,11 +197,7 @@ mod tests {
         for sx in [1.0, -1.0] {
             for sy in [1.0, -1.0] {
                 for sz in [1.0, -1.0] {
-                    faces.push([
-                        DVec3::new(sx, 0.0, 0.0),
-                        DVec3::new(0.0, sy, 0.0),
-                        DVec3::new(0.0, 0.0, sz),
-                    ]);
+                    faces.push([DVec3::new(sx, 0.0, 0.0), DVec3::new(0.0, sy, 0.0), DVec3::new(0.0, 0.0, sz)]);
                 }
             }
         }
@@ -241,15 +213,9 @@ mod tests {
                 DVec3::new(1.0, 0.0, 0.0),
                 DVec3::new(-0.2, 0.1, -0.97).normalize(),
             ] {
-                let total: f64 = octahedron()
-                    .iter()
-                    .map(|f| integral(&local_polygon(axis, f), lambda))
-                    .sum();
+                let total: f64 = octahedron().iter().map(|f| integral(&local_polygon(axis, f), lambda)).sum();
                 let expect = lobe_total(lambda);
-                assert!(
-                    (total - expect).abs() < 1e-11 * expect,
-                    "λ={lambda} axis={axis}: {total} vs {expect}"
-                );
+                assert!((total - expect).abs() < 1e-11 * expect, "λ={lambda} axis={axis}: {total} vs {expect}");
             }
         }
     }
@@ -263,12 +229,8 @@ mod tests {
                 .filter(|f| f[2].z < 0.0)
                 .map(|f| integral(&local_polygon(DVec3::Z, f), lambda))
                 .sum();
-            let expect =
-                ((-lambda).exp() - (-2.0 * lambda).exp()) * 2.0 * std::f64::consts::PI / lambda;
-            assert!(
-                (lower - expect).abs() < 1e-12 * lobe_total(lambda),
-                "{lower} vs {expect}"
-            );
+            let expect = ((-lambda).exp() - (-2.0 * lambda).exp()) * 2.0 * std::f64::consts::PI / lambda;
+            assert!((lower - expect).abs() < 1e-12 * lobe_total(lambda), "{lower} vs {expect}");
         }
     }
 }

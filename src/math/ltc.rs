@@ -30,11 +30,7 @@ pub fn edge_series<const N: usize>(a: DVec3, b: DVec3, u0: f64) -> [f64; N] {
     let cz2 = c.z * c.z;
     let p = a.x * b.x + a.y * b.y;
     let q = a.z * b.z;
-    let s = [
-        h2 * u0 + cz2 * u0 * u0,
-        h2 * u0 + 2.0 * cz2 * u0 * u0,
-        cz2 * u0 * u0,
-    ];
+    let s = [h2 * u0 + cz2 * u0 * u0, h2 * u0 + 2.0 * cz2 * u0 * u0, cz2 * u0 * u0];
     let mut out = [0.0; N];
     if !(s[0] > 0.0) {
         return out; // a zero-length (or antipodal) edge contributes nothing
@@ -48,11 +44,7 @@ pub fn edge_series<const N: usize>(a: DVec3, b: DVec3, u0: f64) -> [f64; N] {
         // dθ/dt = u0 L / ((X² + S) √S), with L = (q h² + (2 q c_z² − p h²) u) / 2.
         let l1 = (2.0 * q * cz2 - p * h2) * u0 * 0.5;
         let l = [u0 * (q * h2 * 0.5 + l1), u0 * l1];
-        let qq = [
-            x[0] * x[0] + s[0],
-            2.0 * x[0] * x[1] + s[1],
-            x[1] * x[1] + s[2],
-        ];
+        let qq = [x[0] * x[0] + s[0], 2.0 * x[0] * x[1] + s[1], x[1] * x[1] + s[2]];
         let w: [f64; N] = jet::inv_quadratic(qq);
         let mut lw = [0.0; N];
         for k in 0..N {
@@ -129,11 +121,7 @@ mod tests {
     fn tri() -> Vec<DVec3> {
         local_polygon(
             DVec3::new(0.1, 0.2, 1.0).normalize(),
-            &[
-                DVec3::new(0.3, -0.2, 1.0),
-                DVec3::new(0.1, 0.6, 0.9),
-                DVec3::new(-0.5, 0.1, 1.2),
-            ],
+            &[DVec3::new(0.3, -0.2, 1.0), DVec3::new(0.1, 0.6, 0.9), DVec3::new(-0.5, 0.1, 1.2)],
         )
     }
 

@@ -59,8 +59,7 @@ pub fn integrate(method: Method, case: &Case, table: &SgLtcTable) -> f64 {
             let e: [f64; TAYLOR_TERMS] = ltc::clipped_series(&poly, p.u0);
             let mut v: f64 = (0..TAYLOR_TERMS).map(|k| p.w[k] * e[k]).sum();
             if p.solid_w != 0.0 || p.moment_w != 0.0 {
-                v += p.solid_w * broad::solid_angle(&poly) / (4.0 * PI)
-                    + p.moment_w * broad::first_moment(&poly) / PI;
+                v += p.solid_w * broad::solid_angle(&poly) / (4.0 * PI) + p.moment_w * broad::first_moment(&poly) / PI;
             }
             lobe_total(lambda) * v
         }

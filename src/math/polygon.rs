@@ -45,10 +45,7 @@ impl fmt::Display for CaseError {
                 write!(f, "vertex {i} has a NaN or infinite component")
             }
             CaseError::VertexAtOrigin(i) => {
-                write!(
-                    f,
-                    "vertex {i} is at the shading point (the origin), where it has no direction"
-                )
+                write!(f, "vertex {i} is at the shading point (the origin), where it has no direction")
             }
         }
     }
@@ -85,11 +82,7 @@ impl Case {
         }
         // Scale by the largest component first so that |axis| cannot overflow or underflow.
         let axis = (axis / axis.abs().max_element()).normalize();
-        Ok(Case {
-            lambda,
-            axis,
-            vertices,
-        })
+        Ok(Case { lambda, axis, vertices })
     }
 
     /// The polygon's unit directions in the lobe frame, oriented counter-clockwise as seen
@@ -102,10 +95,7 @@ impl Case {
 
 /// See [`Case::local_polygon`].
 pub fn local_polygon(axis: DVec3, vertices: &[DVec3]) -> Vec<DVec3> {
-    let units: Vec<DVec3> = vertices
-        .iter()
-        .map(|v| (*v / v.abs().max_element()).normalize())
-        .collect();
+    let units: Vec<DVec3> = vertices.iter().map(|v| (*v / v.abs().max_element()).normalize()).collect();
     match orientation(&units) {
         Orientation::Degenerate => Vec::new(),
         o => {
@@ -215,43 +205,21 @@ mod tests {
     #[test]
     fn rejects_bad_input_with_named_problem() {
         let tri = vec![DVec3::X, DVec3::Y, DVec3::Z];
-        assert!(matches!(
-            Case::new(f64::NAN, DVec3::Z, tri.clone()),
-            Err(CaseError::NonFiniteLambda(_))
-        ));
-        assert!(matches!(
-            Case::new(0.0, DVec3::Z, tri.clone()),
-            Err(CaseError::NonPositiveLambda(_))
-        ));
-        assert!(matches!(
-            Case::new(1.0, DVec3::ZERO, tri.clone()),
-            Err(CaseError::ZeroAxis)
-        ));
-        assert!(matches!(
-            Case::new(1.0, DVec3::Z, tri[..2].to_vec()),
-            Err(CaseError::TooFewVertices(2))
-        ));
+        assert!(matches!(Case::new(f64::NAN, DVec3::Z, tri.clone()), Err(CaseError::NonFiniteLambda(_))));
+        assert!(matches!(Case::new(0.0, DVec3::Z, tri.clone()), Err(CaseError::NonPositiveLambda(_))));
+        assert!(matches!(Case::new(1.0, DVec3::ZERO, tri.clone()), Err(CaseError::ZeroAxis)));
+        assert!(matches!(Case::new(1.0, DVec3::Z, tri[..2].to_vec()), Err(CaseError::TooFewVertices(2))));
         let mut bad = tri.clone();
         bad[1] = DVec3::new(0.0, f64::INFINITY, 0.0);
-        assert!(matches!(
-            Case::new(1.0, DVec3::Z, bad),
-            Err(CaseError::NonFiniteVertex(1))
-        ));
+        assert!(matches!(Case::new(1.0, DVec3::Z, bad), Err(CaseError::NonFiniteVertex(1))));
         let mut origin = tri;
         origin[2] = DVec3::ZERO;
-        assert!(matches!(
-            Case::new(1.0, DVec3::Z, origin),
-            Err(CaseError::VertexAtOrigin(2))
-        ));
+        assert!(matches!(Case::new(1.0, DVec3::Z, origin), Err(CaseError::VertexAtOrigin(2))));
     }
 
     #[test]
     fn winding_is_normalised() {
-        let ccw = vec![
-            DVec3::new(1.0, 0.0, 1.0),
-            DVec3::new(0.0, 1.0, 1.0),
-            DVec3::new(-1.0, -1.0, 1.0),
-        ];
+        let ccw = vec![DVec3::new(1.0, 0.0, 1.0), DVec3::new(0.0, 1.0, 1.0), DVec3::new(-1.0, -1.0, 1.0)];
         let mut cw = ccw.clone();
         cw.reverse();
         let a = local_polygon(DVec3::Z, &ccw);
@@ -269,17 +237,10 @@ mod tests {
     #[test]
     fn split_closes_both_halves() {
         // A triangle straddling the equator: one exit, one entry, one horizon segment.
-        let poly = vec![
-            DVec3::new(0.0, -0.5, 1.0),
-            DVec3::new(1.0, 0.3, -0.5),
-            DVec3::new(-1.0, 0.3, -0.5),
-        ];
+        let poly = vec![DVec3::new(0.0, -0.5, 1.0), DVec3::new(1.0, 0.3, -0.5), DVec3::new(-1.0, 0.3, -0.5)];
         let mut pieces = Vec::new();
         split_at_equator(&poly, |p| pieces.push(p));
-        let horizons: Vec<_> = pieces
-            .iter()
-            .filter(|p| matches!(p, Piece::Horizon(..)))
-            .collect();
+        let horizons: Vec<_> = pieces.iter().filter(|p| matches!(p, Piece::Horizon(..))).collect();
         assert_eq!(horizons.len(), 1);
         // Upper pieces plus horizon form a closed chain.
         let mut ends = Vec::new();

@@ -26,11 +26,7 @@ pub fn lobe_total(lambda: f64) -> f64 {
 
 impl Sg {
     pub fn new(axis: DVec3, sharpness: f64, amplitude: f64) -> Self {
-        Self {
-            axis,
-            sharpness,
-            amplitude,
-        }
+        Self { axis, sharpness, amplitude }
     }
 
     pub fn eval(&self, v: DVec3) -> f64 {
@@ -48,8 +44,7 @@ impl Sg {
         let u = self.axis * self.sharpness + other.axis * other.sharpness;
         let lambda = u.length();
         let axis = if lambda > 0.0 { u / lambda } else { self.axis };
-        let amplitude =
-            self.amplitude * other.amplitude * (lambda - self.sharpness - other.sharpness).exp();
+        let amplitude = self.amplitude * other.amplitude * (lambda - self.sharpness - other.sharpness).exp();
         Sg::new(axis, lambda, amplitude)
     }
 
@@ -71,11 +66,7 @@ impl Sg {
         let n = self.axis;
         let nd = n.dot(d);
         let axis = (2.0 * nd * n - d).normalize_or(n);
-        Sg::new(
-            axis,
-            self.sharpness / (4.0 * nd.abs().max(1e-4)),
-            self.amplitude,
-        )
+        Sg::new(axis, self.sharpness / (4.0 * nd.abs().max(1e-4)), self.amplitude)
     }
 }
 

@@ -76,8 +76,7 @@ impl SgLtcTable {
     }
 
     pub fn from_json(text: &str) -> Result<SgLtcTable, TableError> {
-        let t: SgLtcTable =
-            serde_json::from_str(text).map_err(|e| TableError::Parse(e.to_string()))?;
+        let t: SgLtcTable = serde_json::from_str(text).map_err(|e| TableError::Parse(e.to_string()))?;
         t.validate()?;
         Ok(t)
     }
@@ -90,10 +89,7 @@ impl SgLtcTable {
 
     fn validate(&self) -> Result<(), TableError> {
         if self.format != FORMAT || self.version != 1 {
-            return Err(TableError::Invalid(format!(
-                "unknown format {:?} version {}",
-                self.format, self.version
-            )));
+            return Err(TableError::Invalid(format!("unknown format {:?} version {}", self.format, self.version)));
         }
         if self.entries.len() < 2 || self.samples_per_octave == 0 {
             return Err(TableError::Invalid(format!(
@@ -108,15 +104,8 @@ impl SgLtcTable {
                 && e.taylor_w.iter().all(|w| w.is_finite())
                 && e.solid_w.is_finite()
                 && e.moment_w.is_finite();
-            if !finite
-                || e.paper_a <= 0.0
-                || e.taylor_u0 <= 0.0
-                || (e.lambda / expect - 1.0).abs() > 1e-12
-            {
-                return Err(TableError::Invalid(format!(
-                    "entry {i} (lambda {})",
-                    e.lambda
-                )));
+            if !finite || e.paper_a <= 0.0 || e.taylor_u0 <= 0.0 || (e.lambda / expect - 1.0).abs() > 1e-12 {
+                return Err(TableError::Invalid(format!("entry {i} (lambda {})", e.lambda)));
             }
         }
         Ok(())
@@ -130,8 +119,7 @@ impl SgLtcTable {
     /// Entry index and interpolation weight for λ: the shared lookup of `wgsl/sg_table.wgsl`.
     pub fn locate(&self, lambda: f64) -> (usize, f64) {
         let last = (self.entries.len() - 1) as f64;
-        let x = ((lambda.log2() - self.log2_lambda_min) * self.samples_per_octave as f64)
-            .clamp(0.0, last);
+        let x = ((lambda.log2() - self.log2_lambda_min) * self.samples_per_octave as f64).clamp(0.0, last);
         let i = (x.floor() as usize).min(self.entries.len() - 2);
         (i, x - i as f64)
     }

@@ -49,19 +49,11 @@ pub fn colormap(cm: Colormap, t: f64) -> [u8; 3] {
     let t = t.clamp(0.0, 1.0);
     let points = cm.control_points();
     // Index of the first control point at or beyond t (at least 1).
-    let upper = points
-        .iter()
-        .position(|&(pt, _)| pt >= t)
-        .unwrap_or(points.len() - 1)
-        .max(1);
+    let upper = points.iter().position(|&(pt, _)| pt >= t).unwrap_or(points.len() - 1).max(1);
     let (t0, c0) = points[upper - 1];
     let (t1, c1) = points[upper];
     let f = if t1 > t0 { (t - t0) / (t1 - t0) } else { 0.0 };
-    let channel = |i: usize| {
-        ((c0[i] + (c1[i] - c0[i]) * f) * 255.0)
-            .round()
-            .clamp(0.0, 255.0) as u8
-    };
+    let channel = |i: usize| ((c0[i] + (c1[i] - c0[i]) * f) * 255.0).round().clamp(0.0, 255.0) as u8;
     [channel(0), channel(1), channel(2)]
 }
 
@@ -138,9 +130,7 @@ mod tests {
     use super::*;
 
     fn near(a: [u8; 3], b: [u8; 3], tol: i32) -> bool {
-        a.iter()
-            .zip(b)
-            .all(|(&x, y)| (i32::from(x) - i32::from(y)).abs() <= tol)
+        a.iter().zip(b).all(|(&x, y)| (i32::from(x) - i32::from(y)).abs() <= tol)
     }
 
     fn luminance(c: [u8; 3]) -> f64 {
@@ -161,11 +151,7 @@ mod tests {
     #[test]
     fn interpolation_tracks_full_tables() {
         // Entries of the 256-entry matplotlib tables that are not control points.
-        assert!(near(
-            colormap(Colormap::Viridis, at(200)),
-            [112, 207, 87],
-            2
-        ));
+        assert!(near(colormap(Colormap::Viridis, at(200)), [112, 207, 87], 2));
         assert!(near(colormap(Colormap::Viridis, at(40)), [69, 55, 129], 2));
         assert!(near(colormap(Colormap::Inferno, at(196)), [251, 150, 6], 2));
         assert!(near(colormap(Colormap::Inferno, at(88)), [125, 30, 109], 2));

@@ -10,34 +10,19 @@ use super::style::{INK, WHITE};
 /// around the edges, each with its caption centred underneath. Columns
 /// widen to fit long captions.
 pub fn side_by_side(images: &[(&str, &RgbImage)], gap: u32) -> RgbImage {
-    let tallest = images
-        .iter()
-        .map(|(_, img)| img.height())
-        .max()
-        .unwrap_or(0);
+    let tallest = images.iter().map(|(_, img)| img.height()).max().unwrap_or(0);
     let scale = if tallest >= 160 { 2 } else { 1 };
     let gap = i64::from(gap);
     let any_caption = images.iter().any(|(c, _)| !c.is_empty());
-    let caption_h = if any_caption {
-        i64::from(text_height(scale)) + gap.max(4)
-    } else {
-        0
-    };
-    let columns: Vec<i64> = images
-        .iter()
-        .map(|(c, img)| i64::from(img.width()).max(i64::from(text_width(c, scale))))
-        .collect();
+    let caption_h = if any_caption { i64::from(text_height(scale)) + gap.max(4) } else { 0 };
+    let columns: Vec<i64> =
+        images.iter().map(|(c, img)| i64::from(img.width()).max(i64::from(text_width(c, scale)))).collect();
     let width = gap + columns.iter().map(|w| w + gap).sum::<i64>();
     let height = gap + i64::from(tallest) + caption_h + gap;
     let mut out = RgbImage::from_pixel(clamp_dim(width), clamp_dim(height), Rgb(WHITE));
     let mut x = gap;
     for ((caption, img), col_w) in images.iter().zip(&columns) {
-        imageops::replace(
-            &mut out,
-            *img,
-            x + (col_w - i64::from(img.width())) / 2,
-            gap,
-        );
+        imageops::replace(&mut out, *img, x + (col_w - i64::from(img.width())) / 2, gap);
         let cw = i64::from(text_width(caption, scale));
         let cy = gap + i64::from(tallest) + gap.max(4);
         draw_text(&mut out, x + (col_w - cw) / 2, cy, caption, scale, INK);

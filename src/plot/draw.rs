@@ -19,12 +19,7 @@ pub(crate) struct Rect {
 
 impl Rect {
     pub fn new(x: i64, y: i64, w: i64, h: i64) -> Self {
-        Rect {
-            x0: x,
-            y0: y,
-            x1: x + w,
-            y1: y + h,
-        }
+        Rect { x0: x, y0: y, x1: x + w, y1: y + h }
     }
 
     pub fn width(&self) -> i64 {
@@ -43,12 +38,7 @@ impl Rect {
     /// Intersection with the image bounds, so loops never leave the buffer.
     fn within(&self, img: &RgbImage) -> Rect {
         let full = Rect::of_image(img);
-        Rect {
-            x0: self.x0.max(full.x0),
-            y0: self.y0.max(full.y0),
-            x1: self.x1.min(full.x1),
-            y1: self.y1.min(full.y1),
-        }
+        Rect { x0: self.x0.max(full.x0), y0: self.y0.max(full.y0), x1: self.x1.min(full.x1), y1: self.y1.min(full.y1) }
     }
 }
 
@@ -72,30 +62,12 @@ pub(crate) fn fill_rect(img: &mut RgbImage, rect: Rect, color: [u8; 3]) {
 
 /// One-pixel vertical line at column `x` covering rows [y0, y1).
 pub(crate) fn vline(img: &mut RgbImage, x: i64, y0: i64, y1: i64, color: [u8; 3]) {
-    fill_rect(
-        img,
-        Rect {
-            x0: x,
-            y0,
-            x1: x + 1,
-            y1,
-        },
-        color,
-    );
+    fill_rect(img, Rect { x0: x, y0, x1: x + 1, y1 }, color);
 }
 
 /// One-pixel horizontal line at row `y` covering columns [x0, x1).
 pub(crate) fn hline(img: &mut RgbImage, y: i64, x0: i64, x1: i64, color: [u8; 3]) {
-    fill_rect(
-        img,
-        Rect {
-            x0,
-            y0: y,
-            x1,
-            y1: y + 1,
-        },
-        color,
-    );
+    fill_rect(img, Rect { x0, y0: y, x1, y1: y + 1 }, color);
 }
 
 /// One-pixel outline just inside `rect`.
@@ -130,12 +102,8 @@ pub(crate) fn disc(img: &mut RgbImage, clip: Rect, cx: f64, cy: f64, r: f64, col
 /// curves made of many short segments still show a regular pattern.
 pub(crate) fn polyline(img: &mut RgbImage, clip: Rect, points: &[(f64, f64)], pen: Pen) {
     let r = pen.width / 2.0;
-    let mut dash = pen.dash.map(|(on, off)| DashState {
-        on: on.max(0.5),
-        off: off.max(0.5),
-        drawing: true,
-        left: on.max(0.5),
-    });
+    let mut dash =
+        pen.dash.map(|(on, off)| DashState { on: on.max(0.5), off: off.max(0.5), drawing: true, left: on.max(0.5) });
     if let [only] = points {
         disc(img, clip, only.0, only.1, r.max(1.0), pen.color);
         return;
@@ -204,19 +172,12 @@ fn segment(img: &mut RgbImage, clip: Rect, a: (f64, f64), b: (f64, f64), r: f64,
     }
     // Sweep along the major axis; `swap` maps (major, minor) back to (x, y).
     let swap = dy.abs() > dx.abs();
-    let (a, b) = if swap {
-        ((a.1, a.0), (b.1, b.0))
-    } else {
-        (a, b)
-    };
+    let (a, b) = if swap { ((a.1, a.0), (b.1, b.0)) } else { (a, b) };
     let (a, b) = if a.0 <= b.0 { (a, b) } else { (b, a) };
     let slope = (b.1 - a.1) / (b.0 - a.0);
     let half = r * (1.0 + slope * slope).sqrt();
-    let (major_lo, major_hi, minor_lo, minor_hi) = if swap {
-        (c.y0, c.y1, c.x0, c.x1)
-    } else {
-        (c.x0, c.x1, c.y0, c.y1)
-    };
+    let (major_lo, major_hi, minor_lo, minor_hi) =
+        if swap { (c.y0, c.y1, c.x0, c.x1) } else { (c.x0, c.x1, c.y0, c.y1) };
     let first = ((a.0 - 0.5).ceil() as i64).max(major_lo);
     let last = ((b.0 - 0.5).floor() as i64).min(major_hi - 1);
     for i in first..=last {
@@ -232,12 +193,7 @@ fn segment(img: &mut RgbImage, clip: Rect, a: (f64, f64), b: (f64, f64), r: f64,
 
 /// Liang-Barsky clip of segment a-b to `clip` grown by `margin`; keeps loop
 /// bounds small even when data lies far outside an explicit axis range.
-fn clip_segment(
-    a: (f64, f64),
-    b: (f64, f64),
-    clip: Rect,
-    margin: f64,
-) -> Option<((f64, f64), (f64, f64))> {
+fn clip_segment(a: (f64, f64), b: (f64, f64), clip: Rect, margin: f64) -> Option<((f64, f64), (f64, f64))> {
     if !(a.0.is_finite() && a.1.is_finite() && b.0.is_finite() && b.1.is_finite()) {
         return None;
     }
@@ -246,12 +202,7 @@ fn clip_segment(
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let mut t0 = 0.0f64;
     let mut t1 = 1.0f64;
-    for (p, q) in [
-        (-dx, a.0 - xmin),
-        (dx, xmax - a.0),
-        (-dy, a.1 - ymin),
-        (dy, ymax - a.1),
-    ] {
+    for (p, q) in [(-dx, a.0 - xmin), (dx, xmax - a.0), (-dy, a.1 - ymin), (dy, ymax - a.1)] {
         if p == 0.0 {
             if q < 0.0 {
                 return None;
@@ -265,12 +216,7 @@ fn clip_segment(
             }
         }
     }
-    (t0 <= t1).then_some({
-        (
-            (a.0 + t0 * dx, a.1 + t0 * dy),
-            (a.0 + t1 * dx, a.1 + t1 * dy),
-        )
-    })
+    (t0 <= t1).then_some(((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
 }
 
 #[cfg(test)]
@@ -290,20 +236,9 @@ mod tests {
     #[test]
     fn two_px_lines_are_two_px_thick() {
         let mut img = blank(50, 50);
-        let pen = Pen {
-            color: INK,
-            width: 2.0,
-            dash: None,
-        };
+        let pen = Pen { color: INK, width: 2.0, dash: None };
         let clip = Rect::of_image(&img);
-        segment(
-            &mut img,
-            clip,
-            (5.0, 20.3),
-            (45.0, 20.3),
-            pen.width / 2.0,
-            INK,
-        );
+        segment(&mut img, clip, (5.0, 20.3), (45.0, 20.3), pen.width / 2.0, INK);
         for x in 5..45 {
             let column = (0..50).filter(|&y| img.get_pixel(x, y).0 == INK).count();
             assert_eq!(column, 2, "column {x}");
@@ -320,17 +255,8 @@ mod tests {
     fn drawing_respects_clip_rect() {
         let mut img = blank(40, 40);
         let clip = Rect::new(10, 10, 20, 20);
-        let pen = Pen {
-            color: INK,
-            width: 3.0,
-            dash: None,
-        };
-        polyline(
-            &mut img,
-            clip,
-            &[(-100.0, 20.0), (100.0, 20.0), (20.0, -1e12)],
-            pen,
-        );
+        let pen = Pen { color: INK, width: 3.0, dash: None };
+        polyline(&mut img, clip, &[(-100.0, 20.0), (100.0, 20.0), (20.0, -1e12)], pen);
         disc(&mut img, clip, 10.0, 10.0, 5.0, INK);
         for (x, y, p) in img.enumerate_pixels() {
             let inside = (10..30).contains(&x) && (10..30).contains(&y);
@@ -345,26 +271,8 @@ mod tests {
         let mut dashed = blank(100, 10);
         let clip = Rect::of_image(&solid);
         let pts = [(0.0, 5.0), (100.0, 5.0)];
-        polyline(
-            &mut solid,
-            clip,
-            &pts,
-            Pen {
-                color: INK,
-                width: 2.0,
-                dash: None,
-            },
-        );
-        polyline(
-            &mut dashed,
-            clip,
-            &pts,
-            Pen {
-                color: INK,
-                width: 2.0,
-                dash: Some((6.0, 4.0)),
-            },
-        );
+        polyline(&mut solid, clip, &pts, Pen { color: INK, width: 2.0, dash: None });
+        polyline(&mut dashed, clip, &pts, Pen { color: INK, width: 2.0, dash: Some((6.0, 4.0)) });
         let (s, d) = (lit(&solid), lit(&dashed));
         assert!(d > s / 2 && d < s, "solid {s}, dashed {d}");
     }
@@ -373,17 +281,8 @@ mod tests {
     fn non_finite_and_huge_coordinates_are_harmless() {
         let mut img = blank(20, 20);
         let clip = Rect::of_image(&img);
-        let pen = Pen {
-            color: INK,
-            width: 2.0,
-            dash: Some((3.0, 3.0)),
-        };
-        polyline(
-            &mut img,
-            clip,
-            &[(f64::NAN, 1.0), (5.0, 5.0), (f64::INFINITY, 0.0)],
-            pen,
-        );
+        let pen = Pen { color: INK, width: 2.0, dash: Some((3.0, 3.0)) };
+        polyline(&mut img, clip, &[(f64::NAN, 1.0), (5.0, 5.0), (f64::INFINITY, 0.0)], pen);
         polyline(&mut img, clip, &[(-1e300, -1e300), (1e300, 1e300)], pen);
         polyline(&mut img, clip, &[], pen);
         disc(&mut img, clip, f64::NAN, 3.0, 2.0, INK);

@@ -15,16 +15,9 @@ pub enum PlotError {
     /// `path` does not name a file (e.g. it is empty or ends in `..`).
     InvalidPath { path: PathBuf },
     /// PNG encoding failed before anything was written.
-    Encode {
-        path: PathBuf,
-        source: image::ImageError,
-    },
+    Encode { path: PathBuf, source: image::ImageError },
     /// A filesystem operation failed; `action` says which step.
-    Io {
-        path: PathBuf,
-        action: &'static str,
-        source: io::Error,
-    },
+    Io { path: PathBuf, action: &'static str, source: io::Error },
     /// Input data are inconsistent, e.g. a grid whose length is not w*h.
     InvalidInput(String),
 }
@@ -32,23 +25,16 @@ pub enum PlotError {
 impl fmt::Display for PlotError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            PlotError::MissingDirectory { path, dir } => write!(
-                f,
-                "cannot write {}: directory {} does not exist",
-                path.display(),
-                dir.display()
-            ),
+            PlotError::MissingDirectory { path, dir } => {
+                write!(f, "cannot write {}: directory {} does not exist", path.display(), dir.display())
+            }
             PlotError::InvalidPath { path } => {
                 write!(f, "cannot write {}: not a file path", path.display())
             }
             PlotError::Encode { path, source } => {
                 write!(f, "cannot encode PNG for {}: {source}", path.display())
             }
-            PlotError::Io {
-                path,
-                action,
-                source,
-            } => {
+            PlotError::Io { path, action, source } => {
                 write!(f, "cannot write {}: {action}: {source}", path.display())
             }
             PlotError::InvalidInput(msg) => write!(f, "invalid plot input: {msg}"),

@@ -121,11 +121,8 @@ const GLYPHS: [[u8; 8]; 95] = [
 /// a stray symbol (e.g. a Greek letter in a label) is visible, not silently dropped.
 pub fn glyph(c: char) -> &'static [u8; 8] {
     let code = u32::from(c);
-    let index = if (FIRST..FIRST + GLYPHS.len() as u32).contains(&code) {
-        code - FIRST
-    } else {
-        u32::from('?') - FIRST
-    };
+    let index =
+        if (FIRST..FIRST + GLYPHS.len() as u32).contains(&code) { code - FIRST } else { u32::from('?') - FIRST };
     &GLYPHS[index as usize]
 }
 
@@ -188,14 +185,7 @@ pub fn draw_text_bold(img: &mut RgbImage, x: i64, y: i64, text: &str, scale: u32
 /// Draws `text` rotated 90 degrees counter-clockwise (reading bottom to top),
 /// as used for y-axis labels. (x, y) is the top-left corner of the rotated
 /// box, which is `text_height` wide and `text_width` tall.
-pub fn draw_text_vertical(
-    img: &mut RgbImage,
-    x: i64,
-    y: i64,
-    text: &str,
-    scale: u32,
-    color: [u8; 3],
-) {
+pub fn draw_text_vertical(img: &mut RgbImage, x: i64, y: i64, text: &str, scale: u32, color: [u8; 3]) {
     let s = i64::from(scale);
     let len = i64::from(text_width(text, 1));
     for_each_lit(text, |dx, dy| {
@@ -214,10 +204,7 @@ mod tests {
         for code in 33u8..=126 {
             let g = glyph(char::from(code));
             assert!(g.iter().any(|&row| row != 0), "glyph {code} is blank");
-            assert!(
-                g.iter().all(|&row| row < 32),
-                "glyph {code} wider than 5 px"
-            );
+            assert!(g.iter().all(|&row| row < 32), "glyph {code} wider than 5 px");
         }
         assert!(glyph(' ').iter().all(|&row| row == 0));
         for (a, ga) in GLYPHS.iter().enumerate() {

@@ -80,9 +80,7 @@ impl<'a> Heatmap<'a> {
             let m = finite.fold(0.0f64, |m, v| m.max(v.abs()));
             return if m > 0.0 { (-m, m) } else { (-1.0, 1.0) };
         }
-        let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
+        let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
         if lo > hi {
             (0.0, 1.0)
         } else if lo == hi {
@@ -106,11 +104,7 @@ impl<'a> Heatmap<'a> {
 
         let title_scale = if grid_w >= 128 { 2 } else { 1 };
         let title_w = i64::from(text_width(&self.title, title_scale)) + 1;
-        let title_h = if self.title.is_empty() {
-            0
-        } else {
-            i64::from(text_height(title_scale)) + pad
-        };
+        let title_h = if self.title.is_empty() { 0 } else { i64::from(text_height(title_scale)) + pad };
         let content_w = (grid_w + 2 * pad + bar.width()).max(title_w);
         // Half a text line above and below the bar for its end labels.
         let half_line = i64::from(text_height(scale)) / 2;
@@ -138,11 +132,7 @@ impl<'a> Heatmap<'a> {
         for (i, &v) in self.data.iter().enumerate() {
             let (col, row) = ((i % self.width) as i64, (i / self.width) as i64);
             let c = colormap(self.colormap, (v - lo) / (hi - lo));
-            draw::fill_rect(
-                img,
-                Rect::new(x0 + col * up_i, y0 + row * up_i, up_i, up_i),
-                c,
-            );
+            draw::fill_rect(img, Rect::new(x0 + col * up_i, y0 + row * up_i, up_i, up_i), c);
         }
     }
 }
@@ -163,17 +153,9 @@ impl ScaleBar {
         let lh = i64::from(text_height(scale));
         let ticks: usize = if grid_h >= 10 * lh { 5 } else { 3 };
         let (lo, hi) = range;
-        let labels = (0..ticks)
-            .map(|i| format_compact(lo + (hi - lo) * i as f64 / (ticks - 1) as f64))
-            .collect();
+        let labels = (0..ticks).map(|i| format_compact(lo + (hi - lo) * i as f64 / (ticks - 1) as f64)).collect();
         let height = grid_h.max(2 * lh * ticks as i64);
-        ScaleBar {
-            colormap,
-            range,
-            labels,
-            scale,
-            height,
-        }
+        ScaleBar { colormap, range, labels, scale, height }
     }
 
     fn ramp_width(&self) -> i64 {
@@ -186,11 +168,7 @@ impl ScaleBar {
 
     /// Total width: ramp, tick marks, gap and the widest label.
     fn width(&self) -> i64 {
-        let label_w = self
-            .labels
-            .iter()
-            .map(|l| i64::from(text_width(l, self.scale)))
-            .max();
+        let label_w = self.labels.iter().map(|l| i64::from(text_width(l, self.scale))).max();
         self.ramp_width() + 1 + self.tick_len() + self.label_gap() + label_w.unwrap_or(0)
     }
 
@@ -222,9 +200,7 @@ impl ScaleBar {
 
 /// Pixel extent of `cells` cells magnified by `up`, saturating.
 fn dim(cells: usize, up: u32) -> i64 {
-    i64::try_from(cells)
-        .unwrap_or(i64::MAX)
-        .saturating_mul(i64::from(up))
+    i64::try_from(cells).unwrap_or(i64::MAX).saturating_mul(i64::from(up))
 }
 
 fn to_u32(v: i64) -> u32 {
@@ -250,11 +226,7 @@ mod tests {
     #[test]
     fn image_includes_grid_and_scale_bar() {
         let data = grid(16, 8);
-        let img = Heatmap::new(&data, 16, 8)
-            .expect("valid")
-            .upscale(4)
-            .title("t")
-            .render();
+        let img = Heatmap::new(&data, 16, 8).expect("valid").upscale(4).title("t").render();
         // Grid is 64x32; the bar and its labels must add width to the right.
         assert!(img.width() > 64 + 12 + 20, "width {}", img.width());
         assert!(img.height() >= 32);
@@ -270,39 +242,23 @@ mod tests {
         let data = [-2.0, 1.0, f64::NAN, 0.5];
         let h = Heatmap::new(&data, 2, 2).expect("valid");
         assert_eq!(h.value_range(), (-2.0, 1.0));
-        assert_eq!(
-            h.clone().colormap(Colormap::Diverging).value_range(),
-            (-2.0, 2.0)
-        );
+        assert_eq!(h.clone().colormap(Colormap::Diverging).value_range(), (-2.0, 2.0));
         assert_eq!(h.clone().range(0.0, 10.0).value_range(), (0.0, 10.0));
         assert_eq!(h.range(3.0, 3.0).value_range(), (-2.0, 1.0));
         let zeros = [0.0; 4];
-        let z = Heatmap::new(&zeros, 2, 2)
-            .expect("valid")
-            .colormap(Colormap::Diverging);
+        let z = Heatmap::new(&zeros, 2, 2).expect("valid").colormap(Colormap::Diverging);
         assert_eq!(z.value_range(), (-1.0, 1.0));
     }
 
     #[test]
     fn nan_cells_are_magenta_and_nothing_panics() {
         let data = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1.0];
-        let img = Heatmap::new(&data, 2, 2)
-            .expect("valid")
-            .upscale(0)
-            .render();
-        assert!(img
-            .pixels()
-            .any(|p| p.0 == super::super::colormap::NAN_COLOR));
+        let img = Heatmap::new(&data, 2, 2).expect("valid").upscale(0).render();
+        assert!(img.pixels().any(|p| p.0 == super::super::colormap::NAN_COLOR));
         let all_nan = [f64::NAN; 6];
-        Heatmap::new(&all_nan, 3, 2)
-            .expect("valid")
-            .colormap(Colormap::Diverging)
-            .render();
+        Heatmap::new(&all_nan, 3, 2).expect("valid").colormap(Colormap::Diverging).render();
         let empty: [f64; 0] = [];
-        let img = Heatmap::new(&empty, 0, 0)
-            .expect("valid")
-            .title("empty")
-            .render();
+        let img = Heatmap::new(&empty, 0, 0).expect("valid").title("empty").render();
         assert!(img.width() > 0 && img.height() > 0);
     }
 }

@@ -33,13 +33,7 @@ pub(crate) struct Entry<'a> {
 
 /// Draws the legend for `entries` inside `plot` (call after the data so
 /// automatic placement can see it). Entries with empty names are skipped.
-pub(crate) fn draw_legend(
-    img: &mut RgbImage,
-    plot: Rect,
-    entries: &[Entry<'_>],
-    pos: LegendPos,
-    m: &Metrics,
-) {
+pub(crate) fn draw_legend(img: &mut RgbImage, plot: Rect, entries: &[Entry<'_>], pos: LegendPos, m: &Metrics) {
     let entries: Vec<&Entry<'_>> = entries.iter().filter(|e| !e.name.is_empty()).collect();
     if entries.is_empty() || pos == LegendPos::Hidden {
         return;
@@ -48,11 +42,7 @@ pub(crate) fn draw_legend(
     let pad = m.pad;
     let sample = 6 * lh / 2;
     let row = lh + pad;
-    let name_w = entries
-        .iter()
-        .map(|e| i64::from(text_width(e.name, m.text)))
-        .max()
-        .unwrap_or(0);
+    let name_w = entries.iter().map(|e| i64::from(text_width(e.name, m.text))).max().unwrap_or(0);
     let w = pad + sample + pad + name_w + pad;
     let h = pad + entries.len() as i64 * row - (row - lh) + pad;
     let inset = pad;
@@ -68,15 +58,10 @@ pub(crate) fn draw_legend(
         Rect::new(x, y, w, h)
     };
     let pos = match pos {
-        LegendPos::Auto => [
-            LegendPos::TopRight,
-            LegendPos::TopLeft,
-            LegendPos::BottomRight,
-            LegendPos::BottomLeft,
-        ]
-        .into_iter()
-        .min_by_key(|&p| ink_in(img, corner(p)))
-        .unwrap_or(LegendPos::TopRight),
+        LegendPos::Auto => [LegendPos::TopRight, LegendPos::TopLeft, LegendPos::BottomRight, LegendPos::BottomLeft]
+            .into_iter()
+            .min_by_key(|&p| ink_in(img, corner(p)))
+            .unwrap_or(LegendPos::TopRight),
         fixed => fixed,
     };
     let bx = corner(pos);
@@ -95,11 +80,7 @@ pub(crate) fn draw_legend(
             }
             SeriesStyle::Solid | SeriesStyle::Dashed => {
                 let dash = (e.style == SeriesStyle::Dashed).then(|| m.dash());
-                let pen = Pen {
-                    color: e.color,
-                    width: m.line_width,
-                    dash,
-                };
+                let pen = Pen { color: e.color, width: m.line_width, dash };
                 draw::polyline(img, clip, &[(x0, mid), (x0 + sample as f64, mid)], pen);
             }
         }

@@ -4,9 +4,7 @@
 use image::{Rgb, RgbImage};
 
 use super::draw::{self, Pen, Rect};
-use super::font::{
-    draw_text, draw_text_bold, draw_text_vertical, text_height, text_width, ADVANCE,
-};
+use super::font::{draw_text, draw_text_bold, draw_text_vertical, text_height, text_width, ADVANCE};
 use super::format::format_tick;
 use super::legend::{draw_legend, Entry, LegendPos};
 use super::style::{Metrics, GRID, INK, WHITE};
@@ -51,11 +49,7 @@ impl Series {
     /// given order; non-finite points (and non-positive ones on log axes)
     /// break the line instead of being drawn.
     pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series {
-            name: name.into(),
-            points,
-            ..Series::default()
-        }
+        Series { name: name.into(), points, ..Series::default() }
     }
 
     /// Series from separate coordinate slices; extra values of the longer
@@ -169,11 +163,7 @@ impl LinePlot {
                 .series
                 .iter()
                 .enumerate()
-                .map(|(i, s)| Entry {
-                    name: &s.name,
-                    color: self.color_of(i),
-                    style: s.style,
-                })
+                .map(|(i, s)| Entry { name: &s.name, color: self.color_of(i), style: s.style })
                 .collect();
             draw_legend(&mut img, layout.plot, &entries, self.legend, &m);
         }
@@ -182,10 +172,7 @@ impl LinePlot {
     }
 
     fn color_of(&self, index: usize) -> [u8; 3] {
-        self.series
-            .get(index)
-            .and_then(|s| s.color)
-            .unwrap_or(PALETTE[index % PALETTE.len()])
+        self.series.get(index).and_then(|s| s.color).unwrap_or(PALETTE[index % PALETTE.len()])
     }
 
     /// Resolves both axes. Each automatic range only considers points that
@@ -197,28 +184,13 @@ impl LinePlot {
             Some((lo, hi)) if valid_range(lo, hi, self.log_x) => (lo, hi),
             _ => auto_range(points().filter(|p| y_usable(p.1)).map(|p| p.0), self.log_x),
         };
-        let x_axis = Axis {
-            lo: x_lo,
-            hi: x_hi,
-            log: self.log_x,
-        };
-        let x_visible = |x: f64| {
-            x_axis
-                .unit(x)
-                .is_some_and(|u| (-1e-9..=1.0 + 1e-9).contains(&u))
-        };
+        let x_axis = Axis { lo: x_lo, hi: x_hi, log: self.log_x };
+        let x_visible = |x: f64| x_axis.unit(x).is_some_and(|u| (-1e-9..=1.0 + 1e-9).contains(&u));
         let (y_lo, y_hi) = match self.y_range {
             Some((lo, hi)) if valid_range(lo, hi, self.log_y) => (lo, hi),
             _ => auto_range(points().filter(|p| x_visible(p.0)).map(|p| p.1), self.log_y),
         };
-        (
-            x_axis,
-            Axis {
-                lo: y_lo,
-                hi: y_hi,
-                log: self.log_y,
-            },
-        )
+        (x_axis, Axis { lo: y_lo, hi: y_hi, log: self.log_y })
     }
 
     fn draw_grid(&self, img: &mut RgbImage, l: &Layout) {
@@ -235,11 +207,7 @@ impl LinePlot {
         for (i, s) in self.series.iter().enumerate() {
             let color = self.color_of(i);
             let dash = (s.style == SeriesStyle::Dashed).then(|| m.dash());
-            let pen = Pen {
-                color,
-                width: m.line_width,
-                dash,
-            };
+            let pen = Pen { color, width: m.line_width, dash };
             let mut run: Vec<(f64, f64)> = Vec::new();
             let flush = |run: &mut Vec<(f64, f64)>, img: &mut RgbImage| {
                 if s.style == SeriesStyle::Markers {
@@ -263,12 +231,7 @@ impl LinePlot {
 
     fn draw_axes(&self, img: &mut RgbImage, l: &Layout, m: &Metrics) {
         let p = l.plot;
-        let frame = Rect {
-            x0: p.x0 - 1,
-            y0: p.y0 - 1,
-            x1: p.x1 + 1,
-            y1: p.y1 + 1,
-        };
+        let frame = Rect { x0: p.x0 - 1, y0: p.y0 - 1, x1: p.x1 + 1, y1: p.y1 + 1 };
         draw::stroke_rect(img, frame, INK);
         let lh = m.line_height();
         let s = i64::from(m.text);
@@ -288,14 +251,7 @@ impl LinePlot {
             let w = i64::from(text_width(&t.label, m.text));
             // Keep edge labels inside the figure rather than cut off.
             let x = (t.pos - w / 2).clamp(0, (img_w - w).max(0));
-            draw_text(
-                img,
-                x,
-                below + m.tick_len + m.pad / 2,
-                &t.label,
-                m.text,
-                INK,
-            );
+            draw_text(img, x, below + m.tick_len + m.pad / 2, &t.label, m.text, INK);
         }
         for t in &l.y_ticks {
             let w = i64::from(text_width(&t.label, m.text));
@@ -306,32 +262,17 @@ impl LinePlot {
         if !self.x_label.is_empty() {
             let w = i64::from(text_width(&self.x_label, m.text));
             let y = below + m.tick_len + m.pad / 2 + lh + m.pad;
-            draw_text(
-                img,
-                p.x0 + (p.width() - w) / 2,
-                y,
-                &self.x_label,
-                m.text,
-                INK,
-            );
+            draw_text(img, p.x0 + (p.width() - w) / 2, y, &self.x_label, m.text, INK);
         }
         if !self.y_label.is_empty() {
             let h = i64::from(text_width(&self.y_label, m.text));
-            draw_text_vertical(
-                img,
-                m.pad,
-                p.y0 + (p.height() - h) / 2,
-                &self.y_label,
-                m.text,
-                INK,
-            );
+            draw_text_vertical(img, m.pad, p.y0 + (p.height() - h) / 2, &self.y_label, m.text, INK);
         }
     }
 
     /// Title scale: the preferred one unless the title would not fit.
     fn title_scale(&self, m: &Metrics, width: u32) -> u32 {
-        let fits =
-            |scale| i64::from(text_width(&self.title, scale)) + 1 + 2 * m.pad <= i64::from(width);
+        let fits = |scale| i64::from(text_width(&self.title, scale)) + 1 + 2 * m.pad <= i64::from(width);
         if fits(m.title) {
             m.title
         } else {
@@ -377,27 +318,12 @@ impl Layout {
     /// Places the plot area so tick labels, axis labels and title fit
     /// around it, and picks tick counts whose labels do not overlap.
     /// Returns `None` when the figure is too small for a plot area.
-    fn new(
-        plot: &LinePlot,
-        m: &Metrics,
-        x_axis: Axis,
-        y_axis: Axis,
-        w: u32,
-        h: u32,
-    ) -> Option<Self> {
-        let title_h = if plot.title.is_empty() {
-            0
-        } else {
-            i64::from(text_height(plot.title_scale(m, w))) + m.pad
-        };
+    fn new(plot: &LinePlot, m: &Metrics, x_axis: Axis, y_axis: Axis, w: u32, h: u32) -> Option<Self> {
+        let title_h = if plot.title.is_empty() { 0 } else { i64::from(text_height(plot.title_scale(m, w))) + m.pad };
         let (w, h) = (i64::from(w), i64::from(h));
         let lh = m.line_height();
         let top = m.pad + title_h + lh / 2;
-        let x_label_h = if plot.x_label.is_empty() {
-            0
-        } else {
-            m.pad + lh
-        };
+        let x_label_h = if plot.x_label.is_empty() { 0 } else { m.pad + lh };
         let bottom = 1 + m.tick_len + m.pad / 2 + lh + x_label_h + m.pad;
         let plot_h = h - top - bottom;
         if plot_h < MIN_SIDE {
@@ -405,21 +331,11 @@ impl Layout {
         }
         let y_px = |u: f64| top + ((1.0 - u) * (plot_h - 1) as f64).round() as i64;
         // Vertical labels need a line height plus half a line of gap.
-        let y_ticks = fit_ticks(
-            y_axis,
-            (plot_h / (3 * lh)).clamp(2, 10) as usize,
-            y_px,
-            |a, b| (a.pos - b.pos).abs() >= lh + lh / 2,
-        );
-        let y_label_w = if plot.y_label.is_empty() {
-            0
-        } else {
-            lh + m.pad
-        };
-        let widest = y_ticks
-            .iter()
-            .map(|t| i64::from(text_width(&t.label, m.text)))
-            .max();
+        let y_ticks = fit_ticks(y_axis, (plot_h / (3 * lh)).clamp(2, 10) as usize, y_px, |a, b| {
+            (a.pos - b.pos).abs() >= lh + lh / 2
+        });
+        let y_label_w = if plot.y_label.is_empty() { 0 } else { lh + m.pad };
+        let widest = y_ticks.iter().map(|t| i64::from(text_width(&t.label, m.text))).max();
         let left = m.pad + y_label_w + widest.unwrap_or(0) + m.pad / 2 + m.tick_len + 1;
 
         let (plot_w, x_ticks) = fit_x_ticks(x_axis, m, left, w)?;
@@ -427,15 +343,7 @@ impl Layout {
         let x_px = |u: f64| left + (u * (plot_w - 1) as f64).round() as i64;
         let x_minor = minor_ticks(x_axis, &x_ticks, x_px);
         let y_minor = minor_ticks(y_axis, &y_ticks, y_px);
-        Some(Layout {
-            plot: plot_rect,
-            x_axis,
-            y_axis,
-            x_ticks,
-            y_ticks,
-            x_minor,
-            y_minor,
-        })
+        Some(Layout { plot: plot_rect, x_axis, y_axis, x_ticks, y_ticks, x_minor, y_minor })
     }
 
     /// Continuous pixel position of a data point (pixel centres at +0.5),
@@ -467,9 +375,7 @@ fn fit_x_ticks(axis: Axis, m: &Metrics, left: i64, width: i64) -> Option<(i64, V
         let px = |u: f64| left + (u * (plot_w - 1) as f64).round() as i64;
         let target = (plot_w / (40 * i64::from(m.text))).clamp(2, 12) as usize;
         let ticks = fit_ticks(axis, target, px, fits);
-        let overhang = ticks
-            .last()
-            .map_or(0, |t| t.pos + label_w(t) / 2 - (left + plot_w));
+        let overhang = ticks.last().map_or(0, |t| t.pos + label_w(t) / 2 - (left + plot_w));
         let needed = overhang + m.pad;
         rounds_left -= 1;
         if needed <= right || rounds_left == 0 {
@@ -486,23 +392,14 @@ fn minor_ticks(axis: Axis, major: &[Tick], px: impl Fn(f64) -> i64) -> Vec<Tick>
         .into_iter()
         .filter_map(|v| {
             let pos = px(axis.unit(v)?);
-            Some(Tick {
-                value: v,
-                pos,
-                label: String::new(),
-            })
+            Some(Tick { value: v, pos, label: String::new() })
         })
         .collect()
 }
 
 /// Ticks for `axis` at the largest count up to `target` whose neighbouring
 /// labels satisfy `fits`; labels that would collide are never produced.
-fn fit_ticks(
-    axis: Axis,
-    target: usize,
-    px: impl Fn(f64) -> i64,
-    fits: impl Fn(&Tick, &Tick) -> bool,
-) -> Vec<Tick> {
+fn fit_ticks(axis: Axis, target: usize, px: impl Fn(f64) -> i64, fits: impl Fn(&Tick, &Tick) -> bool) -> Vec<Tick> {
     let mut last = Vec::new();
     for n in (1..=target.max(1)).rev() {
         let ticks: Vec<Tick> = axis
@@ -511,11 +408,7 @@ fn fit_ticks(
             .filter_map(|v| {
                 let u = axis.unit(v)?;
                 let inside = (-1e-9..=1.0 + 1e-9).contains(&u);
-                inside.then(|| Tick {
-                    value: v,
-                    pos: px(u),
-                    label: format_tick(v),
-                })
+                inside.then(|| Tick { value: v, pos: px(u), label: format_tick(v) })
             })
             .collect();
         if ticks.windows(2).all(|pair| fits(&pair[0], &pair[1])) {
@@ -542,11 +435,7 @@ mod tests {
 
     #[test]
     fn empty_plot_renders_axes_only() {
-        let img = LinePlot::new()
-            .title("Empty")
-            .x_label("x")
-            .y_label("y")
-            .render(400, 300);
+        let img = LinePlot::new().title("Empty").x_label("x").y_label("y").render(400, 300);
         assert_eq!(img.dimensions(), (400, 300));
         assert!(non_white(&img) > 0);
         assert!(PALETTE.iter().all(|&c| !has_color(&img, c)));
@@ -596,20 +485,13 @@ mod tests {
             .log_x(true)
             .series(Series::new("s", vec![(1.0, 1.0), (10.0, 2.0)]));
         bad_ranges.render(300, 200);
-        LinePlot::new()
-            .x_range(0.0, 1e-300)
-            .y_range(-1e300, 1e300)
-            .render(300, 200);
+        LinePlot::new().x_range(0.0, 1e-300).y_range(-1e300, 1e300).render(300, 200);
     }
 
     #[test]
     fn tick_labels_never_overlap() {
-        for (lo, hi, log) in [
-            (0.0, 1.0, false),
-            (-1234.5, 98765.0, false),
-            (1e-7, 1e9, true),
-            (0.0013, 0.0071, false),
-        ] {
+        for (lo, hi, log) in [(0.0, 1.0, false), (-1234.5, 98765.0, false), (1e-7, 1e9, true), (0.0013, 0.0071, false)]
+        {
             let axis = Axis { lo, hi, log };
             for width in [120i64, 300, 900] {
                 let px = |u: f64| (u * width as f64).round() as i64;
@@ -651,10 +533,8 @@ mod tests {
 
     #[test]
     fn auto_y_range_follows_explicit_x_window() {
-        let plot = LinePlot::new().x_range(0.0, 1.0).series(Series::new(
-            "s",
-            vec![(0.0, 0.0), (1.0, 1.0), (5.0, 1000.0)],
-        ));
+        let plot =
+            LinePlot::new().x_range(0.0, 1.0).series(Series::new("s", vec![(0.0, 0.0), (1.0, 1.0), (5.0, 1000.0)]));
         let (_, y) = plot.axes();
         assert!(y.hi < 2.0, "{y:?}");
     }

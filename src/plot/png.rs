@@ -30,10 +30,7 @@ where
     let mut bytes = Vec::new();
     PngEncoder::new(&mut bytes)
         .write_image(img.as_raw(), img.width(), img.height(), P::COLOR_TYPE)
-        .map_err(|source| PlotError::Encode {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        .map_err(|source| PlotError::Encode { path: path.to_path_buf(), source })?;
     target.write(&bytes)
 }
 
@@ -48,37 +45,25 @@ struct Target {
 
 impl Target {
     fn resolve(path: &Path) -> Result<Self, PlotError> {
-        let name = path.file_name().ok_or_else(|| PlotError::InvalidPath {
-            path: path.to_path_buf(),
-        })?;
+        let name = path.file_name().ok_or_else(|| PlotError::InvalidPath { path: path.to_path_buf() })?;
         let dir = match path.parent() {
             Some(p) if !p.as_os_str().is_empty() => p,
             _ => Path::new("."),
         };
         if !dir.is_dir() {
-            return Err(PlotError::MissingDirectory {
-                path: path.to_path_buf(),
-                dir: dir.to_path_buf(),
-            });
+            return Err(PlotError::MissingDirectory { path: path.to_path_buf(), dir: dir.to_path_buf() });
         }
         let unique = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
         let mut temp_name = std::ffi::OsString::from(".");
         temp_name.push(name);
         temp_name.push(format!(".{}.{unique}.tmp", std::process::id()));
-        Ok(Target {
-            path: path.to_path_buf(),
-            temp: dir.join(temp_name),
-        })
+        Ok(Target { path: path.to_path_buf(), temp: dir.join(temp_name) })
     }
 
     fn write(&self, bytes: &[u8]) -> Result<(), PlotError> {
         let io_error = |action| {
             let path = self.path.clone();
-            move |source| PlotError::Io {
-                path,
-                action,
-                source,
-            }
+            move |source| PlotError::Io { path, action, source }
         };
         // create_new: never clobber (and later delete) a file we did not create.
         let file = OpenOptions::new()
@@ -122,10 +107,7 @@ mod tests {
     impl Scratch {
         fn new(tag: &str) -> Self {
             let unique = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
-            let dir = std::env::temp_dir().join(format!(
-                "plot-png-test-{tag}-{}-{unique}",
-                std::process::id()
-            ));
+            let dir = std::env::temp_dir().join(format!("plot-png-test-{tag}-{}-{unique}", std::process::id()));
             let _ = fs::remove_dir_all(&dir);
             fs::create_dir_all(&dir).expect("create scratch dir");
             Scratch(dir)
@@ -134,12 +116,7 @@ mod tests {
         fn entries(&self) -> Vec<String> {
             let mut names: Vec<String> = fs::read_dir(&self.0)
                 .expect("read scratch dir")
-                .map(|e| {
-                    e.expect("dir entry")
-                        .file_name()
-                        .to_string_lossy()
-                        .into_owned()
-                })
+                .map(|e| e.expect("dir entry").file_name().to_string_lossy().into_owned())
                 .collect();
             names.sort();
             names
@@ -177,16 +154,7 @@ mod tests {
         fs::create_dir(&target).expect("create blocking dir");
         fs::write(target.join("keep"), b"x").expect("populate blocking dir");
         let err = write_png_atomic(&target, &RgbImage::new(4, 4)).expect_err("must fail");
-        assert!(
-            matches!(
-                err,
-                PlotError::Io {
-                    action: "renaming temporary file",
-                    ..
-                }
-            ),
-            "{err}"
-        );
+        assert!(matches!(err, PlotError::Io { action: "renaming temporary file", .. }), "{err}");
         assert!(err.to_string().contains("figure.png"), "{err}");
         assert_eq!(dir.entries(), ["figure.png"]);
         assert!(target.is_dir());
@@ -195,8 +163,8 @@ mod tests {
     #[test]
     fn encode_failure_creates_nothing() {
         let dir = Scratch::new("encode");
-        let err = write_png_atomic(&dir.0.join("empty.png"), &RgbImage::new(0, 0))
-            .expect_err("zero-sized PNG must fail");
+        let err =
+            write_png_atomic(&dir.0.join("empty.png"), &RgbImage::new(0, 0)).expect_err("zero-sized PNG must fail");
         assert!(matches!(err, PlotError::Encode { .. }), "{err}");
         assert!(dir.entries().is_empty());
     }
@@ -208,10 +176,7 @@ mod tests {
         let err = write_png_atomic(&path, &RgbImage::new(2, 2)).expect_err("must fail");
         assert!(matches!(err, PlotError::MissingDirectory { .. }));
         let msg = err.to_string();
-        assert!(
-            msg.contains("x.png") && msg.contains("does not exist"),
-            "{msg}"
-        );
+        assert!(msg.contains("x.png") && msg.contains("does not exist"), "{msg}");
         assert!(dir.entries().is_empty());
         let err = write_png_atomic(Path::new("/"), &RgbImage::new(2, 2)).expect_err("not a file");
         assert!(matches!(err, PlotError::InvalidPath { .. }));

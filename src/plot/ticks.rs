@@ -139,20 +139,11 @@ pub fn log_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
         let stride = decades.div_ceil(target).max(1) as i64;
         // Prefer decades aligned to the stride (1e-4, 1e-2, 1e0, ...).
         let aligned_start = first.div_euclid(stride) * stride;
-        let aligned_start = if aligned_start < first {
-            aligned_start + stride
-        } else {
-            aligned_start
-        };
-        let mut ticks: Vec<f64> = (aligned_start..=last)
-            .step_by(stride as usize)
-            .map(|e| 10f64.powi(e as i32))
-            .collect();
+        let aligned_start = if aligned_start < first { aligned_start + stride } else { aligned_start };
+        let mut ticks: Vec<f64> =
+            (aligned_start..=last).step_by(stride as usize).map(|e| 10f64.powi(e as i32)).collect();
         if ticks.len() < 2 {
-            ticks = (first..=last)
-                .step_by(stride as usize)
-                .map(|e| 10f64.powi(e as i32))
-                .collect();
+            ticks = (first..=last).step_by(stride as usize).map(|e| 10f64.powi(e as i32)).collect();
         }
         return ticks;
     }
@@ -186,11 +177,7 @@ pub(crate) fn auto_range(values: impl IntoIterator<Item = f64>, log: bool) -> (f
     let (lo, hi) = if lo > hi {
         (0.0, 1.0)
     } else if lo == hi {
-        let pad = if log || lo == 0.0 {
-            0.5
-        } else {
-            lo.abs() * 0.1
-        };
+        let pad = if log || lo == 0.0 { 0.5 } else { lo.abs() * 0.1 };
         (lo - pad, hi + pad)
     } else {
         let margin = (hi - lo) * 0.05;
@@ -213,10 +200,7 @@ mod tests {
     use super::*;
 
     fn close(a: &[f64], b: &[f64]) -> bool {
-        a.len() == b.len()
-            && a.iter()
-                .zip(b)
-                .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-300))
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-300))
     }
 
     #[test]
@@ -232,23 +216,11 @@ mod tests {
 
     #[test]
     fn linear_ticks_for_several_ranges() {
-        assert!(close(
-            &linear_ticks(0.0, 1.0, 5),
-            &[0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
-        ));
+        assert!(close(&linear_ticks(0.0, 1.0, 5), &[0.0, 0.2, 0.4, 0.6, 0.8, 1.0]));
         assert!(close(&linear_ticks(-0.07, 1.07, 5), &[0.0, 0.5, 1.0]));
-        assert!(close(
-            &linear_ticks(-3.0, 3.0, 6),
-            &[-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0]
-        ));
-        assert!(close(
-            &linear_ticks(0.0012, 0.0047, 4),
-            &[0.002, 0.003, 0.004]
-        ));
-        assert!(close(
-            &linear_ticks(95.0, 1020.0, 5),
-            &[200.0, 400.0, 600.0, 800.0, 1000.0]
-        ));
+        assert!(close(&linear_ticks(-3.0, 3.0, 6), &[-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0]));
+        assert!(close(&linear_ticks(0.0012, 0.0047, 4), &[0.002, 0.003, 0.004]));
+        assert!(close(&linear_ticks(95.0, 1020.0, 5), &[200.0, 400.0, 600.0, 800.0, 1000.0]));
         let t = linear_ticks(-0.3, 0.3, 6);
         assert!(t.contains(&0.0), "zero must be exact: {t:?}");
     }
@@ -264,41 +236,24 @@ mod tests {
 
     #[test]
     fn log_ticks_use_decades() {
-        assert!(close(
-            &log_ticks(0.9, 1.1e4, 8),
-            &[1.0, 10.0, 100.0, 1e3, 1e4]
-        ));
-        assert!(close(
-            &log_ticks(1e-6, 1e6, 5),
-            &[1e-6, 1e-3, 1.0, 1e3, 1e6]
-        ));
+        assert!(close(&log_ticks(0.9, 1.1e4, 8), &[1.0, 10.0, 100.0, 1e3, 1e4]));
+        assert!(close(&log_ticks(1e-6, 1e6, 5), &[1e-6, 1e-3, 1.0, 1e3, 1e6]));
         assert!(close(&log_ticks(1e-6, 1e6, 4), &[1e-4, 1.0, 1e4]));
         // Narrow log ranges get intermediate 2 and 5 ticks.
         assert!(close(&log_ticks(0.8, 12.0, 8), &[1.0, 2.0, 5.0, 10.0]));
         // Too narrow even for 1-2-5: linear fallback still yields ticks.
         let t = log_ticks(3.0, 4.5, 5);
-        assert!(
-            t.len() >= 2 && t.iter().all(|&v| (3.0..=4.5).contains(&v)),
-            "{t:?}"
-        );
+        assert!(t.len() >= 2 && t.iter().all(|&v| (3.0..=4.5).contains(&v)), "{t:?}");
         assert!(log_ticks(-1.0, 10.0, 5).is_empty());
     }
 
     #[test]
     fn minor_ticks_only_between_consecutive_decades() {
-        let axis = Axis {
-            lo: 1.0,
-            hi: 100.0,
-            log: true,
-        };
+        let axis = Axis { lo: 1.0, hi: 100.0, log: true };
         let major = axis.ticks(5);
         let minor = axis.minor_ticks(&major);
         assert_eq!(minor.len(), 16);
-        let wide = Axis {
-            lo: 1e-9,
-            hi: 1e9,
-            log: true,
-        };
+        let wide = Axis { lo: 1e-9, hi: 1e9, log: true };
         assert!(wide.minor_ticks(&wide.ticks(4)).is_empty());
     }
 
@@ -315,18 +270,10 @@ mod tests {
 
     #[test]
     fn axis_unit_mapping() {
-        let lin = Axis {
-            lo: 0.0,
-            hi: 4.0,
-            log: false,
-        };
+        let lin = Axis { lo: 0.0, hi: 4.0, log: false };
         assert_eq!(lin.unit(1.0), Some(0.25));
         assert_eq!(lin.unit(f64::NAN), None);
-        let log = Axis {
-            lo: 1.0,
-            hi: 100.0,
-            log: true,
-        };
+        let log = Axis { lo: 1.0, hi: 100.0, log: true };
         assert_eq!(log.unit(10.0), Some(0.5));
         assert_eq!(log.unit(0.0), None);
         assert_eq!(log.unit(-5.0), None);

@@ -1,0 +1,109 @@
+//! `sgltc integrate`: JSON cases in, one integral per case out.
+
+use super::json::{self, Value};
+use super::Failure;
+use glam::DVec3;
+use sgltc::gpu::batch::BatchIntegrator;
+use sgltc::gpu::Gpu;
+use sgltc::math::method::{integrate, Method};
+use sgltc::math::polygon::Case;
+use sgltc::math::table::SgLtcTable;
+use std::io::Read;
+use std::path::Path;
+
+pub fn run(method: &str, backend: &str, input: Option<&Path>) -> Result<(), Failure> {
+    let method = Method::parse(method)
+        .ok_or_else(|| Failure::Input(format!("unknown method {method:?} (expected exact, ltc, taylor or best)")))?;
+    let gpu = match backend {
+        "cpu" => false,
+        "gpu" => true,
+        other => return Err(Failure::Input(format!("unknown backend {other:?} (expected cpu or gpu)"))),
+    };
+    let text = read_input(input)?;
+    let cases = parse_cases(&text)?;
+    let table = SgLtcTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let values: Vec<f64> = if gpu {
+        let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
+        eprintln!("sgltc: adapter {}", gpu.describe());
+        let batch = BatchIntegrator::new(&gpu, &table).map_err(|e| Failure::Runtime(e.to_string()))?;
+        batch.run(&gpu, method, &cases).map_err(|e| Failure::Runtime(e.to_string()))?.values
+    } else {
+        cases.iter().map(|c| integrate(method, c, &table)).collect()
+    };
+    let out: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
+    println!("[{}]", out.join(", "));
+    Ok(())
+}
+
+fn read_input(input: Option<&Path>) -> Result<String, Failure> {
+    match input {
+        Some(path) => {
+            std::fs::read_to_string(path).map_err(|e| Failure::Input(format!("cannot read {}: {e}", path.display())))
+        }
+        None => {
+            let mut s = String::new();
+            std::io::stdin()
+                .read_to_string(&mut s)
+                .map_err(|e| Failure::Input(format!("cannot read standard input: {e}")))?;
+            Ok(s)
+        }
+    }
+}
+
+/// Parses and validates every case; all problems are reported, each with its case index.
+pub fn parse_cases(text: &str) -> Result<Vec<Case>, Failure> {
+    let doc = json::parse(text).map_err(|e| Failure::Input(e.to_string()))?;
+    let Value::Array(items) = doc else {
+        return Err(Failure::Input(format!("input must be a JSON array of cases, not {}", doc.kind())));
+    };
+    let mut cases = Vec::with_capacity(items.len());
+    let mut errors = Vec::new();
+    for (i, item) in items.iter().enumerate() {
+        match parse_case(item) {
+            Ok(c) => cases.push(c),
+            Err(e) => errors.push(format!("case {i}: {e}")),
+        }
+    }
+    if !errors.is_empty() {
+        let shown = errors.len().min(20);
+        let mut msg = errors[..shown].join("\n");
+        if errors.len() > shown {
+            msg.push_str(&format!("\n... and {} more invalid cases", errors.len() - shown));
+        }
+        return Err(Failure::Input(msg));
+    }
+    Ok(cases)
+}
+
+fn number(v: &Value, what: &str) -> Result<f64, String> {
+    match v {
+        Value::Number(x) => Ok(*x),
+        other => Err(format!("{what} must be a number, not {}", other.kind())),
+    }
+}
+
+fn vec3(v: &Value, what: &str) -> Result<DVec3, String> {
+    match v {
+        Value::Array(xs) if xs.len() == 3 => {
+            Ok(DVec3::new(number(&xs[0], what)?, number(&xs[1], what)?, number(&xs[2], what)?))
+        }
+        Value::Array(xs) => Err(format!("{what} must have 3 components, not {}", xs.len())),
+        other => Err(format!("{what} must be an array [x, y, z], not {}", other.kind())),
+    }
+}
+
+fn parse_case(item: &Value) -> Result<Case, String> {
+    if !matches!(item, Value::Object(_)) {
+        return Err(format!("must be an object with lambda, axis and vertices, not {}", item.kind()));
+    }
+    let field = |k: &str| item.get(k).ok_or_else(|| format!("missing field \"{k}\""));
+    let lambda = number(field("lambda")?, "lambda")?;
+    let axis = vec3(field("axis")?, "axis")?;
+    let vertices = match field("vertices")? {
+        Value::Array(vs) => {
+            vs.iter().enumerate().map(|(j, v)| vec3(v, &format!("vertex {j}"))).collect::<Result<Vec<_>, _>>()?
+        }
+        other => return Err(format!("vertices must be an array of [x, y, z], not {}", other.kind())),
+    };
+    Case::new(lambda, axis, vertices).map_err(|e| e.to_string())
+}

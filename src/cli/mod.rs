@@ -1,0 +1,94 @@
+//! The `sgltc` command line: thin wrappers over the library.
+
+mod bench_accuracy;
+mod integrate;
+pub mod json;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "sgltc", version, about = "Glossy one-bounce interreflection with spherical Gaussians and LTCs")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Integrate SGs over polygons: JSON cases in (file or stdin), a JSON array of numbers out.
+    Integrate {
+        /// exact, ltc (the paper), taylor, or best (= taylor)
+        #[arg(long, default_value = "best")]
+        method: String,
+        /// cpu (f64 Rust) or gpu (the WGSL integrators)
+        #[arg(long, default_value = "cpu")]
+        backend: String,
+        /// Input file; standard input when absent
+        #[arg(long)]
+        input: Option<PathBuf>,
+    },
+    /// Accuracy and cost of every method on random triangles, per λ band
+    BenchAccuracy {
+        /// Triangles per λ band
+        #[arg(long, default_value_t = 4000)]
+        count: usize,
+        /// Triangles per GPU timing batch
+        #[arg(long, default_value_t = 65536)]
+        gpu_batch: usize,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Also write the figures as JSON
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Skip the GPU columns (for machines without an adapter)
+        #[arg(long)]
+        cpu_only: bool,
+    },
+}
+
+/// A failure, with the exit code it maps to: 2 for bad input, 1 for everything else.
+pub enum Failure {
+    Input(String),
+    Runtime(String),
+}
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Integrate { method, backend, input } => integrate::run(&method, &backend, input.as_deref()),
+        Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
+            bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(msg)) => {
+            eprintln!("sgltc: {msg}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Runtime(msg)) => {
+            eprintln!("sgltc: {msg}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Writes `bytes` to `path` through a temporary file, so a failure leaves no partial file.
+pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), Failure> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(Failure::Input(format!(
+            "cannot write {}: directory {} does not exist",
+            path.display(),
+            dir.display()
+        )));
+    }
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+    std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path)).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Failure::Input(format!("cannot write {}: {e}", path.display()))
+    })
+}
