@@ -8,6 +8,7 @@
 //!   over any region of the sphere;
 //! - [`report`]: the paper's metric and error figures for both.
 
+pub mod figures;
 pub mod lsq;
 pub mod paper;
 pub mod radial;

@@ -45,14 +45,20 @@ fn run(args: &[String]) -> Result<(), String> {
             let table = SgLtcTable::from_json(&text).map_err(|e| format!("{path}: {e}"))?;
             let plots = flag(args, "--plots")?.map(PathBuf::from);
             let json = report_json(&table, plots.as_deref())?;
-            println!("{json}");
+            use std::io::Write;
+            // A closed pipe (`| head`) is not an error worth a panic.
+            let _ = writeln!(std::io::stdout(), "{json}");
             Ok(())
         }
         _ => Err("usage: sgltc-fit fit [--out FILE] | report [--table FILE] [--plots DIR]".into()),
     }
 }
 
-fn report_json(table: &SgLtcTable, _plots: Option<&std::path::Path>) -> Result<String, String> {
+fn report_json(table: &SgLtcTable, plots: Option<&std::path::Path>) -> Result<String, String> {
+    let figures = match plots {
+        Some(dir) => sgltc_fit::figures::write_all(table, dir)?.iter().map(|p| p.display().to_string()).collect(),
+        None => Vec::new(),
+    };
     let a10 = table.paper_a(10.0);
     let a50 = table.paper_a(50.0);
     let mut rows = Vec::new();
@@ -76,6 +82,7 @@ fn report_json(table: &SgLtcTable, _plots: Option<&std::path::Path>) -> Result<S
         "paper_a_lambda50": a50,
         "worst_region_error_max_lambda_2_to_1e4": {"paper": worst_paper, "taylor": worst_taylor},
         "worst_region_error_by_lambda": rows,
+        "plots": figures,
     });
     serde_json::to_string_pretty(&obj).map_err(|e| e.to_string())
 }

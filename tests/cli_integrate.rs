@@ -1,0 +1,80 @@
+//! `sgltc integrate` end to end: output format, agreement of backends, and bad input.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn integrate(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sgltc"))
+        .arg("integrate")
+        .args(args)
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("sgltc runs");
+    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn numbers(out: &Output) -> Vec<f64> {
+    assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is JSON");
+    v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("numbers")).collect()
+}
+
+const CASES: &str = r#"[
+  {"lambda": 12.5, "axis": [0, 0, 2], "vertices": [[0.1, 0, 1], [0, 0.2, 1], [-0.2, -0.1, 1]]},
+  {"lambda": 0.5, "axis": [0.3, -0.2, 0.9], "vertices": [[1, 0, -1], [0, 1, 0.2], [-1, 0, 3], [0, -2, 1]]},
+  {"lambda": 3000, "axis": [0, 1, 0], "vertices": [[0, 5, 0.05], [0.04, 5, 0], [-0.03, 5, -0.02]]},
+  {"lambda": 4, "axis": [0, 0, 1], "vertices": [[1, 0, 0], [0, 1, 0], [-1, 0, 0]]},
+  {"lambda": 40, "axis": [0, 0, 1], "vertices": [[0.1, 0, -1], [0, 0.1, -1], [-0.1, -0.1, -1]]}
+]"#;
+
+#[test]
+fn methods_and_backends_agree_and_degenerate_cases_are_finite() {
+    let exact = numbers(&integrate(&["--method", "exact"], CASES));
+    assert_eq!(exact.len(), 5);
+    assert!(exact.iter().all(|v| v.is_finite()));
+    assert_eq!(exact[3], 0.0, "the shading point lies in this polygon's plane");
+    assert!(exact[4] > 0.0 && exact[4] < 1e-30, "behind the lobe: tiny but positive, got {}", exact[4]);
+    let totals: Vec<f64> = [12.5f64, 0.5, 3000.0, 4.0, 40.0].iter().map(|l| sgltc::math::sg::lobe_total(*l)).collect();
+    for method in ["ltc", "taylor", "best"] {
+        let cpu = numbers(&integrate(&["--method", method], CASES));
+        let gpu = numbers(&integrate(&["--method", method, "--backend", "gpu"], CASES));
+        for i in 0..5 {
+            assert!((cpu[i] - gpu[i]).abs() <= 1e-4 * totals[i], "{method} case {i}: cpu {} gpu {}", cpu[i], gpu[i]);
+        }
+        if method != "ltc" {
+            for i in 0..5 {
+                assert!((cpu[i] - exact[i]).abs() <= 0.01 * totals[i], "{method} case {i}");
+            }
+        }
+    }
+}
+
+fn fails_with(args: &[&str], stdin: &str, needle: &str) {
+    let out = integrate(args, stdin);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "exit code for {stdin:?}; stderr {err}");
+    assert!(out.stdout.is_empty(), "nothing on stdout for {stdin:?}");
+    assert!(err.contains(needle), "stderr {err:?} should contain {needle:?}");
+}
+
+#[test]
+fn bad_input_is_named_and_rejected() {
+    let tri = r#""vertices": [[1, 0, 1], [0, 1, 1], [0, 0, 1]]"#;
+    fails_with(&[], "[{\"lambda\": 1,", "malformed JSON at line 1");
+    fails_with(&[], "{}", "must be a JSON array");
+    fails_with(&[], &format!(r#"[{{"lambda": 1, "axis": [0,0,1], {tri}}}, {{"lambda": NaN, "axis": [0,0,1], {tri}}}]"#), "case 1: lambda is not a finite number");
+    fails_with(&[], &format!(r#"[{{"lambda": -2, "axis": [0,0,1], {tri}}}]"#), "case 0: lambda must be > 0");
+    fails_with(&[], &format!(r#"[{{"lambda": 0, "axis": [0,0,1], {tri}}}]"#), "case 0: lambda must be > 0");
+    fails_with(&[], &format!(r#"[{{"lambda": 2, "axis": [0,0,0], {tri}}}]"#), "case 0: axis is the zero vector");
+    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,1,1]]}]"#, "case 0: a polygon needs at least 3 vertices (got 2)");
+    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,Infinity,1],[0,0,1]]}]"#, "case 0: vertex 1 has a NaN or infinite component");
+    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,1e999,1],[0,0,1]]}]"#, "case 0: vertex 1 has a NaN");
+    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,0,0],[0,1,1]]}]"#, "case 0: vertex 1 is at the shading point");
+    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1]}]"#, "case 0: missing field \"vertices\"");
+    fails_with(&["--method", "magic"], "[]", "unknown method");
+    fails_with(&["--input", "/no/such/file.json"], "", "cannot read /no/such/file.json");
+}
