@@ -8,3 +8,5 @@ pub mod accuracy;
 pub mod gpu;
 pub mod math;
 pub mod plot;
+pub mod render;
+pub mod scene;

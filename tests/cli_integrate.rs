@@ -66,14 +66,34 @@ fn bad_input_is_named_and_rejected() {
     let tri = r#""vertices": [[1, 0, 1], [0, 1, 1], [0, 0, 1]]"#;
     fails_with(&[], "[{\"lambda\": 1,", "malformed JSON at line 1");
     fails_with(&[], "{}", "must be a JSON array");
-    fails_with(&[], &format!(r#"[{{"lambda": 1, "axis": [0,0,1], {tri}}}, {{"lambda": NaN, "axis": [0,0,1], {tri}}}]"#), "case 1: lambda is not a finite number");
+    fails_with(
+        &[],
+        &format!(r#"[{{"lambda": 1, "axis": [0,0,1], {tri}}}, {{"lambda": NaN, "axis": [0,0,1], {tri}}}]"#),
+        "case 1: lambda is not a finite number",
+    );
     fails_with(&[], &format!(r#"[{{"lambda": -2, "axis": [0,0,1], {tri}}}]"#), "case 0: lambda must be > 0");
     fails_with(&[], &format!(r#"[{{"lambda": 0, "axis": [0,0,1], {tri}}}]"#), "case 0: lambda must be > 0");
     fails_with(&[], &format!(r#"[{{"lambda": 2, "axis": [0,0,0], {tri}}}]"#), "case 0: axis is the zero vector");
-    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,1,1]]}]"#, "case 0: a polygon needs at least 3 vertices (got 2)");
-    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,Infinity,1],[0,0,1]]}]"#, "case 0: vertex 1 has a NaN or infinite component");
-    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,1e999,1],[0,0,1]]}]"#, "case 0: vertex 1 has a NaN");
-    fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,0,0],[0,1,1]]}]"#, "case 0: vertex 1 is at the shading point");
+    fails_with(
+        &[],
+        r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,1,1]]}]"#,
+        "case 0: a polygon needs at least 3 vertices (got 2)",
+    );
+    fails_with(
+        &[],
+        r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,Infinity,1],[0,0,1]]}]"#,
+        "case 0: vertex 1 has a NaN or infinite component",
+    );
+    fails_with(
+        &[],
+        r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,1e999,1],[0,0,1]]}]"#,
+        "case 0: vertex 1 has a NaN",
+    );
+    fails_with(
+        &[],
+        r#"[{"lambda": 2, "axis": [0,0,1], "vertices": [[1,0,1],[0,0,0],[0,1,1]]}]"#,
+        "case 0: vertex 1 is at the shading point",
+    );
     fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1]}]"#, "case 0: missing field \"vertices\"");
     fails_with(&["--method", "magic"], "[]", "unknown method");
     fails_with(&["--input", "/no/such/file.json"], "", "cannot read /no/such/file.json");

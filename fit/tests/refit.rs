@@ -13,9 +13,19 @@ fn committed_table_is_reproduced_by_the_fit() {
     // rounds exp/sin differently elsewhere.
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
     for (c, r) in committed.entries.iter().zip(&refit.entries) {
-        let pairs = [(c.lambda, r.lambda), (c.paper_a, r.paper_a), (c.taylor_u0, r.taylor_u0), (c.solid_w, r.solid_w), (c.moment_w, r.moment_w)];
+        let pairs = [
+            (c.lambda, r.lambda),
+            (c.paper_a, r.paper_a),
+            (c.taylor_u0, r.taylor_u0),
+            (c.solid_w, r.solid_w),
+            (c.moment_w, r.moment_w),
+        ];
         for (a, b) in pairs.into_iter().chain(c.taylor_w.iter().copied().zip(r.taylor_w.iter().copied())) {
-            assert!(close(a, b), "entry at lambda {}: committed {a} vs refit {b}; run `cargo run --release -p sgltc-fit -- fit`", c.lambda);
+            assert!(
+                close(a, b),
+                "entry at lambda {}: committed {a} vs refit {b}; run `cargo run --release -p sgltc-fit -- fit`",
+                c.lambda
+            );
         }
     }
 }

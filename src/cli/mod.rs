@@ -1,8 +1,11 @@
 //! The `sgltc` command line: thin wrappers over the library.
 
 mod bench_accuracy;
+mod debug_pixel;
 mod integrate;
 pub mod json;
+mod render;
+mod scene_files;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -46,6 +49,47 @@ enum Command {
         #[arg(long)]
         cpu_only: bool,
     },
+    /// Render a scene headless to PNG (and optionally linear PFM)
+    Render {
+        /// Scene file (.json) or OBJ; the built-in room when absent
+        #[arg(long)]
+        scene: Option<PathBuf>,
+        /// ltc (the paper), taylor or best, exact, reference (Monte Carlo)
+        #[arg(long, default_value = "best")]
+        mode: String,
+        /// full, direct or indirect
+        #[arg(long, default_value = "full")]
+        output: String,
+        #[arg(long, default_value = "320x240")]
+        size: String,
+        /// Samples per pixel of the reference
+        #[arg(long, default_value_t = 256)]
+        spp: u32,
+        #[arg(long, default_value_t = 1.0)]
+        exposure: f32,
+        /// Also write linear radiance as PFM
+        #[arg(long)]
+        hdr: Option<PathBuf>,
+        /// The PNG to write
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Write the built-in scene (OBJ, MTL, scene.json) into a folder
+    MakeDefaultScene { dir: PathBuf },
+    /// One pixel's indirect light from the shader and from the f64 mirror of its chain
+    DebugPixel {
+        #[arg(long)]
+        scene: Option<PathBuf>,
+        #[arg(long, default_value = "80x60")]
+        size: String,
+        #[arg(long)]
+        x: u32,
+        #[arg(long)]
+        y: u32,
+        /// Write the pixel's SG integrals as `integrate` input
+        #[arg(long)]
+        cases: Option<PathBuf>,
+    },
 }
 
 /// A failure, with the exit code it maps to: 2 for bad input, 1 for everything else.
@@ -60,6 +104,20 @@ pub fn main() -> ExitCode {
         Command::Integrate { method, backend, input } => integrate::run(&method, &backend, input.as_deref()),
         Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
             bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
+        }
+        Command::Render { scene, mode, output, size, spp, exposure, hdr, out } => render::run(render::RenderArgs {
+            scene: scene.as_deref(),
+            mode: &mode,
+            output: &output,
+            size: &size,
+            spp,
+            exposure,
+            out: &out,
+            hdr: hdr.as_deref(),
+        }),
+        Command::MakeDefaultScene { dir } => scene_files::run(&dir),
+        Command::DebugPixel { scene, size, x, y, cases } => {
+            debug_pixel::run(scene.as_deref(), &size, x, y, cases.as_deref())
         }
     };
     match result {

@@ -17,10 +17,24 @@ pub const MODULES: &[(&str, &str)] = &[
     ("exact", include_str!("../../wgsl/exact.wgsl")),
     ("sg_integrals", include_str!("../../wgsl/sg_integrals.wgsl")),
     ("batch", include_str!("../../wgsl/batch.wgsl")),
+    ("brdf", include_str!("../../wgsl/brdf.wgsl")),
+    ("sg", include_str!("../../wgsl/sg.wgsl")),
+    ("scene_types", include_str!("../../wgsl/scene_types.wgsl")),
+    ("shadow", include_str!("../../wgsl/shadow.wgsl")),
+    ("direct", include_str!("../../wgsl/direct.wgsl")),
+    ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
+    ("reference", include_str!("../../wgsl/reference.wgsl")),
+    ("gbuffer", include_str!("../../wgsl/gbuffer.wgsl")),
+    ("shadow_depth", include_str!("../../wgsl/shadow_depth.wgsl")),
+    ("radiance", include_str!("../../wgsl/radiance.wgsl")),
+    ("shade", include_str!("../../wgsl/shade.wgsl")),
+    ("reference_accumulate", include_str!("../../wgsl/reference_accumulate.wgsl")),
+    ("tonemap", include_str!("../../wgsl/tonemap.wgsl")),
 ];
 
 /// The modules that are entry shaders (they declare what the library modules expect).
-pub const ENTRY_POINTS: &[&str] = &["batch"];
+pub const ENTRY_POINTS: &[&str] =
+    &["batch", "gbuffer", "shadow_depth", "radiance", "shade", "reference_accumulate", "tonemap"];
 
 #[derive(Debug, PartialEq)]
 pub struct ShaderError(pub String);

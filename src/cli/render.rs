@@ -1,0 +1,111 @@
+//! `sgltc render`: one image of a scene, headless, on whatever adapter wgpu finds.
+
+use super::Failure;
+use sgltc::gpu::Gpu;
+use sgltc::math::table::SgLtcTable;
+use sgltc::plot::write_png_atomic;
+use sgltc::render::output::write_atomic;
+use sgltc::render::{Mode, Output, Renderer, Settings};
+use sgltc::scene::{default_scene, file, Scene};
+use std::path::Path;
+use std::time::Instant;
+
+pub struct RenderArgs<'a> {
+    pub scene: Option<&'a Path>,
+    pub mode: &'a str,
+    pub output: &'a str,
+    pub size: &'a str,
+    pub spp: u32,
+    pub exposure: f32,
+    pub out: &'a Path,
+    pub hdr: Option<&'a Path>,
+}
+
+pub fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
+    let bad = || Failure::Input(format!("--size must be WIDTHxHEIGHT with both at least 1, e.g. 320x240 (got {s:?})"));
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if w == 0 || h == 0 {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+pub fn load_scene(path: Option<&Path>) -> Result<Scene, Failure> {
+    match path {
+        Some(p) => file::load(p).map_err(|e| Failure::Input(e.to_string())),
+        None => default_scene::load().map_err(|e| Failure::Runtime(e.to_string())),
+    }
+}
+
+/// Fails early if an output file could not be written, before any rendering time is spent.
+pub fn check_writable(path: &Path) -> Result<(), Failure> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(Failure::Input(format!(
+            "cannot write {}: directory {} does not exist",
+            path.display(),
+            dir.display()
+        )));
+    }
+    if path.is_dir() {
+        return Err(Failure::Input(format!("cannot write {}: it is a directory", path.display())));
+    }
+    let probe = dir.join(format!(".sgltc-probe-{}", std::process::id()));
+    std::fs::write(&probe, b"").map_err(|e| Failure::Input(format!("cannot write {}: {e}", path.display()))).map(|_| {
+        let _ = std::fs::remove_file(&probe);
+    })
+}
+
+pub fn run(args: RenderArgs) -> Result<(), Failure> {
+    let mode = Mode::parse(args.mode)
+        .ok_or_else(|| Failure::Input(format!("unknown mode {:?} (ltc, taylor, best, exact, reference)", args.mode)))?;
+    let output = Output::parse(args.output)
+        .ok_or_else(|| Failure::Input(format!("unknown output {:?} (full, direct, indirect)", args.output)))?;
+    let (w, h) = parse_size(args.size)?;
+    if !(args.exposure.is_finite() && args.exposure > 0.0) {
+        return Err(Failure::Input("--exposure must be a positive number".into()));
+    }
+    check_writable(args.out)?;
+    if let Some(p) = args.hdr {
+        check_writable(p)?;
+    }
+    let scene = load_scene(args.scene)?;
+    let table = SgLtcTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
+    eprintln!("sgltc: adapter {}", gpu.describe());
+    let start = Instant::now();
+    let mut renderer = Renderer::new(&gpu, scene, &table, w, h).map_err(|e| Failure::Input(e.to_string()))?;
+    eprintln!(
+        "sgltc: {} reflector triangles, {w}x{h}, mode {}, output {}",
+        renderer.reflector_count(),
+        mode.name(),
+        output.name()
+    );
+    let settings =
+        Settings { mode, output, exposure: args.exposure, reference_samples_per_frame: 16.min(args.spp.max(1)) };
+    renderer.render(&gpu, &settings).map_err(|e| Failure::Runtime(e.to_string()))?;
+    gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
+    while mode == Mode::Reference && output != Output::Direct && renderer.reference_samples() < args.spp {
+        eprintln!(
+            "sgltc: reference {}/{} samples per pixel ({:.1} s)",
+            renderer.reference_samples(),
+            args.spp,
+            start.elapsed().as_secs_f64()
+        );
+        renderer.render(&gpu, &settings).map_err(|e| Failure::Runtime(e.to_string()))?;
+        gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
+    }
+    let ldr = renderer.read_ldr(&gpu).map_err(|e| Failure::Runtime(e.to_string()))?;
+    eprintln!("sgltc: rendered in {:.2} s", start.elapsed().as_secs_f64());
+    let rgb = image::DynamicImage::ImageRgba8(ldr).to_rgb8();
+    write_png_atomic(args.out, &rgb).map_err(|e| Failure::Input(e.to_string()))?;
+    eprintln!("sgltc: wrote {}", args.out.display());
+    if let Some(p) = args.hdr {
+        let hdr = renderer.read_hdr(&gpu).map_err(|e| Failure::Runtime(e.to_string()))?;
+        write_atomic(p, &hdr.to_pfm()).map_err(Failure::Input)?;
+        eprintln!("sgltc: wrote {}", p.display());
+    }
+    Ok(())
+}

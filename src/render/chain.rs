@@ -1,0 +1,141 @@
+//! The interreflection chain of `wgsl/interreflection.wgsl`, mirrored in f64 on the CPU for
+//! one receiver point: for tests of the shader and for looking into single pixels.
+
+use super::gpu_scene::GpuReflector;
+use crate::math::frame;
+use crate::math::method::{integrate, Method};
+use crate::math::polygon::Case;
+use crate::math::sg::Sg;
+use crate::math::table::SgLtcTable;
+use glam::{DVec3, Vec3};
+use std::f64::consts::PI;
+
+/// One reflector's outgoing radiance as the radiance pass computed it.
+#[derive(Clone, Copy, Debug)]
+pub struct Radiance {
+    pub diffuse: DVec3,
+    /// Per light: SG axis, sharpness, RGB amplitude.
+    pub lobes: [(DVec3, f64, DVec3); super::gpu_scene::MAX_LIGHTS],
+}
+
+impl Radiance {
+    /// Decodes one `ReflectorRadiance` record.
+    pub fn from_gpu(floats: &[f32]) -> Radiance {
+        let v = |i: usize| DVec3::new(floats[i] as f64, floats[i + 1] as f64, floats[i + 2] as f64);
+        let mut lobes = [(DVec3::Z, 1.0, DVec3::ZERO); super::gpu_scene::MAX_LIGHTS];
+        for (l, lobe) in lobes.iter_mut().enumerate() {
+            let base = 4 + 8 * l;
+            *lobe = (v(base), floats[base + 3] as f64, v(base + 4));
+        }
+        Radiance { diffuse: v(0), lobes }
+    }
+}
+
+/// A receiver point's BRDF parameters.
+#[derive(Clone, Copy, Debug)]
+pub struct Receiver {
+    pub x: DVec3,
+    pub n: DVec3,
+    pub o: DVec3,
+    pub albedo: DVec3,
+    pub f0: DVec3,
+    pub alpha: f64,
+}
+
+fn schlick(f0: DVec3, c: f64) -> DVec3 {
+    let m = 1.0 - c.clamp(0.0, 1.0);
+    f0 + (DVec3::ONE - f0) * m.powi(5)
+}
+
+fn smith_g1(c: f64, alpha: f64) -> f64 {
+    let c = c.max(1e-4);
+    let a2 = alpha * alpha;
+    2.0 * c / (c + (a2 + (1.0 - a2) * c * c).sqrt())
+}
+
+/// One SG integral of the chain: the case, and the RGB factor it is multiplied by.
+pub struct Term {
+    pub case: Case,
+    pub amplitude: f64,
+    pub weight: DVec3,
+}
+
+/// The indirect radiance, with the diffuse-reflector form factors exact and every SG
+/// integral by `method`; also returns the SG terms.
+pub fn indirect(
+    r: &Receiver,
+    reflectors: &[GpuReflector],
+    radiance: &[Radiance],
+    lights: usize,
+    method: Method,
+    table: &SgLtcTable,
+) -> (DVec3, Vec<Term>) {
+    let n_o = r.n.dot(r.o).max(1e-4);
+    let glossy = r.f0.max_element() > 0.0;
+    let o_local = frame::to_local(r.o, r.n);
+    let spec_lobe = Sg::ggx_ndf(DVec3::Z, r.alpha).warp_ndf(o_local);
+    let n_l = spec_lobe.axis.z.max(1e-4);
+    let h = (spec_lobe.axis + o_local).normalize();
+    let spec_h = schlick(r.f0, h.dot(o_local)) * (smith_g1(n_l, r.alpha) * smith_g1(n_o, r.alpha) / (4.0 * n_o));
+    let cos_lobe = Sg::clamped_cosine(DVec3::Z);
+    let mut sum = DVec3::ZERO;
+    let mut terms = Vec::new();
+    let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+    for (tri, rad) in reflectors.iter().zip(radiance) {
+        let (v0, v1, v2) = (d3(tri.v0), d3(tri.v1), d3(tri.v2));
+        if d3(tri.normal_area).dot(r.x - v0) <= 1e-4 {
+            continue;
+        }
+        let local: Vec<DVec3> = [v0, v2, v1].iter().map(|v| frame::to_local(*v - r.x, r.n)).collect();
+        let q = clip_upper(&local);
+        if q.len() < 3 {
+            continue;
+        }
+        let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, &q), 1.0);
+        let mut c = r.albedo * rad.diffuse * ff;
+        let mut add = |lobe: Sg, weight: DVec3| {
+            if lobe.amplitude <= 0.0 {
+                return DVec3::ZERO;
+            }
+            let Ok(case) = Case::new(lobe.sharpness, lobe.axis, q.clone()) else { return DVec3::ZERO };
+            let v = lobe.amplitude * integrate(method, &case, table);
+            terms.push(Term { case, amplitude: lobe.amplitude, weight });
+            weight * v
+        };
+        if glossy {
+            c += add(spec_lobe, rad.diffuse * spec_h);
+        }
+        for &(axis, lambda, amp) in rad.lobes.iter().take(lights) {
+            if amp.max_element() <= 0.0 {
+                continue;
+            }
+            let incoming = Sg::new(-frame::to_local(axis, r.n), lambda, 1.0);
+            c += add(incoming.product(&cos_lobe), amp * r.albedo / PI);
+            if glossy {
+                c += add(incoming.product(&spec_lobe), amp * spec_h);
+            }
+        }
+        sum += c;
+    }
+    (sum, terms)
+}
+
+/// Sutherland–Hodgman against `z ≥ 0`, as `polygon_clip` in `wgsl/polygon.wgsl`.
+pub fn clip_upper(p: &[DVec3]) -> Vec<DVec3> {
+    let mut out = Vec::new();
+    for i in 0..p.len() {
+        let (a, b) = (p[i], p[(i + 1) % p.len()]);
+        if (a.z >= 0.0) != (b.z >= 0.0) {
+            out.push(crate::math::polygon::equator_crossing(a, b));
+        }
+        if b.z >= 0.0 {
+            out.push(b);
+        }
+    }
+    out
+}
+
+/// `Vec3` to `DVec3`.
+pub fn d(v: Vec3) -> DVec3 {
+    v.as_dvec3()
+}

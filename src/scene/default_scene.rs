@@ -1,0 +1,147 @@
+//! The built-in scene, written by code: a room whose glossy red wall and glossy floor throw
+//! coloured glossy reflections onto a diffuse box and a glossy sphere.
+//!
+//! `sgltc make-default-scene DIR` writes these files; the copies in `assets/default_scene/`
+//! are its output (a test regenerates them) and are embedded for the browser and the CLI.
+
+use super::{file, obj, Scene, SceneError};
+use glam::Vec3;
+use std::f32::consts::PI;
+use std::fmt::Write;
+
+pub const OBJ_NAME: &str = "room.obj";
+pub const MTL_NAME: &str = "room.mtl";
+pub const SCENE_NAME: &str = "scene.json";
+
+pub const EMBEDDED_OBJ: &str = include_str!("../../assets/default_scene/room.obj");
+pub const EMBEDDED_MTL: &str = include_str!("../../assets/default_scene/room.mtl");
+pub const EMBEDDED_SCENE: &str = include_str!("../../assets/default_scene/scene.json");
+
+/// The embedded default scene, loaded.
+pub fn load() -> Result<Scene, SceneError> {
+    let (meshes, materials) = obj::load_text("default scene", EMBEDDED_OBJ, &|_| Ok(EMBEDDED_MTL.to_string()), &[])?;
+    let desc: file::SceneFile = serde_json::from_str(EMBEDDED_SCENE)
+        .map_err(|e| SceneError::SceneFile { path: "default scene".into(), cause: e.to_string() })?;
+    file::assemble("default scene", desc, meshes, materials)
+}
+
+/// `(file name, contents)` of the three files.
+pub fn generate() -> Vec<(&'static str, String)> {
+    vec![(OBJ_NAME, obj_text()), (MTL_NAME, mtl_text()), (SCENE_NAME, scene_text())]
+}
+
+fn mtl_text() -> String {
+    let mats = [
+        // name, Kd, Ks, Pr
+        ("reflector_red_wall", [0.45, 0.04, 0.03], [0.75, 0.10, 0.06], 0.16),
+        ("reflector_floor", [0.30, 0.28, 0.25], [0.35, 0.35, 0.35], 0.22),
+        ("white_paint", [0.75, 0.75, 0.72], [0.0, 0.0, 0.0], 1.0),
+        ("blue_paint", [0.16, 0.24, 0.55], [0.0, 0.0, 0.0], 1.0),
+        ("white_box", [0.80, 0.80, 0.80], [0.0, 0.0, 0.0], 1.0),
+        ("glossy_sphere", [0.25, 0.25, 0.28], [0.55, 0.55, 0.55], 0.12),
+    ];
+    let mut s = String::from("# sgltc default scene materials (written by `sgltc make-default-scene`)\n");
+    for (name, kd, ks, pr) in mats {
+        let _ =
+            writeln!(s, "\nnewmtl {name}\nKd {} {} {}\nKs {} {} {}\nPr {pr}", kd[0], kd[1], kd[2], ks[0], ks[1], ks[2]);
+    }
+    s
+}
+
+fn scene_text() -> String {
+    let doc = serde_json::json!({
+        "obj": OBJ_NAME,
+        "camera": {"eye": [0.0, 1.55, 6.4], "target": [0.0, 1.15, 0.0], "up": [0.0, 1.0, 0.0], "fov_y": 45.0},
+        "lights": [{"position": [0.7, 2.65, 0.9], "color": [1.0, 0.95, 0.88], "intensity": 9.0}],
+        "reflector_edge": 0.8,
+    });
+    serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+}
+
+struct ObjWriter {
+    text: String,
+    vertices: usize,
+}
+
+impl ObjWriter {
+    fn object(&mut self, name: &str, material: &str) {
+        let _ = write!(self.text, "\no {name}\nusemtl {material}\n");
+    }
+
+    /// Adds triangles `(p, n)` with their own vertices and normals.
+    fn triangles(&mut self, tris: &[[(Vec3, Vec3); 3]]) {
+        for t in tris {
+            for (p, n) in t {
+                let _ = writeln!(self.text, "v {} {} {}\nvn {} {} {}", r(p.x), r(p.y), r(p.z), r(n.x), r(n.y), r(n.z));
+            }
+            let b = self.vertices;
+            let _ = writeln!(self.text, "f {0}//{0} {1}//{1} {2}//{2}", b + 1, b + 2, b + 3);
+            self.vertices += 3;
+        }
+    }
+
+    /// A quad `a b c d` (counter-clockwise seen from where `n` points) as two flat triangles.
+    fn quad(&mut self, a: Vec3, b: Vec3, c: Vec3, d: Vec3) {
+        let n = (b - a).cross(c - a).normalize();
+        self.triangles(&[[(a, n), (b, n), (c, n)], [(a, n), (c, n), (d, n)]]);
+    }
+}
+
+/// Rounds to 6 decimals so the text is stable and short.
+fn r(x: f32) -> f32 {
+    (x * 1e6).round() / 1e6 + 0.0
+}
+
+fn obj_text() -> String {
+    let mut w = ObjWriter {
+        text: String::from("# sgltc default scene (written by `sgltc make-default-scene`)\nmtllib room.mtl\n"),
+        vertices: 0,
+    };
+    let (x0, x1, y0, y1, z0, z1) = (-2.0, 2.0, 0.0, 3.0, -2.0, 2.0);
+    let v = Vec3::new;
+    w.object("floor", "reflector_floor");
+    w.quad(v(x0, y0, z1), v(x1, y0, z1), v(x1, y0, z0), v(x0, y0, z0));
+    w.object("red_wall", "reflector_red_wall");
+    w.quad(v(x0, y0, z0), v(x0, y1, z0), v(x0, y1, z1), v(x0, y0, z1));
+    w.object("back_wall", "white_paint");
+    w.quad(v(x0, y0, z0), v(x1, y0, z0), v(x1, y1, z0), v(x0, y1, z0));
+    w.object("ceiling", "white_paint");
+    w.quad(v(x0, y1, z0), v(x1, y1, z0), v(x1, y1, z1), v(x0, y1, z1));
+    w.object("blue_wall", "blue_paint");
+    w.quad(v(x1, y0, z1), v(x1, y1, z1), v(x1, y1, z0), v(x1, y0, z0));
+    // A box turned 25° about the vertical, near the red wall.
+    w.object("box", "white_box");
+    let (c, h, half, turn) = (v(-0.95, 0.0, -0.35), 0.9, 0.45, 25f32.to_radians());
+    let rot = |x: f32, z: f32| v(x * turn.cos() + z * turn.sin(), 0.0, -x * turn.sin() + z * turn.cos());
+    let corners: Vec<Vec3> =
+        [(-half, -half), (half, -half), (half, half), (-half, half)].iter().map(|&(x, z)| c + rot(x, z)).collect();
+    let up = v(0.0, h, 0.0);
+    for i in 0..4 {
+        let (a, b) = (corners[i], corners[(i + 1) % 4]);
+        w.quad(b, a, a + up, b + up);
+    }
+    w.quad(corners[3] + up, corners[2] + up, corners[1] + up, corners[0] + up);
+    // A UV sphere with smooth normals.
+    w.object("sphere", "glossy_sphere");
+    let (centre, radius, rings, segments) = (v(0.75, 0.62, 0.25), 0.62, 14, 24);
+    let point = |i: usize, j: usize| {
+        let theta = PI * i as f32 / rings as f32;
+        let phi = 2.0 * PI * j as f32 / segments as f32;
+        let n = v(theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin());
+        (centre + n * radius, n)
+    };
+    let mut tris = Vec::new();
+    for i in 0..rings {
+        for j in 0..segments {
+            let (a, b, c2, d) = (point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1));
+            if i > 0 {
+                tris.push([a, d, c2]);
+            }
+            if i + 1 < rings {
+                tris.push([a, c2, b]);
+            }
+        }
+    }
+    w.triangles(&tris);
+    w.text
+}

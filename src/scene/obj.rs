@@ -1,0 +1,153 @@
+//! OBJ + MTL loading through tobj.
+//!
+//! Materials: `Kd` is the diffuse albedo, `Ks` the specular F0, and the GGX roughness is `Pr`
+//! when present, else `α = √(2/(Ns + 2))` (the Blinn–Phong exponent's usual equivalent).
+//! A mesh is a **reflector** when its material's name starts with `reflector` (any case) or
+//! its object or material name is listed by the caller (the scene file's `reflectors`).
+//! Every mesh is a receiver.
+
+use super::{Material, Mesh, SceneError};
+use glam::Vec3;
+use std::io::BufReader;
+use std::path::Path;
+
+/// Material for faces without one: mid-grey, diffuse.
+fn default_material() -> Material {
+    Material { name: "default".into(), albedo: Vec3::splat(0.5), f0: Vec3::ZERO, roughness: 1.0 }
+}
+
+/// Loads an OBJ file; its MTL files are read relative to it.
+pub fn load_file(path: &Path, reflectors: &[String]) -> Result<(Vec<Mesh>, Vec<Material>), SceneError> {
+    let label = path.display().to_string();
+    let text =
+        std::fs::read_to_string(path).map_err(|e| SceneError::Read { path: label.clone(), cause: e.to_string() })?;
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    load_text(&label, &text, &|name| std::fs::read_to_string(dir.join(name)).map_err(|e| e.to_string()), reflectors)
+}
+
+/// Loads OBJ text whose MTL files come from `mtl(name)`; `label` names it in errors.
+pub fn load_text(
+    label: &str,
+    obj_text: &str,
+    mtl: &dyn Fn(&str) -> Result<String, String>,
+    reflectors: &[String],
+) -> Result<(Vec<Mesh>, Vec<Material>), SceneError> {
+    let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+    let mtl_error = std::cell::RefCell::new(None);
+    let (models, materials) = tobj::load_obj_buf(&mut BufReader::new(obj_text.as_bytes()), &options, |p| {
+        let name = p.to_string_lossy().into_owned();
+        match mtl(&name) {
+            Ok(text) => tobj::load_mtl_buf(&mut BufReader::new(text.as_bytes())),
+            Err(e) => {
+                *mtl_error.borrow_mut() = Some(format!("{name}: {e}"));
+                Err(tobj::LoadError::OpenFileFailed)
+            }
+        }
+    })
+    .map_err(|e| SceneError::Obj { path: label.to_string(), cause: e.to_string() })?;
+    let tobj_materials = materials.map_err(|e| SceneError::Mtl {
+        path: label.to_string(),
+        cause: mtl_error.borrow().clone().unwrap_or_else(|| e.to_string()),
+    })?;
+    let mut out_materials: Vec<Material> = tobj_materials.iter().map(convert_material).collect::<Result<_, _>>()?;
+    let default_index = out_materials.len();
+    out_materials.push(default_material());
+    let listed = |name: &str| reflectors.iter().any(|r| r == name);
+    let mut meshes = Vec::new();
+    for model in models {
+        let m = &model.mesh;
+        let material = m.material_id.unwrap_or(default_index);
+        if material >= out_materials.len() {
+            return Err(SceneError::Obj {
+                path: label.to_string(),
+                cause: format!("object {:?} uses an unknown material", model.name),
+            });
+        }
+        let positions: Vec<Vec3> = m.positions.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])).collect();
+        let mat_name = out_materials[material].name.clone();
+        let reflector =
+            mat_name.to_ascii_lowercase().starts_with("reflector") || listed(&mat_name) || listed(&model.name);
+        let mesh = if m.normals.len() == m.positions.len() && !m.normals.is_empty() {
+            let normals = m.normals.chunks_exact(3).map(|n| Vec3::new(n[0], n[1], n[2]).normalize_or_zero()).collect();
+            Mesh { name: model.name.clone(), material, positions, normals, indices: m.indices.clone(), reflector }
+        } else {
+            flat_mesh(&model.name, material, &positions, &m.indices, reflector)
+        };
+        meshes.push(mesh);
+    }
+    Ok((meshes, out_materials))
+}
+
+/// Without normals in the file, faces are flat: each triangle gets its own vertices.
+fn flat_mesh(name: &str, material: usize, positions: &[Vec3], indices: &[u32], reflector: bool) -> Mesh {
+    let mut mesh = Mesh {
+        name: name.to_string(),
+        material,
+        positions: Vec::new(),
+        normals: Vec::new(),
+        indices: Vec::new(),
+        reflector,
+    };
+    for tri in indices.chunks_exact(3) {
+        let p: Vec<Vec3> = tri.iter().map(|&i| positions.get(i as usize).copied().unwrap_or(Vec3::NAN)).collect();
+        let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
+        for v in p {
+            mesh.indices.push(mesh.positions.len() as u32);
+            mesh.positions.push(v);
+            mesh.normals.push(n);
+        }
+    }
+    mesh
+}
+
+fn convert_material(m: &tobj::Material) -> Result<Material, SceneError> {
+    let v = |c: Option<[f32; 3]>, d: f32| c.map(Vec3::from).unwrap_or(Vec3::splat(d));
+    let roughness = match m.unknown_param.get("Pr") {
+        Some(s) => s.trim().parse::<f32>().map_err(|_| SceneError::Mtl {
+            path: m.name.clone(),
+            cause: format!("material {:?}: Pr {s:?} is not a number", m.name),
+        })?,
+        None => (2.0 / (m.shininess.unwrap_or(0.0).max(0.0) + 2.0)).sqrt(),
+    };
+    Ok(Material {
+        name: m.name.clone(),
+        albedo: v(m.diffuse, 0.5),
+        f0: v(m.specular, 0.0),
+        roughness: roughness.clamp(0.02, 1.0),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MTL: &str =
+        "newmtl reflector_red\nKd 0.6 0.1 0.1\nKs 0.3 0.3 0.3\nPr 0.2\nnewmtl white\nKd 0.8 0.8 0.8\nNs 98\n";
+
+    #[test]
+    fn materials_and_reflector_rule() {
+        let obj = "mtllib a.mtl\no wall\nusemtl reflector_red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no box\nusemtl white\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n";
+        let (meshes, mats) = load_text("t.obj", obj, &|_| Ok(MTL.to_string()), &[]).unwrap();
+        assert_eq!(meshes.len(), 2);
+        assert!(meshes[0].reflector && !meshes[1].reflector);
+        assert!((mats[meshes[0].material].roughness - 0.2).abs() < 1e-6);
+        assert!((mats[meshes[1].material].roughness - 0.1).abs() < 1e-6, "Ns 98 gives α = 0.1");
+        assert_eq!(meshes[1].normals[0], Vec3::Z);
+        let (meshes, _) = load_text("t.obj", obj, &|_| Ok(MTL.to_string()), &["box".to_string()]).unwrap();
+        assert!(meshes[1].reflector, "listed by object name");
+    }
+
+    #[test]
+    fn errors_name_the_problem() {
+        let e = load_text("bad.obj", "v 0 0 0\nv 1 x 0\nf 1 2 3\n", &|_| Ok(String::new()), &[]).unwrap_err();
+        assert!(e.to_string().contains("malformed OBJ bad.obj"), "{e}");
+        let e = load_text(
+            "m.obj",
+            "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+            &|_| Err("No such file".into()),
+            &[],
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("gone.mtl"), "{e}");
+    }
+}

@@ -1,0 +1,39 @@
+// Surface reflection: Lambert plus GGX with separable Smith masking and Schlick Fresnel.
+// The true BRDFs, used by direct lighting and by the Monte Carlo reference.
+
+const BRDF_PI: f32 = 3.141592653589793;
+
+fn brdf_ggx_d(n_h: f32, alpha: f32) -> f32 {
+    let a2 = alpha * alpha;
+    let d = n_h * n_h * (a2 - 1.0) + 1.0;
+    return a2 / (BRDF_PI * d * d);
+}
+
+// Smith G1 for GGX: 2 n·v / (n·v + sqrt(α² + (1 - α²)(n·v)²)).
+fn brdf_smith_g1(n_v: f32, alpha: f32) -> f32 {
+    let c = max(n_v, 1e-4);
+    let a2 = alpha * alpha;
+    return 2.0 * c / (c + sqrt(a2 + (1.0 - a2) * c * c));
+}
+
+fn brdf_smith_g2(n_l: f32, n_v: f32, alpha: f32) -> f32 {
+    return brdf_smith_g1(n_l, alpha) * brdf_smith_g1(n_v, alpha);
+}
+
+fn brdf_schlick(f0: vec3f, cos_d: f32) -> vec3f {
+    let m = 1.0 - clamp(cos_d, 0.0, 1.0);
+    let m2 = m * m;
+    return f0 + (vec3f(1.0) - f0) * (m2 * m2 * m);
+}
+
+// f(l, v) · (n·l) for unit n, l, v: Lambert + GGX; zero below either horizon.
+fn brdf_eval_cos(n: vec3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> vec3f {
+    let n_l = dot(n, l);
+    let n_v = dot(n, v);
+    if (n_l <= 0.0 || n_v <= 0.0) {
+        return vec3f(0.0);
+    }
+    let h = normalize(l + v);
+    let spec = brdf_ggx_d(max(dot(n, h), 0.0), alpha) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
+    return albedo * (n_l / BRDF_PI) + brdf_schlick(f0, dot(h, v)) * spec;
+}

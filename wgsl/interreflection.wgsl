@@ -1,0 +1,84 @@
+// One-bounce interreflection at a receiver point: the SG chain of DESIGN.md §2, summed over
+// the reflector triangles. Uses the entry's `frame`, `reflectors` and `radiance`, and its
+// `const SG_METHOD: u32` (0 = ltc, the paper; 1 = taylor; 2 = exact).
+//
+// Per triangle T, the polygon T subtends is clipped to the receiver's hemisphere, then:
+// - T's diffuse radiance L_d is a uniform polygonal light: for the diffuse receiver, the
+//   exact Lambert form factor; for the glossy receiver, its warped GGX lobe (an SG) over T;
+// - T's glossy radiance, one SG per light, times the receiver's lobe: for the diffuse
+//   receiver the clamped-cosine SG, for the glossy one the warped GGX lobe, whose smooth
+//   factor F G / (4 n·o) is taken at the lobe's axis. Each product is one SG, integrated
+//   over T by the chosen method.
+
+fn ir_sg_integral(lobe: Sg, poly: Polygon) -> f32 {
+    if (lobe.amplitude <= 0.0) {
+        return 0.0;
+    }
+    var i: f32;
+    switch (SG_METHOD) {
+        case 0u: {
+            i = sg_integral_ltc(lobe.sharpness, lobe.axis, poly);
+        }
+        case 1u: {
+            i = sg_integral_taylor(lobe.sharpness, lobe.axis, poly);
+        }
+        default: {
+            i = sg_integral_exact(lobe.sharpness, lobe.axis, poly);
+        }
+    }
+    return lobe.amplitude * i;
+}
+
+// Indirect radiance toward `o` at x (normal n) in the receiver's local frame.
+fn ir_indirect(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> vec3f {
+    let n_o = max(dot(n, o), 1e-4);
+    let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    // The receiver's lobes, in its local frame (z = n).
+    let o_local = frame_to_local(o, n);
+    let up = vec3f(0.0, 0.0, 1.0);
+    let spec_lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
+    let n_l = max(spec_lobe.axis.z, 1e-4);
+    let h = normalize(spec_lobe.axis + o_local);
+    let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(n_l, n_o, alpha) / (4.0 * n_o));
+    let cos_lobe = sg_clamped_cosine(up);
+    var sum = vec3f(0.0);
+    for (var t = 0u; t < frame.counts.y; t++) {
+        let tri = reflectors[t];
+        // A reflector lights only its front side, and never its own plane.
+        if (dot(tri.normal_area.xyz, x - tri.v0.xyz) <= 1e-4) {
+            continue;
+        }
+        // x is in front of T, where T's counter-clockwise vertices look clockwise: listed in
+        // reverse they wind counter-clockwise seen from outside the sphere around x.
+        var p: Polygon;
+        p.n = 3u;
+        p.v[0] = frame_to_local(tri.v0.xyz - x, n);
+        p.v[1] = frame_to_local(tri.v2.xyz - x, n);
+        p.v[2] = frame_to_local(tri.v1.xyz - x, n);
+        let q = polygon_clip(p, true);
+        if (q.n < 3u) {
+            continue;
+        }
+        let rad = radiance[t];
+        // Diffuse part of T: exact form factor for the Lambert receiver.
+        var c = albedo * rad.diffuse.rgb * ltc_integral(q, 1.0);
+        if (glossy) {
+            c += rad.diffuse.rgb * spec_h * ir_sg_integral(spec_lobe, q);
+        }
+        // Glossy part of T: light arriving along ω left T along -ω.
+        for (var l = 0u; l < frame.counts.x; l++) {
+            let lobe = rad.lobes[l];
+            let amp = lobe.amplitude.rgb;
+            if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
+                continue;
+            }
+            let incoming = Sg(-frame_to_local(lobe.axis_sharpness.xyz, n), lobe.axis_sharpness.w, 1.0);
+            c += amp * albedo * (ir_sg_integral(sg_product(incoming, cos_lobe), q) / BRDF_PI);
+            if (glossy) {
+                c += amp * spec_h * ir_sg_integral(sg_product(incoming, spec_lobe), q);
+            }
+        }
+        sum += c;
+    }
+    return sum;
+}

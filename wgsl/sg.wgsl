@@ -1,0 +1,36 @@
+// Spherical Gaussians G(v; μ, λ, c) = c exp(λ(μ·v - 1)) with a scalar amplitude (colour is
+// carried beside them). Mirrors src/math/sg.rs (DESIGN.md §2).
+
+struct Sg {
+    axis: vec3f,
+    sharpness: f32,
+    amplitude: f32,
+}
+
+fn sg_product(a: Sg, b: Sg) -> Sg {
+    let u = a.axis * a.sharpness + b.axis * b.sharpness;
+    let lambda = length(u);
+    var axis = a.axis;
+    if (lambda > 0.0) {
+        axis = u / lambda;
+    }
+    return Sg(axis, lambda, a.amplitude * b.amplitude * exp(lambda - a.sharpness - b.sharpness));
+}
+
+// max(n·v, 0) ≈ 1.17 exp(2.133 (n·v - 1))
+fn sg_clamped_cosine(n: vec3f) -> Sg {
+    return Sg(n, 2.133, 1.17);
+}
+
+// GGX D(h) ≈ SG(h; n, 2/α², 1/(πα²))
+fn sg_ggx_ndf(n: vec3f, alpha: f32) -> Sg {
+    let a2 = alpha * alpha;
+    return Sg(n, 2.0 / a2, 1.0 / (3.141592653589793 * a2));
+}
+
+// The NDF lobe warped to reflected directions for direction d (away from the surface):
+// μ = 2(n·d)n - d, λ = λ_D / (4|n·d|), c = c_D.
+fn sg_warp_ndf(ndf: Sg, d: vec3f) -> Sg {
+    let nd = dot(ndf.axis, d);
+    return Sg(normalize(2.0 * nd * ndf.axis - d), ndf.sharpness / (4.0 * max(abs(nd), 1e-4)), ndf.amplitude);
+}
