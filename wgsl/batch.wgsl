@@ -49,7 +49,8 @@ fn integrate_ltc(@builtin(global_invocation_id) id: vec3u) {
         return;
     }
     let c = cases[id.x];
-    results[id.x] = sg_integral_ltc(c.axis_lambda.w, c.axis_lambda.xyz, batch_polygon(c));
+    var p = batch_polygon(c);
+    results[id.x] = sg_integral_ltc(c.axis_lambda.w, c.axis_lambda.xyz, &p);
 }
 
 @compute @workgroup_size(64)
@@ -58,7 +59,8 @@ fn integrate_taylor(@builtin(global_invocation_id) id: vec3u) {
         return;
     }
     let c = cases[id.x];
-    results[id.x] = sg_integral_taylor(c.axis_lambda.w, c.axis_lambda.xyz, batch_polygon(c));
+    var p = batch_polygon(c);
+    results[id.x] = sg_integral_taylor(c.axis_lambda.w, c.axis_lambda.xyz, &p);
 }
 
 @compute @workgroup_size(64)
@@ -67,5 +69,6 @@ fn integrate_exact(@builtin(global_invocation_id) id: vec3u) {
         return;
     }
     let c = cases[id.x];
-    results[id.x] = sg_integral_exact(c.axis_lambda.w, c.axis_lambda.xyz, batch_polygon(c));
+    var p = batch_polygon(c);
+    results[id.x] = sg_integral_exact(c.axis_lambda.w, c.axis_lambda.xyz, &p);
 }

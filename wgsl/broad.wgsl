@@ -1,21 +1,22 @@
 // Solid angle and first moment of a polygon in the lobe frame (src/math/broad.rs).
 
-fn broad_solid_angle(p: Polygon) -> f32 {
+fn broad_solid_angle(p: ptr<function, Polygon>) -> f32 {
     var omega = 0.0;
-    for (var i = 1u; i + 1u < p.n; i++) {
-        let a = p.v[0];
-        let b = p.v[i];
-        let c = p.v[i + 1u];
+    for (var i = 1u; i + 1u < (*p).n; i++) {
+        let a = (*p).v[0];
+        let b = (*p).v[i];
+        let c = (*p).v[i + 1u];
         omega += 2.0 * atan2(dot(a, cross(b, c)), 1.0 + dot(a, b) + dot(b, c) + dot(c, a));
     }
     return omega;
 }
 
-fn broad_first_moment(p: Polygon) -> f32 {
+fn broad_first_moment(p: ptr<function, Polygon>) -> f32 {
     var sum = 0.0;
-    for (var i = 0u; i < p.n; i++) {
-        let a = p.v[i];
-        let b = p.v[(i + 1u) % p.n];
+    let n = (*p).n;
+    for (var i = 0u; i < n; i++) {
+        let a = (*p).v[i];
+        let b = (*p).v[(i + 1u) % n];
         let c = cross(a, b);
         let len = length(c);
         if (len > 0.0) {

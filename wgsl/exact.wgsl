@@ -5,10 +5,10 @@
 // uses fixed Gauss–Legendre rules: upper arcs in s with τ = σ sinh s (σ the width of the
 // peak at τ = 0, split there), lower arcs (smooth, and negligible once λ is large) in τ.
 
-const EXACT_GL_X: array<f32, 8> = array<f32, 8>(
+var<private> EXACT_GL_X: array<f32, 8> = array<f32, 8>(
     0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
     0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499);
-const EXACT_GL_W: array<f32, 8> = array<f32, 8>(
+var<private> EXACT_GL_W: array<f32, 8> = array<f32, 8>(
     0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
     0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541);
 
@@ -118,9 +118,9 @@ fn exact_lower_arc(a: vec3f, b: vec3f, lambda: f32) -> f32 {
 }
 
 // ∫_P exp(λ(z - 1)) dω for a local, oriented polygon.
-fn exact_integral(p: Polygon, lambda: f32) -> f32 {
-    let up = polygon_clip(p, true);
-    let lo = polygon_clip(p, false);
+fn exact_integral(p: ptr<function, Polygon>, lambda: f32) -> f32 {
+    var up = polygon_clip(p, true);
+    var lo = polygon_clip(p, false);
     var sum = 0.0;
     for (var i = 0u; i < up.n; i++) {
         sum += exact_upper_arc(up.v[i], up.v[(i + 1u) % up.n], lambda);

@@ -10,7 +10,7 @@
 //   factor F G / (4 n·o) is taken at the lobe's axis. Each product is one SG, integrated
 //   over T by the chosen method.
 
-fn ir_sg_integral(lobe: Sg, poly: Polygon) -> f32 {
+fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
     if (lobe.amplitude <= 0.0) {
         return 0.0;
     }
@@ -55,15 +55,15 @@ fn ir_indirect(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
         p.v[0] = frame_to_local(tri.v0.xyz - x, n);
         p.v[1] = frame_to_local(tri.v2.xyz - x, n);
         p.v[2] = frame_to_local(tri.v1.xyz - x, n);
-        let q = polygon_clip(p, true);
+        var q = polygon_clip(&p, true);
         if (q.n < 3u) {
             continue;
         }
         let rad = radiance[t];
         // Diffuse part of T: exact form factor for the Lambert receiver.
-        var c = albedo * rad.diffuse.rgb * ltc_integral(q, 1.0);
+        var c = albedo * rad.diffuse.rgb * ltc_integral(&q, 1.0);
         if (glossy) {
-            c += rad.diffuse.rgb * spec_h * ir_sg_integral(spec_lobe, q);
+            c += rad.diffuse.rgb * spec_h * ir_sg_integral(spec_lobe, &q);
         }
         // Glossy part of T: light arriving along ω left T along -ω.
         for (var l = 0u; l < frame.counts.x; l++) {
@@ -73,9 +73,9 @@ fn ir_indirect(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
                 continue;
             }
             let incoming = Sg(-frame_to_local(lobe.axis_sharpness.xyz, n), lobe.axis_sharpness.w, 1.0);
-            c += amp * albedo * (ir_sg_integral(sg_product(incoming, cos_lobe), q) / BRDF_PI);
+            c += amp * albedo * (ir_sg_integral(sg_product(incoming, cos_lobe), &q) / BRDF_PI);
             if (glossy) {
-                c += amp * spec_h * ir_sg_integral(sg_product(incoming, spec_lobe), q);
+                c += amp * spec_h * ir_sg_integral(sg_product(incoming, spec_lobe), &q);
             }
         }
         sum += c;

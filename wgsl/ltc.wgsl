@@ -4,7 +4,6 @@
 // and the edge term is atan2(√S, X) c.z u / √S.
 
 const LTC_INV_TWO_PI: f32 = 0.15915494309189535;
-const LTC_TERMS: u32 = 5u;
 
 fn ltc_edge(a: vec3f, b: vec3f, u: f32) -> f32 {
     let c = cross(a, b);
@@ -18,96 +17,84 @@ fn ltc_edge(a: vec3f, b: vec3f, u: f32) -> f32 {
 }
 
 // E(P; u): the normalised LTC lobe integrated over a clipped (upper) polygon.
-fn ltc_integral(p: Polygon, u: f32) -> f32 {
+fn ltc_integral(p: ptr<function, Polygon>, u: f32) -> f32 {
     var sum = 0.0;
-    for (var i = 0u; i < p.n; i++) {
-        sum += ltc_edge(p.v[i], p.v[(i + 1u) % p.n], u);
+    let n = (*p).n;
+    for (var i = 0u; i < n; i++) {
+        sum += ltc_edge((*p).v[i], (*p).v[(i + 1u) % n], u);
     }
     return sum * LTC_INV_TWO_PI;
 }
 
-// Taylor coefficients in t of the edge term at u = u0 (1 + t) (src/math/ltc.rs::edge_series).
-fn ltc_edge_series(a: vec3f, b: vec3f, u0: f32) -> array<f32, LTC_TERMS> {
-    var out: array<f32, LTC_TERMS>;
+// Five Taylor coefficients: t^0..t^3 in `lo`, t^4 in `hi`. Held in registers, not arrays:
+// the recurrences below are unrolled by hand.
+struct Series5 {
+    lo: vec4f,
+    hi: f32,
+}
+
+// Truncated product of two series.
+fn ltc_series_mul(a: Series5, b: Series5) -> Series5 {
+    let x = a.lo;
+    let y = b.lo;
+    return Series5(
+        vec4f(
+            x.x * y.x,
+            x.x * y.y + x.y * y.x,
+            x.x * y.z + x.y * y.y + x.z * y.x,
+            x.x * y.w + x.y * y.z + x.z * y.y + x.w * y.x,
+        ),
+        x.x * b.hi + x.y * y.w + x.z * y.z + x.w * y.y + a.hi * y.x,
+    );
+}
+
+// Taylor coefficients in t of the edge term at u = u0 (1 + t) (src/math/ltc.rs::edge_series):
+// r = S^(-1/2) by k s0 r_k = (1/2 - k) s1 r_{k-1} + (1 - k) s2 r_{k-2}; w = 1/(X² + S);
+// dθ/dt = u0 L w r with L = (q h² + (2 q c.z² - p h²) u) / 2; term = c.z u0 (1 + t) θ r.
+fn ltc_edge_series(a: vec3f, b: vec3f, u0: f32) -> Series5 {
     let c = cross(a, b);
     let h2 = c.x * c.x + c.y * c.y;
     let cz2 = c.z * c.z;
     let p = a.x * b.x + a.y * b.y;
     let q = a.z * b.z;
-    let s = vec3f(h2 * u0 + cz2 * u0 * u0, h2 * u0 + 2.0 * cz2 * u0 * u0, cz2 * u0 * u0);
-    if (!(s.x > 0.0)) {
-        return out;
+    var s = vec3f(h2 * u0 + cz2 * u0 * u0, h2 * u0 + 2.0 * cz2 * u0 * u0, cz2 * u0 * u0);
+    // A zero-length edge contributes nothing (computed without an early return).
+    let live = s.x > 0.0;
+    if (!live) {
+        s = vec3f(1.0, 0.0, 0.0);
     }
     let x0 = p * u0 + q;
     let x1 = p * u0;
-    // r = S^(-1/2): k s0 r_k = (-1/2 - (k-1)) s1 r_{k-1} + (-1 - (k-2)) s2 r_{k-2}.
-    let inv_s0 = 1.0 / s.x;
-    var r: array<f32, LTC_TERMS>;
-    r[0] = sqrt(inv_s0);
-    for (var k = 1u; k < LTC_TERMS; k++) {
-        let kf = f32(k);
-        var acc = (0.5 - kf) * s.y * r[k - 1u];
-        if (k >= 2u) {
-            acc += (1.0 - kf) * s.z * r[k - 2u];
-        }
-        r[k] = acc * inv_s0 / kf;
-    }
-    // w = 1 / (X² + S).
+    let i0 = 1.0 / s.x;
+    let r0 = sqrt(i0);
+    let r1 = -0.5 * s.y * r0 * i0;
+    let r2 = (-1.5 * s.y * r1 - s.z * r0) * i0 * 0.5;
+    let r3 = (-2.5 * s.y * r2 - 2.0 * s.z * r1) * i0 / 3.0;
+    let r4 = (-3.5 * s.y * r3 - 3.0 * s.z * r2) * i0 * 0.25;
+    let r = Series5(vec4f(r0, r1, r2, r3), r4);
     let qq = vec3f(x0 * x0 + s.x, 2.0 * x0 * x1 + s.y, x1 * x1 + s.z);
-    let inv_q0 = 1.0 / qq.x;
-    var w: array<f32, LTC_TERMS>;
-    for (var k = 0u; k < LTC_TERMS; k++) {
-        var acc = select(0.0, 1.0, k == 0u);
-        if (k >= 1u) {
-            acc -= qq.y * w[k - 1u];
-        }
-        if (k >= 2u) {
-            acc -= qq.z * w[k - 2u];
-        }
-        w[k] = acc * inv_q0;
-    }
-    // dθ/dt = u0 L w r with L = (q h² + (2 q c.z² - p h²) u) / 2; θ = θ0 + ∫.
+    let j0 = 1.0 / qq.x;
+    let w0 = j0;
+    let w1 = -qq.y * w0 * j0;
+    let w2 = (-qq.y * w1 - qq.z * w0) * j0;
+    let w3 = (-qq.y * w2 - qq.z * w1) * j0;
     let l1 = (2.0 * q * cz2 - p * h2) * u0 * 0.5;
     let l = vec2f(u0 * (q * h2 * 0.5 + l1), u0 * l1);
-    var lw: array<f32, LTC_TERMS>;
-    for (var k = 0u; k < LTC_TERMS; k++) {
-        lw[k] = l.x * w[k];
-        if (k >= 1u) {
-            lw[k] += l.y * w[k - 1u];
-        }
-    }
-    var theta: array<f32, LTC_TERMS>;
-    theta[0] = atan2(s.x * r[0], x0);
-    for (var k = 1u; k < LTC_TERMS; k++) {
-        var d = 0.0;
-        for (var j = 0u; j < k; j++) {
-            d += lw[j] * r[k - 1u - j];
-        }
-        theta[k] = d / f32(k);
-    }
-    // term = c.z u0 (1 + t) θ r.
-    var prev = 0.0;
-    for (var k = 0u; k < LTC_TERMS; k++) {
-        var m = 0.0;
-        for (var j = 0u; j <= k; j++) {
-            m += theta[j] * r[k - j];
-        }
-        out[k] = c.z * u0 * (m + prev);
-        prev = m;
-    }
-    return out;
+    let lw = Series5(vec4f(l.x * w0, l.x * w1 + l.y * w0, l.x * w2 + l.y * w1, l.x * w3 + l.y * w2), 0.0);
+    let d = ltc_series_mul(lw, r);
+    let theta = Series5(vec4f(atan2(s.x * r0, x0), d.lo.x, d.lo.y * 0.5, d.lo.z / 3.0), d.lo.w * 0.25);
+    let m = ltc_series_mul(theta, r);
+    let scale = select(0.0, c.z * u0, live);
+    return Series5(scale * (m.lo + vec4f(0.0, m.lo.xyz)), scale * (m.hi + m.lo.w));
 }
 
-fn ltc_series(p: Polygon, u0: f32) -> array<f32, LTC_TERMS> {
-    var sum: array<f32, LTC_TERMS>;
-    for (var i = 0u; i < p.n; i++) {
-        let e = ltc_edge_series(p.v[i], p.v[(i + 1u) % p.n], u0);
-        for (var k = 0u; k < LTC_TERMS; k++) {
-            sum[k] += e[k];
-        }
+fn ltc_series(p: ptr<function, Polygon>, u0: f32) -> Series5 {
+    var sum = Series5(vec4f(0.0), 0.0);
+    let n = (*p).n;
+    for (var i = 0u; i < n; i++) {
+        let e = ltc_edge_series((*p).v[i], (*p).v[(i + 1u) % n], u0);
+        sum.lo += e.lo;
+        sum.hi += e.hi;
     }
-    for (var k = 0u; k < LTC_TERMS; k++) {
-        sum[k] *= LTC_INV_TWO_PI;
-    }
-    return sum;
+    return Series5(sum.lo * LTC_INV_TWO_PI, sum.hi * LTC_INV_TWO_PI);
 }

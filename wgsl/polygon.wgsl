@@ -8,21 +8,25 @@ struct Polygon {
     n: u32,
 }
 
+// Polygons are passed by pointer, never by value: it avoids copying their arrays, and
+// dynamic indexing through a pointer is what every backend compiles best.
+
 // Unit directions of `world` (points relative to the shading point) in the frame of the
 // unit `axis`, counter-clockwise seen from outside the sphere; n = 0 when the polygon's
 // plane holds the shading point.
-fn polygon_local(world: Polygon, axis: vec3f) -> Polygon {
+fn polygon_local(world: ptr<function, Polygon>, axis: vec3f) -> Polygon {
     var out: Polygon;
     out.n = 0u;
     // Σ det(u0, u_i - u0, u_{i+1} - u0): differences first, for tiny polygons. Its sign is
     // the winding; relative to Σ |u_i - u0| |u_{i+1} - u0| it is the sine of the polygon's
     // flatness as seen from the origin, and below 1e-5 (f32 noise) the polygon is flat.
-    let u0 = normalize(world.v[0]);
+    let n = (*world).n;
+    let u0 = normalize((*world).v[0]);
     var volume = 0.0;
     var scale = 0.0;
-    for (var i = 1u; i + 1u < world.n; i++) {
-        let e1 = normalize(world.v[i]) - u0;
-        let e2 = normalize(world.v[i + 1u]) - u0;
+    for (var i = 1u; i + 1u < n; i++) {
+        let e1 = normalize((*world).v[i]) - u0;
+        let e2 = normalize((*world).v[i + 1u]) - u0;
         volume += dot(u0, cross(e1, e2));
         scale += length(e1) * length(e2);
     }
@@ -30,11 +34,11 @@ fn polygon_local(world: Polygon, axis: vec3f) -> Polygon {
         return out;
     }
     let flip = volume < 0.0;
-    for (var i = 0u; i < world.n; i++) {
-        let j = select(i, world.n - 1u - i, flip);
-        out.v[i] = frame_to_local(normalize(world.v[j]), axis);
+    for (var i = 0u; i < n; i++) {
+        let j = select(i, n - 1u - i, flip);
+        out.v[i] = frame_to_local(normalize((*world).v[j]), axis);
     }
-    out.n = world.n;
+    out.n = n;
     return out;
 }
 
@@ -46,12 +50,13 @@ fn polygon_equator_crossing(a: vec3f, b: vec3f) -> vec3f {
 
 // Sutherland–Hodgman against z >= 0 (upper) or z < 0 (lower). The clipped polygon's edges
 // are the Upper (or Lower) and Horizon pieces of src/math/polygon.rs, in the same order.
-fn polygon_clip(p: Polygon, upper: bool) -> Polygon {
+fn polygon_clip(p: ptr<function, Polygon>, upper: bool) -> Polygon {
     var out: Polygon;
     out.n = 0u;
-    for (var i = 0u; i < p.n; i++) {
-        let a = p.v[i];
-        let b = p.v[(i + 1u) % p.n];
+    let n = (*p).n;
+    for (var i = 0u; i < n; i++) {
+        let a = (*p).v[i];
+        let b = (*p).v[(i + 1u) % n];
         let a_in = (a.z >= 0.0) == upper;
         let b_in = (b.z >= 0.0) == upper;
         if (a_in != b_in) {

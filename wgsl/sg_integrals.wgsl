@@ -14,39 +14,36 @@ fn sg_lobe_total(lambda: f32) -> f32 {
 }
 
 // The paper: one LTC diag(a, a, 1) with a from the table.
-fn sg_integral_ltc(lambda: f32, axis: vec3f, world: Polygon) -> f32 {
-    let local = polygon_local(world, axis);
+fn sg_integral_ltc(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f32 {
+    var local = polygon_local(world, axis);
     if (local.n == 0u) {
         return 0.0;
     }
-    let up = polygon_clip(local, true);
+    var up = polygon_clip(&local, true);
     let a = sg_table_paper_a(lambda);
-    return sg_lobe_total(lambda) * ltc_integral(up, 1.0 / (a * a));
+    return sg_lobe_total(lambda) * ltc_integral(&up, 1.0 / (a * a));
 }
 
 // sgltc's method: five Taylor lobes, plus broad-lobe terms where the table has them.
-fn sg_integral_taylor(lambda: f32, axis: vec3f, world: Polygon) -> f32 {
-    let local = polygon_local(world, axis);
+fn sg_integral_taylor(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f32 {
+    var local = polygon_local(world, axis);
     if (local.n == 0u) {
         return 0.0;
     }
-    let up = polygon_clip(local, true);
+    var up = polygon_clip(&local, true);
     let p = sg_table_taylor(lambda);
-    let e = ltc_series(up, p.u0);
-    var v = 0.0;
-    for (var k = 0u; k < LTC_TERMS; k++) {
-        v += p.w[k] * e[k];
-    }
+    let e = ltc_series(&up, p.u0);
+    var v = dot(p.w.lo, e.lo) + p.w.hi * e.hi;
     if (p.solid_w != 0.0 || p.moment_w != 0.0) {
-        v += p.solid_w * broad_solid_angle(local) / (4.0 * SG_PI) + p.moment_w * broad_first_moment(local) / SG_PI;
+        v += p.solid_w * broad_solid_angle(&local) / (4.0 * SG_PI) + p.moment_w * broad_first_moment(&local) / SG_PI;
     }
     return sg_lobe_total(lambda) * v;
 }
 
-fn sg_integral_exact(lambda: f32, axis: vec3f, world: Polygon) -> f32 {
-    let local = polygon_local(world, axis);
+fn sg_integral_exact(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f32 {
+    var local = polygon_local(world, axis);
     if (local.n == 0u) {
         return 0.0;
     }
-    return exact_integral(local, lambda);
+    return exact_integral(&local, lambda);
 }

@@ -38,7 +38,7 @@ fn sg_table_paper_a(lambda: f32) -> f32 {
 
 struct TaylorParams {
     u0: f32,
-    w: array<f32, 5>,
+    w: Series5,
     solid_w: f32,
     moment_w: f32,
 }
@@ -51,7 +51,7 @@ fn sg_table_taylor(lambda: f32) -> TaylorParams {
     let w4 = mix(sg_table.rows[j + 2u].x, sg_table.rows[j + 5u].x, loc.f);
     var p: TaylorParams;
     p.u0 = head.y * lambda;
-    p.w = array<f32, 5>(w03.x, w03.y, w03.z, w03.w, w4);
+    p.w = Series5(w03, w4);
     p.solid_w = head.z;
     p.moment_w = head.w;
     return p;

@@ -122,7 +122,7 @@ mod tests {
     use super::*;
 
     const MTL: &str =
-        "newmtl reflector_red\nKd 0.6 0.1 0.1\nKs 0.3 0.3 0.3\nPr 0.2\nnewmtl white\nKd 0.8 0.8 0.8\nNs 98\n";
+        "newmtl reflector_red\nKd 0.6 0.1 0.1\nKs 0.3 0.3 0.3\nPr 0.2\nnewmtl white\nKd 0.8 0.8 0.8\nNs 198\n";
 
     #[test]
     fn materials_and_reflector_rule() {
@@ -131,7 +131,7 @@ mod tests {
         assert_eq!(meshes.len(), 2);
         assert!(meshes[0].reflector && !meshes[1].reflector);
         assert!((mats[meshes[0].material].roughness - 0.2).abs() < 1e-6);
-        assert!((mats[meshes[1].material].roughness - 0.1).abs() < 1e-6, "Ns 98 gives α = 0.1");
+        assert!((mats[meshes[1].material].roughness - 0.1).abs() < 1e-6, "Ns 198 gives α = 0.1");
         assert_eq!(meshes[1].normals[0], Vec3::Z);
         let (meshes, _) = load_text("t.obj", obj, &|_| Ok(MTL.to_string()), &["box".to_string()]).unwrap();
         assert!(meshes[1].reflector, "listed by object name");

@@ -29,12 +29,12 @@ mod tests {
     fn pieces_tile_the_triangle() {
         let (a, b, c) = (Vec3::ZERO, Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
         let pieces = subdivide(a, b, c, 0.5);
-        assert_eq!(pieces.len(), 16);
+        assert_eq!(pieces.len(), 25, "n = ceil(√5 / 0.5) = 5");
         let area = |t: &[Vec3; 3]| 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).length();
         let total: f32 = pieces.iter().map(area).sum();
         assert!((total - 1.0).abs() < 1e-5);
         let n = (b - a).cross(c - a);
         assert!(pieces.iter().all(|t| (t[1] - t[0]).cross(t[2] - t[0]).dot(n) > 0.0), "winding kept");
-        assert!(pieces.iter().all(|t| (t[1] - t[0]).length() <= 0.5 + 1e-5));
+        assert!(pieces.iter().all(|t| (0..3).all(|k| (t[(k + 1) % 3] - t[k]).length() <= 0.5 + 1e-5)));
     }
 }
