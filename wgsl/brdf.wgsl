@@ -20,10 +20,13 @@ fn brdf_smith_g2(n_l: f32, n_v: f32, alpha: f32) -> f32 {
     return brdf_smith_g1(n_l, alpha) * brdf_smith_g1(n_v, alpha);
 }
 
+// Schlick's Fresnel with the grazing value F90 = saturate(50 · mean(F0)) (as in Unreal
+// Engine 4): F0 = 0 (MTL `Ks 0 0 0`) means no specular reflection at all, even at grazing.
 fn brdf_schlick(f0: vec3f, cos_d: f32) -> vec3f {
     let m = 1.0 - clamp(cos_d, 0.0, 1.0);
     let m2 = m * m;
-    return f0 + (vec3f(1.0) - f0) * (m2 * m2 * m);
+    let f90 = clamp(50.0 * (f0.r + f0.g + f0.b) / 3.0, 0.0, 1.0);
+    return f0 + (vec3f(f90) - f0) * (m2 * m2 * m);
 }
 
 // f(l, v) · (n·l) for unit n, l, v: Lambert + GGX; zero below either horizon.

@@ -1,6 +1,6 @@
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
-// points y sampled uniformly by area on the reflector triangles, each lit directly (with
-// its shadow) and reflecting toward x. Same visibility assumptions as the SG chain: none
+// points y on the reflector triangles, each lit directly (with its shadow) and reflecting
+// toward x. Same visibility assumptions as the SG chain: none
 // between reflector and receiver. Uses the entry's `frame`, `lights`, `materials`,
 // `reflectors` and `reflector_cdf` (cumulative areas).
 
@@ -30,25 +30,27 @@ fn ref_pick_triangle(u: f32) -> u32 {
     return lo;
 }
 
-// One sample of the indirect radiance toward o at x.
-fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
-    let t = ref_pick_triangle(ref_uniform(seed));
-    let tri = reflectors[t];
-    let r1 = sqrt(ref_uniform(seed));
-    let r2 = ref_uniform(seed);
-    let y = tri.v0.xyz * (1.0 - r1) + tri.v1.xyz * (r1 * (1.0 - r2)) + tri.v2.xyz * (r1 * r2);
-    let nt = tri.normal_area.xyz;
-    let d = y - x;
-    let dist2 = dot(d, d);
-    let w = d * inverseSqrt(dist2);
-    let cos_x = dot(n, w);
-    let cos_y = -dot(nt, w);
-    if (cos_x <= 0.0 || cos_y <= 0.0) {
-        return vec3f(0.0);
-    }
-    let m = materials[u32(tri.v0.w)];
-    let alpha_t = m.albedo_roughness.w;
-    // Radiance leaving y toward x: its direct lighting through its true BRDF.
+// Arvo's uniform sampling of the spherical triangle (a, b, c) (unit vectors; SIGGRAPH 1995).
+fn ref_sample_spherical_triangle(a: vec3f, b: vec3f, c: vec3f, area: f32, u1: f32, u2: f32) -> vec3f {
+    let nab = normalize(cross(a, b));
+    let nac = normalize(cross(a, c));
+    let cos_alpha = clamp(dot(nab, nac), -1.0, 1.0);
+    let alpha = acos(cos_alpha);
+    let sin_alpha = sin(alpha);
+    let sub = area * u1;
+    let s = sin(sub - alpha);
+    let t = cos(sub - alpha);
+    let u = t - cos_alpha;
+    let v = s + sin_alpha * dot(a, b);
+    let q = clamp(((v * t - u * s) * cos_alpha - v) / ((v * s + u * t) * sin_alpha), -1.0, 1.0);
+    let c_hat = q * a + sqrt(max(1.0 - q * q, 0.0)) * normalize(c - dot(c, a) * a);
+    let z = 1.0 - u2 * (1.0 - dot(c_hat, b));
+    return z * b + sqrt(max(1.0 - z * z, 0.0)) * normalize(c_hat - dot(c_hat, b) * b);
+}
+
+// Radiance leaving reflector point y (normal nt, material m) toward direction -w:
+// its direct lighting through its true BRDF.
+fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material) -> vec3f {
     var ly = vec3f(0.0);
     for (var i = 0u; i < frame.counts.x; i++) {
         let lp = lights[i].position.xyz;
@@ -59,9 +61,49 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32
             continue;
         }
         let vis = shadow_visibility(i, lp, y, nt, frame.params.y);
-        ly += vis * lights[i].intensity.rgb / dl2 * brdf_eval_cos(nt, l, -w, m.albedo_roughness.rgb, m.f0.rgb, alpha_t);
+        ly += vis * lights[i].intensity.rgb / dl2 * brdf_eval_cos(nt, l, -w, m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w);
     }
-    // pdf = 1 / total area; the geometry term turns area into solid angle.
-    let fx = brdf_eval_cos(n, w, o, albedo, f0, alpha);
-    return ly * fx * (cos_y / dist2) * frame.params.w;
+    return ly;
+}
+
+// One sample of the indirect radiance toward o at x. A triangle is chosen with probability
+// ∝ area; then, if it subtends more than 0.01 sr, a direction uniform in its solid angle
+// (no 1/d² blow-up near the receiver), else a point uniform on it.
+fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
+    let t = ref_pick_triangle(ref_uniform(seed));
+    let tri = reflectors[t];
+    let nt = tri.normal_area.xyz;
+    if (dot(nt, x - tri.v0.xyz) <= 0.0) {
+        return vec3f(0.0);
+    }
+    let u1 = ref_uniform(seed);
+    let u2 = ref_uniform(seed);
+    let m = materials[u32(tri.v0.w)];
+    // 1 / P(triangle).
+    let inv_pick = frame.params.w / tri.normal_area.w;
+    let a = normalize(tri.v0.xyz - x);
+    let b = normalize(tri.v1.xyz - x);
+    let c = normalize(tri.v2.xyz - x);
+    let omega = abs(2.0 * atan2(dot(a, cross(b, c)), 1.0 + dot(a, b) + dot(b, c) + dot(c, a)));
+    var w: vec3f;
+    var y: vec3f;
+    var weight: f32; // 1 / pdf in solid angle, times 1 / P(triangle)
+    if (omega > 0.01) {
+        w = ref_sample_spherical_triangle(a, b, c, omega, u1, u2);
+        let dist = dot(nt, tri.v0.xyz - x) / dot(nt, w);
+        y = x + w * dist;
+        weight = omega * inv_pick;
+    } else {
+        let r1 = sqrt(u1);
+        y = tri.v0.xyz * (1.0 - r1) + tri.v1.xyz * (r1 * (1.0 - u2)) + tri.v2.xyz * (r1 * u2);
+        let d = y - x;
+        let dist2 = dot(d, d);
+        w = d * inverseSqrt(dist2);
+        // Area to solid angle: cos_y / d².
+        weight = max(-dot(nt, w), 0.0) / dist2 * tri.normal_area.w * inv_pick;
+    }
+    if (dot(n, w) <= 0.0 || dot(nt, w) >= 0.0) {
+        return vec3f(0.0);
+    }
+    return ref_reflected(y, nt, w, m) * brdf_eval_cos(n, w, o, albedo, f0, alpha) * weight;
 }

@@ -1,6 +1,7 @@
 //! The `sgltc` command line: thin wrappers over the library.
 
 mod bench_accuracy;
+mod compare;
 mod debug_pixel;
 mod integrate;
 pub mod json;
@@ -74,6 +75,17 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Error image |a − b| of two linear (PFM) renders, and their RMSE and relative RMSE
+    Compare {
+        a: PathBuf,
+        /// The reference
+        b: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        /// Top of the colour scale (default: the largest error)
+        #[arg(long)]
+        scale: Option<f64>,
+    },
     /// Write the built-in scene (OBJ, MTL, scene.json) into a folder
     MakeDefaultScene { dir: PathBuf },
     /// One pixel's indirect light from the shader and from the f64 mirror of its chain
@@ -116,6 +128,7 @@ pub fn main() -> ExitCode {
             hdr: hdr.as_deref(),
         }),
         Command::MakeDefaultScene { dir } => scene_files::run(&dir),
+        Command::Compare { a, b, out, scale } => compare::run(&a, &b, &out, scale),
         Command::DebugPixel { scene, size, x, y, cases } => {
             debug_pixel::run(scene.as_deref(), &size, x, y, cases.as_deref())
         }

@@ -10,6 +10,8 @@ pub struct Gpu {
     pub info: wgpu::AdapterInfo,
     /// Whether timestamp queries can time passes on the GPU itself.
     pub timestamps: bool,
+    /// Validation errors reported by wgpu, kept instead of wgpu's default panic.
+    errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
 }
 
 #[derive(Debug)]
@@ -73,7 +75,14 @@ impl Gpu {
             })
             .await
             .map_err(|e| GpuError::Device(e.to_string()))?;
-        Ok(Gpu { adapter, device, queue, info, timestamps })
+        let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
+        Ok(Gpu { adapter, device, queue, info, timestamps, errors })
     }
 
     /// Blocking [`Gpu::new`] for native command-line use.
@@ -85,6 +94,14 @@ impl Gpu {
     /// One line naming the adapter, e.g. `llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan, Cpu)`.
     pub fn describe(&self) -> String {
         format!("{} ({:?}, {:?})", self.info.name, self.info.backend, self.info.device_type)
+    }
+
+    /// The first wgpu error since the last call, if any.
+    pub fn take_error(&self) -> Option<String> {
+        let mut v = self.errors.lock().ok()?;
+        let first = v.first().cloned();
+        v.clear();
+        first
     }
 
     /// Waits for all submitted work.

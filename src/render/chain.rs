@@ -42,9 +42,11 @@ pub struct Receiver {
     pub alpha: f64,
 }
 
+/// `brdf_schlick` of `wgsl/brdf.wgsl`: F90 = saturate(50 · mean(F0)).
 fn schlick(f0: DVec3, c: f64) -> DVec3 {
     let m = 1.0 - c.clamp(0.0, 1.0);
-    f0 + (DVec3::ONE - f0) * m.powi(5)
+    let f90 = (50.0 * (f0.x + f0.y + f0.z) / 3.0).clamp(0.0, 1.0);
+    f0 + (DVec3::splat(f90) - f0) * m.powi(5)
 }
 
 fn smith_g1(c: f64, alpha: f64) -> f64 {

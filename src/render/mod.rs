@@ -365,7 +365,7 @@ impl Renderer {
         self.pipelines.encode_shade(&mut encoder, &self.targets, settings.mode.shader_index());
         self.pipelines.encode_tonemap(&mut encoder, &self.targets);
         gpu.queue.submit([encoder.finish()]);
-        Ok(())
+        gpu_check(gpu)
     }
 
     /// Renders until the reference has `samples` samples per pixel (other modes: one frame).
@@ -438,6 +438,14 @@ impl Renderer {
     /// The display texture, for the viewer.
     pub fn display_view(&self) -> &wgpu::TextureView {
         &self.targets.ldr.view
+    }
+}
+
+/// Turns a wgpu validation error into a [`RenderError`].
+fn gpu_check(gpu: &Gpu) -> Result<(), RenderError> {
+    match gpu.take_error() {
+        Some(e) => Err(RenderError(format!("GPU error: {e}"))),
+        None => Ok(()),
     }
 }
 

@@ -145,3 +145,21 @@ fn obj_text() -> String {
     w.triangles(&tris);
     w.text
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_assets_are_what_the_generator_writes() {
+        let g = generate();
+        assert_eq!(
+            g[0].1, EMBEDDED_OBJ,
+            "assets/default_scene/room.obj: run `sgltc make-default-scene assets/default_scene`"
+        );
+        assert_eq!(g[1].1, EMBEDDED_MTL, "assets/default_scene/room.mtl is stale");
+        assert_eq!(g[2].1, EMBEDDED_SCENE, "assets/default_scene/scene.json is stale");
+        let scene = load().unwrap();
+        assert_eq!(scene.meshes.iter().filter(|m| m.reflector).count(), 2, "floor and red wall reflect");
+    }
+}

@@ -1,0 +1,64 @@
+//! `sgltc compare A.pfm B.pfm --out err.png`: the error image |a − b| with a colour map and
+//! a scale bar, and RMSE and relative RMSE (against B, the reference).
+
+use super::Failure;
+use sgltc::plot::{write_png_atomic, Colormap, Heatmap};
+use sgltc::render::output::HdrImage;
+use std::path::Path;
+
+/// RMSE over all pixels and channels, and RMSE / RMS(b).
+pub fn rmse(a: &HdrImage, b: &HdrImage) -> (f64, f64) {
+    let n = (a.rgb.len() * 3).max(1) as f64;
+    let (mut se, mut ss) = (0.0, 0.0);
+    for (p, q) in a.rgb.iter().zip(&b.rgb) {
+        for c in 0..3 {
+            se += (p[c] as f64 - q[c] as f64).powi(2);
+            ss += (q[c] as f64).powi(2);
+        }
+    }
+    let rmse = (se / n).sqrt();
+    (rmse, if ss > 0.0 { rmse / (ss / n).sqrt() } else { f64::INFINITY })
+}
+
+fn load(path: &Path) -> Result<HdrImage, Failure> {
+    let bytes = std::fs::read(path).map_err(|e| Failure::Input(format!("cannot read {}: {e}", path.display())))?;
+    HdrImage::from_pfm(&bytes, &path.display().to_string()).map_err(Failure::Input)
+}
+
+pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Failure> {
+    super::render::check_writable(out)?;
+    let (ia, ib) = (load(a)?, load(b)?);
+    if (ia.width, ia.height) != (ib.width, ib.height) {
+        return Err(Failure::Input(format!(
+            "{} is {}x{} but {} is {}x{}",
+            a.display(),
+            ia.width,
+            ia.height,
+            b.display(),
+            ib.width,
+            ib.height
+        )));
+    }
+    let (rmse, rel) = rmse(&ia, &ib);
+    println!("{{\"rmse\": {rmse}, \"relative_rmse\": {rel}}}");
+    // Per pixel, the mean over channels of |a − b|.
+    let err: Vec<f64> = ia
+        .rgb
+        .iter()
+        .zip(&ib.rgb)
+        .map(|(p, q)| (0..3).map(|c| (p[c] as f64 - q[c] as f64).abs()).sum::<f64>() / 3.0)
+        .collect();
+    let hi = scale.unwrap_or_else(|| err.iter().fold(0.0f64, |m, e| m.max(*e))).max(1e-12);
+    let title = format!("|a - b|, RMSE {rmse:.3e}, relative {rel:.3}");
+    let upscale = (512 / ia.width.max(ia.height)).clamp(1, 8);
+    let img = Heatmap::new(&err, ia.width as usize, ia.height as usize)
+        .map_err(|e| Failure::Runtime(e.to_string()))?
+        .colormap(Colormap::Inferno)
+        .range(0.0, hi)
+        .title(title)
+        .upscale(upscale)
+        .render();
+    write_png_atomic(out, &img).map_err(|e| Failure::Input(e.to_string()))?;
+    eprintln!("sgltc: wrote {}", out.display());
+    Ok(())
+}

@@ -1,0 +1,96 @@
+//! `sgltc render` and `sgltc compare` end to end, and their errors on bad input: a clear
+//! message, exit code 2, no panic, and no output file left behind.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn sgltc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sgltc"))
+        .args(args)
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .output()
+        .expect("sgltc runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sgltc-cli-render-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn renders_the_default_scene_and_compares_renders() {
+    let dir = scratch("ok");
+    let (png, a, b, err) = (dir.join("out.png"), dir.join("a.pfm"), dir.join("b.pfm"), dir.join("err.png"));
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    let out = sgltc(&["render", "--size", "40x30", "--output", "indirect", "--hdr", &s(&a), "--out", &s(&png)]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("adapter"), "prints the adapter: {stderr}");
+    let img = image::open(&png).unwrap();
+    assert_eq!((img.width(), img.height()), (40, 30));
+    let out = sgltc(&[
+        "render",
+        "--size",
+        "40x30",
+        "--mode",
+        "ltc",
+        "--output",
+        "indirect",
+        "--hdr",
+        &s(&b),
+        "--out",
+        &s(&png),
+    ]);
+    assert!(out.status.success());
+    let out = sgltc(&["compare", &s(&a), &s(&b), "--out", &s(&err)]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rel = v["relative_rmse"].as_f64().unwrap();
+    assert!(rel > 0.0 && rel < 0.2, "taylor vs ltc relative RMSE {rel}");
+    assert!(image::open(&err).is_ok());
+}
+
+fn fails(args: &[&str], needle: &str, out_file: &Path) {
+    let out = sgltc(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(stderr.contains(needle), "{args:?}: {stderr:?} should mention {needle:?}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out_file.exists(), "{args:?} left {} behind", out_file.display());
+}
+
+#[test]
+fn bad_input_is_reported_without_output() {
+    let dir = scratch("bad");
+    let png = dir.join("out.png");
+    let o = png.to_str().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+    let mtl =
+        write("m.mtl", "newmtl reflector_a\nKd 0.5 0.5 0.5\nKs 0.2 0.2 0.2\nNs 50\nnewmtl plain\nKd 0.5 0.5 0.5\n");
+    let _ = mtl;
+    fails(&["render", "--scene", "/no/such/scene.obj", "--out", o], "cannot read /no/such/scene.obj", &png);
+    let bad = write("bad.obj", "v 0 0 0\nv 1 zero 0\nf 1 2 3\n");
+    fails(&["render", "--scene", &bad, "--out", o], "malformed OBJ", &png);
+    let nomtl = write("nomtl.obj", &format!("mtllib missing.mtl\nusemtl reflector_a\n{tri}"));
+    fails(&["render", "--scene", &nomtl, "--out", o], "missing.mtl", &png);
+    let plain = write("plain.obj", &format!("mtllib m.mtl\nusemtl plain\n{tri}"));
+    fails(&["render", "--scene", &plain, "--out", o], "has no reflectors", &png);
+    let nan = write("nan.obj", &format!("mtllib m.mtl\nusemtl reflector_a\n{tri}v nan 0 0\nf 1 2 4\n"));
+    fails(&["render", "--scene", &nan, "--out", o], "NaN", &png);
+    let json = write("scene.json", "{\"obj\": \"plain.obj\", \"camera\": [1, 2]}");
+    fails(&["render", "--scene", &json, "--out", o], "malformed scene file", &png);
+    fails(&["render", "--size", "0x10", "--out", o], "--size", &png);
+    fails(&["render", "--size", "big", "--out", o], "--size", &png);
+    fails(&["render", "--mode", "magic", "--out", o], "unknown mode", &png);
+    let nowhere = Path::new("/no/such/dir/out.png");
+    fails(&["render", "--size", "8x8", "--out", nowhere.to_str().unwrap()], "cannot write", nowhere);
+    let pfm = write("x.pfm", "not a pfm");
+    fails(&["compare", &pfm, &pfm, "--out", o], "not a colour PFM", &png);
+}

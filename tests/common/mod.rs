@@ -1,0 +1,79 @@
+//! Shared helpers of the rendering tests: the adapter, renderers, synthetic scenes.
+#![allow(dead_code)]
+
+use glam::Vec3;
+use sgltc::gpu::Gpu;
+use sgltc::math::table::SgLtcTable;
+use sgltc::render::{Mode, Output, Renderer, Settings};
+use sgltc::scene::{Camera, Material, Mesh, PointLight, Scene};
+
+/// The adapter wgpu finds (lavapipe in CI). No adapter is a failure, with how to get one.
+pub fn gpu() -> Gpu {
+    Gpu::new_blocking().unwrap_or_else(|e| panic!("{e}"))
+}
+
+pub fn renderer(gpu: &Gpu, scene: Scene, w: u32, h: u32) -> Renderer {
+    Renderer::new(gpu, scene, &SgLtcTable::embedded().unwrap(), w, h).unwrap_or_else(|e| panic!("{e}"))
+}
+
+pub fn settings(mode: Mode, output: Output) -> Settings {
+    Settings { mode, output, exposure: 1.0, reference_samples_per_frame: 16 }
+}
+
+/// Renders and returns linear RGB.
+pub fn hdr(gpu: &Gpu, r: &mut Renderer, mode: Mode, output: Output, spp: u32) -> Vec<[f32; 3]> {
+    r.render_converged(gpu, &settings(mode, output), spp).unwrap();
+    r.read_hdr(gpu).unwrap().rgb
+}
+
+/// RMSE of `a − b` relative to the RMS of `b`.
+pub fn relative_rmse(a: &[[f32; 3]], b: &[[f32; 3]]) -> f64 {
+    let (mut se, mut ss) = (0.0, 0.0);
+    for (p, q) in a.iter().zip(b) {
+        for c in 0..3 {
+            se += (p[c] as f64 - q[c] as f64).powi(2);
+            ss += (q[c] as f64).powi(2);
+        }
+    }
+    (se / ss).sqrt()
+}
+
+pub fn quad(name: &str, material: usize, corners: [Vec3; 4], reflector: bool) -> Mesh {
+    let n = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalize();
+    Mesh {
+        name: name.into(),
+        material,
+        positions: corners.to_vec(),
+        normals: vec![n; 4],
+        indices: vec![0, 1, 2, 0, 2, 3],
+        reflector,
+    }
+}
+
+/// A glossy wall (reflector, z = 0, facing +z unless `facing_away`) and a diffuse floor tile
+/// (receiver) whose near edge is `distance` in front of it; camera and light in front.
+pub fn wall_and_tile(distance: f32, facing_away: bool) -> Scene {
+    let v = Vec3::new;
+    let mut wall = [v(-1.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(1.0, 2.0, 0.0), v(-1.0, 2.0, 0.0)];
+    if facing_away {
+        wall.reverse();
+    }
+    let (z0, z1) = (distance, distance + 0.6);
+    let tile = [v(-0.3, 0.0, z1), v(0.3, 0.0, z1), v(0.3, 0.0, z0), v(-0.3, 0.0, z0)];
+    let centre = v(0.0, 0.0, 0.5 * (z0 + z1));
+    Scene {
+        meshes: vec![quad("wall", 0, wall, true), quad("tile", 1, tile, false)],
+        materials: vec![
+            Material { name: "reflector_wall".into(), albedo: v(0.6, 0.3, 0.2), f0: v(0.5, 0.5, 0.5), roughness: 0.25 },
+            Material { name: "tile".into(), albedo: v(0.8, 0.8, 0.8), f0: Vec3::ZERO, roughness: 1.0 },
+        ],
+        camera: Camera { eye: centre + v(0.0, 1.2, 0.9), target: centre, up: Vec3::Y, fov_y: 30.0 },
+        lights: vec![PointLight { position: v(0.0, 1.6, 1.6), color: Vec3::ONE, intensity: 6.0 }],
+        reflector_edge: 0.25,
+    }
+}
+
+/// The linear value at the image centre.
+pub fn centre(rgb: &[[f32; 3]], w: u32, h: u32) -> [f32; 3] {
+    rgb[(h / 2 * w + w / 2) as usize]
+}
