@@ -114,7 +114,7 @@ impl Arc {
         let b = b.normalize();
         let c = a.cross(b);
         let sin_len = c.length();
-        if !(sin_len > 0.0) {
+        if sin_len.is_nan() || sin_len <= 0.0 {
             return None;
         }
         let len = sin_len.atan2(a.dot(b));
@@ -133,7 +133,8 @@ impl Arc {
     }
 }
 
-// Gauss–Kronrod 7–15 nodes and weights on [−1, 1].
+// Gauss–Kronrod 7–15 nodes and weights on [−1, 1], as published (QUADPACK).
+#[allow(clippy::excessive_precision)]
 const XGK: [f64; 8] = [
     0.991455371120812639206854697526329,
     0.949107912342758524526189684047851,
@@ -144,6 +145,7 @@ const XGK: [f64; 8] = [
     0.207784955007898467600689403773245,
     0.000000000000000000000000000000000,
 ];
+#[allow(clippy::excessive_precision)]
 const WGK: [f64; 8] = [
     0.022935322010529224963732008058970,
     0.063092092629978553290700663189204,
@@ -154,6 +156,7 @@ const WGK: [f64; 8] = [
     0.204432940075298892414161999234649,
     0.209482141084727828012999174891714,
 ];
+#[allow(clippy::excessive_precision)]
 const WG: [f64; 4] = [
     0.129484966168869693270611432679082,
     0.279705391489276667901467771423780,

@@ -32,7 +32,7 @@ pub fn edge_series<const N: usize>(a: DVec3, b: DVec3, u0: f64) -> [f64; N] {
     let q = a.z * b.z;
     let s = [h2 * u0 + cz2 * u0 * u0, h2 * u0 + 2.0 * cz2 * u0 * u0, cz2 * u0 * u0];
     let mut out = [0.0; N];
-    if !(s[0] > 0.0) {
+    if s[0].is_nan() || s[0] <= 0.0 {
         return out; // a zero-length (or antipodal) edge contributes nothing
     }
     let x = [p * u0 + q, p * u0];

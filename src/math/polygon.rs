@@ -132,7 +132,7 @@ fn orientation(units: &[DVec3]) -> Orientation {
         volume += units[0].dot(e1.cross(e2));
         scale += e1.length() * e2.length();
     }
-    if !(volume.abs() > 1e-12 * scale) {
+    if volume.is_nan() || volume.abs() <= 1e-12 * scale {
         Orientation::Degenerate
     } else if volume > 0.0 {
         Orientation::CounterClockwise

@@ -135,10 +135,7 @@ impl SgLtcTable {
     pub fn taylor(&self, lambda: f64) -> TaylorParams {
         let (i, f) = self.locate(lambda);
         let (e0, e1) = (&self.entries[i], &self.entries[i + 1]);
-        let mut w = [0.0; TAYLOR_TERMS];
-        for k in 0..TAYLOR_TERMS {
-            w[k] = lerp(e0.taylor_w[k], e1.taylor_w[k], f);
-        }
+        let w = std::array::from_fn(|k| lerp(e0.taylor_w[k], e1.taylor_w[k], f));
         TaylorParams {
             u0: lerp(e0.taylor_u0 / e0.lambda, e1.taylor_u0 / e1.lambda, f) * lambda,
             w,
