@@ -41,9 +41,7 @@ impl TaylorFit {
 
 /// The model density (in units of the SG's total) at `cos θ = z`.
 pub fn model(p: &TaylorParams, z: f64) -> f64 {
-    let b: [f64; TAYLOR_TERMS] = lobe_series(z, p.u0);
-    let lobes: f64 = (0..TAYLOR_TERMS).map(|k| p.w[k] * b[k]).sum();
-    lobes + p.solid_w / (4.0 * PI) + p.moment_w * z / PI
+    p.density(z)
 }
 
 /// Fits λ, searching `ln(u0/λ)` near `guess` (the neighbouring entry's optimum) or, with no

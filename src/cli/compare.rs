@@ -49,11 +49,8 @@ pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Fai
         .map(|(p, q)| (0..3).map(|c| (p[c] as f64 - q[c] as f64).abs()).sum::<f64>() / 3.0)
         .collect();
     let hi = scale.unwrap_or_else(|| err.iter().fold(0.0f64, |m, e| m.max(*e))).max(1e-12);
-    let title = format!(
-        "|a - b|, RMSE {}, relative {}",
-        sgltc::plot::format_compact(rmse),
-        sgltc::plot::format_compact(rel)
-    );
+    let title =
+        format!("|a - b|, RMSE {}, relative {}", sgltc::plot::format_compact(rmse), sgltc::plot::format_compact(rel));
     let upscale = (512 / ia.width.max(ia.height)).clamp(1, 8);
     let img = Heatmap::new(&err, ia.width as usize, ia.height as usize)
         .map_err(|e| Failure::Runtime(e.to_string()))?

@@ -1,5 +1,6 @@
 //! The `sgltc` command line: thin wrappers over the library.
 
+mod bench;
 mod bench_accuracy;
 mod compare;
 mod debug_pixel;
@@ -86,6 +87,22 @@ enum Command {
         #[arg(long)]
         scale: Option<f64>,
     },
+    /// Frame cost of every mode on the default scene and on synthetic scenes of N reflector
+    /// triangles, with and without the cost reductions
+    Bench {
+        /// Also write the figures as JSON here, and a plot of time against N beside it
+        #[arg(long, default_value = "bench.json")]
+        json: PathBuf,
+        /// Frames per measurement (the median is reported)
+        #[arg(long, default_value_t = 5)]
+        frames: usize,
+        /// Image size of the measurements
+        #[arg(long, default_value = "512x512")]
+        size: String,
+        /// Largest synthetic scene (reflector triangles)
+        #[arg(long, default_value_t = 16384)]
+        max_triangles: u32,
+    },
     /// Write the built-in scene (OBJ, MTL, scene.json) into a folder
     MakeDefaultScene { dir: PathBuf },
     /// One pixel's indirect light from the shader and from the f64 mirror of its chain
@@ -128,6 +145,7 @@ pub fn main() -> ExitCode {
             hdr: hdr.as_deref(),
         }),
         Command::MakeDefaultScene { dir } => scene_files::run(&dir),
+        Command::Bench { json, frames, size, max_triangles } => bench::run(&json, frames, &size, max_triangles),
         Command::Compare { a, b, out, scale } => compare::run(&a, &b, &out, scale),
         Command::DebugPixel { scene, size, x, y, cases } => {
             debug_pixel::run(scene.as_deref(), &size, x, y, cases.as_deref())

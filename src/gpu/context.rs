@@ -62,6 +62,30 @@ impl Gpu {
         Self::from_adapter(adapter).await
     }
 
+    /// Wraps a device created elsewhere (e.g. by eframe) so the renderer can share it.
+    pub fn from_device(adapter: wgpu::Adapter, device: wgpu::Device, queue: wgpu::Queue) -> Gpu {
+        let info = adapter.get_info();
+        let timestamps = device.features().contains(wgpu::Features::TIMESTAMP_QUERY);
+        Self::assemble(adapter, device, queue, info, timestamps)
+    }
+
+    fn assemble(
+        adapter: wgpu::Adapter,
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        info: wgpu::AdapterInfo,
+        timestamps: bool,
+    ) -> Gpu {
+        let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
+        Gpu { adapter, device, queue, info, timestamps, errors }
+    }
+
     pub async fn from_adapter(adapter: wgpu::Adapter) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
         let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
@@ -75,14 +99,7 @@ impl Gpu {
             })
             .await
             .map_err(|e| GpuError::Device(e.to_string()))?;
-        let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
-        let sink = errors.clone();
-        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
-            if let Ok(mut v) = sink.lock() {
-                v.push(e.to_string());
-            }
-        }));
-        Ok(Gpu { adapter, device, queue, info, timestamps, errors })
+        Ok(Self::assemble(adapter, device, queue, info, timestamps))
     }
 
     /// Blocking [`Gpu::new`] for native command-line use.

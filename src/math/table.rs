@@ -50,6 +50,16 @@ pub struct TaylorParams {
     pub moment_w: f64,
 }
 
+impl TaylorParams {
+    /// The method's radial profile, in units of the SG's total, at `cos θ = z`: what it
+    /// integrates over a polygon in place of `exp(λ(z − 1)) / (2π/λ (1 − e^{−2λ}))`.
+    pub fn density(&self, z: f64) -> f64 {
+        let b: [f64; TAYLOR_TERMS] = super::ltc::lobe_series(z, self.u0);
+        let lobes: f64 = (0..TAYLOR_TERMS).map(|k| self.w[k] * b[k]).sum();
+        lobes + self.solid_w / (4.0 * std::f64::consts::PI) + self.moment_w * z / std::f64::consts::PI
+    }
+}
+
 #[derive(Debug)]
 pub enum TableError {
     Parse(String),

@@ -126,6 +126,15 @@ impl Default for Settings {
     }
 }
 
+/// How long a frame took.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameTime {
+    /// Submit to completion, on the CPU clock.
+    pub wall: std::time::Duration,
+    /// The receiver pass on the GPU clock, where timestamp queries exist.
+    pub gpu: Option<std::time::Duration>,
+}
+
 #[derive(Debug)]
 pub struct RenderError(pub String);
 
@@ -330,6 +339,32 @@ impl Renderer {
     /// Renders one frame into the HDR and display targets (and, in `reference` mode, adds
     /// `reference_samples_per_frame` samples per pixel first).
     pub fn render(&mut self, gpu: &Gpu, settings: &Settings) -> Result<(), RenderError> {
+        self.render_with(gpu, settings, None)
+    }
+
+    /// [`Renderer::render`], then waits: the wall time of submit-and-wait, and the GPU time
+    /// of the receiver pass (plus reference samples) from timestamp queries where the adapter
+    /// has them.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn render_timed(&mut self, gpu: &Gpu, settings: &Settings) -> Result<FrameTime, RenderError> {
+        let timer = gpu.timestamps.then(|| crate::gpu::context::Timer::new(gpu));
+        let start = std::time::Instant::now();
+        self.render_with(gpu, settings, timer.as_ref())?;
+        gpu.wait().map_err(|e| RenderError(e.to_string()))?;
+        let wall = start.elapsed();
+        let gpu_time = match &timer {
+            Some(t) => Some(t.read(gpu).map_err(|e| RenderError(e.to_string()))?),
+            None => None,
+        };
+        Ok(FrameTime { wall, gpu: gpu_time })
+    }
+
+    fn render_with(
+        &mut self,
+        gpu: &Gpu,
+        settings: &Settings,
+        timer: Option<&crate::gpu::context::Timer>,
+    ) -> Result<(), RenderError> {
         if self.last_mode != Some(settings.mode) {
             self.dirty.reference |= settings.mode == Mode::Reference;
             self.last_mode = Some(settings.mode);
@@ -362,7 +397,10 @@ impl Renderer {
             self.reference_frames += 1;
             self.reference_samples += settings.reference_samples_per_frame.max(1);
         }
-        self.pipelines.encode_shade(&mut encoder, &self.targets, settings.mode.shader_index());
+        self.pipelines.encode_shade(&mut encoder, &self.targets, settings.mode.shader_index(), timer);
+        if let Some(t) = timer {
+            t.resolve(&mut encoder);
+        }
         self.pipelines.encode_tonemap(&mut encoder, &self.targets);
         gpu.queue.submit([encoder.finish()]);
         gpu_check(gpu)

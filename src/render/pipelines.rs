@@ -481,12 +481,18 @@ impl Pipelines {
         pass.dispatch_workgroups(targets.width.div_ceil(8), targets.height.div_ceil(8), 1);
     }
 
-    pub fn encode_shade(&self, encoder: &mut wgpu::CommandEncoder, targets: &Targets, method: usize) {
-        self.fullscreen_pass(encoder, &targets.hdr.view, &self.shade[method], self.shade_bind.as_ref());
+    pub fn encode_shade(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &Targets,
+        method: usize,
+        timer: Option<&crate::gpu::context::Timer>,
+    ) {
+        self.fullscreen_pass(encoder, &targets.hdr.view, &self.shade[method], self.shade_bind.as_ref(), timer);
     }
 
     pub fn encode_tonemap(&self, encoder: &mut wgpu::CommandEncoder, targets: &Targets) {
-        self.fullscreen_pass(encoder, &targets.ldr.view, &self.tonemap, self.tonemap_bind.as_ref());
+        self.fullscreen_pass(encoder, &targets.ldr.view, &self.tonemap, self.tonemap_bind.as_ref(), None);
     }
 
     fn fullscreen_pass(
@@ -495,6 +501,7 @@ impl Pipelines {
         view: &wgpu::TextureView,
         pipeline: &wgpu::RenderPipeline,
         bind: Option<&wgpu::BindGroup>,
+        timer: Option<&crate::gpu::context::Timer>,
     ) {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("fullscreen"),
@@ -504,6 +511,7 @@ impl Pipelines {
                 resolve_target: None,
                 ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
             })],
+            timestamp_writes: timer.map(|t| t.render_writes()),
             ..Default::default()
         });
         pass.set_pipeline(pipeline);
