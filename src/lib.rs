@@ -5,8 +5,11 @@
 //! - [`gpu`]: the same integrals in WGSL (`wgsl/`), run through wgpu.
 
 pub mod accuracy;
+pub mod app;
 pub mod gpu;
 pub mod math;
 pub mod plot;
 pub mod render;
 pub mod scene;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

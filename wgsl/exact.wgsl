@@ -5,12 +5,12 @@
 // uses fixed Gauss–Legendre rules: upper arcs in s with τ = σ sinh s (σ the width of the
 // peak at τ = 0, split there), lower arcs (smooth, and negligible once λ is large) in τ.
 
-var<private> EXACT_GL_X: array<f32, 8> = array<f32, 8>(
-    0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
-    0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499);
-var<private> EXACT_GL_W: array<f32, 8> = array<f32, 8>(
-    0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
-    0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541);
+// The 16-point Gauss–Legendre rule on [-1, 1]: nodes ±x_i, weights w_i, i = 0..7, applied
+// unrolled rather than in a loop (lavapipe caps the loop iterations of an invocation).
+const EXACT_GL_X0: vec4f = vec4f(0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438);
+const EXACT_GL_X1: vec4f = vec4f(0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499);
+const EXACT_GL_W0: vec4f = vec4f(0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767);
+const EXACT_GL_W1: vec4f = vec4f(0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541);
 
 // (1 - e^{-x}) / x
 fn exact_phi1(x: f32) -> f32 {
@@ -67,21 +67,34 @@ fn exact_rho2(arc: ExactArc, tau: f32) -> f32 {
 }
 
 // ∫ over τ in [t0, t1] of n_z F/ρ², with τ = σ sinh s.
+fn exact_upper_node(arc: ExactArc, s: f32, sigma: f32, lambda: f32) -> f32 {
+    let tau = sigma * sinh(s);
+    let z = arc.mz * cos(tau);
+    return sigma * cosh(s) * exact_upper_kernel(z, exact_rho2(arc, tau), lambda);
+}
+
+fn exact_upper_pair(arc: ExactArc, mid: f32, half: f32, x: f32, sigma: f32, lambda: f32) -> f32 {
+    return exact_upper_node(arc, mid - half * x, sigma, lambda) + exact_upper_node(arc, mid + half * x, sigma, lambda);
+}
+
 fn exact_upper_piece(arc: ExactArc, t0: f32, t1: f32, sigma: f32, lambda: f32) -> f32 {
     let s0 = asinh(t0 / sigma);
     let s1 = asinh(t1 / sigma);
     let mid = 0.5 * (s0 + s1);
     let half = 0.5 * (s1 - s0);
-    var sum = 0.0;
-    for (var i = 0u; i < 8u; i++) {
-        for (var sgn = -1.0; sgn <= 1.0; sgn += 2.0) {
-            let s = mid + sgn * half * EXACT_GL_X[i];
-            let tau = sigma * sinh(s);
-            let z = arc.mz * cos(tau);
-            sum += EXACT_GL_W[i] * sigma * cosh(s) * exact_upper_kernel(z, exact_rho2(arc, tau), lambda);
-        }
-    }
-    return arc.nz * sum * half;
+    let a = vec4f(
+        exact_upper_pair(arc, mid, half, EXACT_GL_X0.x, sigma, lambda),
+        exact_upper_pair(arc, mid, half, EXACT_GL_X0.y, sigma, lambda),
+        exact_upper_pair(arc, mid, half, EXACT_GL_X0.z, sigma, lambda),
+        exact_upper_pair(arc, mid, half, EXACT_GL_X0.w, sigma, lambda),
+    );
+    let b = vec4f(
+        exact_upper_pair(arc, mid, half, EXACT_GL_X1.x, sigma, lambda),
+        exact_upper_pair(arc, mid, half, EXACT_GL_X1.y, sigma, lambda),
+        exact_upper_pair(arc, mid, half, EXACT_GL_X1.z, sigma, lambda),
+        exact_upper_pair(arc, mid, half, EXACT_GL_X1.w, sigma, lambda),
+    );
+    return arc.nz * (dot(a, EXACT_GL_W0) + dot(b, EXACT_GL_W1)) * half;
 }
 
 fn exact_upper_arc(a: vec3f, b: vec3f, lambda: f32) -> f32 {
@@ -99,6 +112,14 @@ fn exact_upper_arc(a: vec3f, b: vec3f, lambda: f32) -> f32 {
     return exact_upper_piece(arc, t0, t1, sigma, lambda);
 }
 
+fn exact_lower_node(arc: ExactArc, tau: f32, lambda: f32) -> f32 {
+    return exact_lower_kernel(arc.mz * cos(tau), exact_rho2(arc, tau), lambda);
+}
+
+fn exact_lower_pair(arc: ExactArc, mid: f32, half: f32, x: f32, lambda: f32) -> f32 {
+    return exact_lower_node(arc, mid - half * x, lambda) + exact_lower_node(arc, mid + half * x, lambda);
+}
+
 fn exact_lower_arc(a: vec3f, b: vec3f, lambda: f32) -> f32 {
     let arc = exact_arc(a, b);
     if (arc.len == 0.0) {
@@ -106,15 +127,19 @@ fn exact_lower_arc(a: vec3f, b: vec3f, lambda: f32) -> f32 {
     }
     let mid = arc.tau_a + 0.5 * arc.len;
     let half = 0.5 * arc.len;
-    var sum = 0.0;
-    for (var i = 0u; i < 8u; i++) {
-        for (var sgn = -1.0; sgn <= 1.0; sgn += 2.0) {
-            let tau = mid + sgn * half * EXACT_GL_X[i];
-            let z = arc.mz * cos(tau);
-            sum += EXACT_GL_W[i] * exact_lower_kernel(z, exact_rho2(arc, tau), lambda);
-        }
-    }
-    return arc.nz * sum * half;
+    let p = vec4f(
+        exact_lower_pair(arc, mid, half, EXACT_GL_X0.x, lambda),
+        exact_lower_pair(arc, mid, half, EXACT_GL_X0.y, lambda),
+        exact_lower_pair(arc, mid, half, EXACT_GL_X0.z, lambda),
+        exact_lower_pair(arc, mid, half, EXACT_GL_X0.w, lambda),
+    );
+    let q = vec4f(
+        exact_lower_pair(arc, mid, half, EXACT_GL_X1.x, lambda),
+        exact_lower_pair(arc, mid, half, EXACT_GL_X1.y, lambda),
+        exact_lower_pair(arc, mid, half, EXACT_GL_X1.z, lambda),
+        exact_lower_pair(arc, mid, half, EXACT_GL_X1.w, lambda),
+    );
+    return arc.nz * (dot(p, EXACT_GL_W0) + dot(q, EXACT_GL_W1)) * half;
 }
 
 // ∫_P exp(λ(z - 1)) dω for a local, oriented polygon.

@@ -26,8 +26,9 @@ fn ltc_integral(p: ptr<function, Polygon>, u: f32) -> f32 {
     return sum * LTC_INV_TWO_PI;
 }
 
-// Five Taylor coefficients: t^0..t^3 in `lo`, t^4 in `hi`. Held in registers, not arrays:
-// the recurrences below are unrolled by hand.
+// Five Taylor coefficients: t^0..t^3 in `lo`, t^4 in `hi`. Held in registers, not arrays,
+// and the recurrences below unrolled by hand: no local memory, no loop iterations (which
+// lavapipe caps per invocation).
 struct Series5 {
     lo: vec4f,
     hi: f32,

@@ -37,6 +37,10 @@ struct Frame {
     inv_view_proj: mat4x4f,
     camera: vec4f,
     size: vec4f,   // width, height, 1/width, 1/height
-    counts: vec4u, // lights, reflectors, output (0 full, 1 direct, 2 indirect), frame index
+    counts: vec4u, // lights, reflectors, output (0 full, 1 direct, 2 indirect), reference seed
     params: vec4f, // exposure, shadow bias, reference samples per frame, reflector area
+    cull: vec4f,   // culling on (1) or off (0), ε, tiles per row, list capacity per tile
 }
+
+// Side of a culling tile in pixels.
+const CULL_TILE: u32 = 16u;

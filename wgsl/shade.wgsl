@@ -12,10 +12,13 @@
 // #import direct
 // #import interreflection
 //
-// The receiver pass: for every pixel of the G-buffer, direct lighting plus the one-bounce
-// interreflection from the reflectors, by SG_METHOD (0 ltc, 1 taylor, 2 exact) or, with
-// SG_METHOD = 3, the Monte Carlo reference accumulated by reference_accumulate.wgsl.
-// Writes linear HDR radiance.
+// The receiver passes. `fs_indirect` adds the one-bounce interreflection from reflector
+// triangles [chunk.first, chunk.last) (or those entries of the pixel's culled tile list) to
+// `indirect_sum`, by SG_METHOD (0 ltc, 1 taylor, 2 exact); the renderer issues one such pass
+// per chunk of triangles. The chunks exist because lavapipe (Mesa's llvmpipe) stops every
+// loop of an invocation once their iterations together reach 65535, silently. `fs_compose`
+// then writes direct lighting plus the interreflection (or, in reference mode, the Monte
+// Carlo estimate of reference_accumulate.wgsl) as linear HDR radiance.
 
 const SG_METHOD: u32 = 1u;
 const MAX_POLY_VERTS: u32 = 3u;
@@ -33,6 +36,17 @@ const SG_TABLE_BINDING: u32 = 0u;
 @group(0) @binding(9) var shadow_sampler: sampler_comparison;
 @group(0) @binding(10) var<uniform> shadow_matrices: array<mat4x4f, 24>;
 @group(0) @binding(11) var<storage, read> reference_sum: array<vec4f>;
+@group(0) @binding(12) var<storage, read> tile_counts: array<u32>;
+@group(0) @binding(13) var<storage, read> tile_lists: array<u32>;
+@group(0) @binding(14) var<storage, read_write> indirect_sum: array<vec4f>;
+@group(0) @binding(15) var<uniform> chunk: Chunk;
+
+struct Chunk {
+    first: u32,
+    last: u32,
+    reference: u32,
+    pad: u32,
+}
 
 @vertex
 fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {
@@ -40,32 +54,63 @@ fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {
     return vec4f(uv * 2.0 - 1.0, 0.0, 1.0);
 }
 
-@fragment
-fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
+struct Surface {
+    x: vec3f,
+    n: vec3f,
+    o: vec3f,
+    albedo: vec3f,
+    f0: vec3f,
+    alpha: f32,
+    index: u32,
+    background: bool,
+}
+
+fn surface(pixel: vec4f) -> Surface {
     let px = vec2i(pixel.xy);
     let g = textureLoad(gbuffer_position, px, 0);
+    let index = u32(px.y) * u32(frame.size.x) + u32(px.x);
     if (g.w < 0.0) {
+        return Surface(vec3f(0.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0), vec3f(0.0), 1.0, index, true);
+    }
+    let m = materials[u32(g.w)];
+    let n = normalize(textureLoad(gbuffer_normal, px, 0).xyz);
+    return Surface(g.xyz, n, normalize(frame.camera.xyz - g.xyz), m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w, index, false);
+}
+
+@fragment
+fn fs_indirect(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
+    let s = surface(pixel);
+    if (s.background) {
+        return vec4f(0.0);
+    }
+    var add: vec3f;
+    if (frame.cull.x > 0.0) {
+        add = ir_indirect_culled(s.x, s.n, s.o, s.albedo, s.f0, s.alpha, vec2u(pixel.xy), chunk.first, chunk.last);
+    } else {
+        add = ir_indirect(s.x, s.n, s.o, s.albedo, s.f0, s.alpha, chunk.first, chunk.last);
+    }
+    indirect_sum[s.index] += vec4f(add, 0.0);
+    return vec4f(0.0);
+}
+
+@fragment
+fn fs_compose(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
+    let s = surface(pixel);
+    if (s.background) {
         return vec4f(0.0, 0.0, 0.0, 1.0);
     }
-    let x = g.xyz;
-    let n = normalize(textureLoad(gbuffer_normal, px, 0).xyz);
-    let m = materials[u32(g.w)];
-    let albedo = m.albedo_roughness.rgb;
-    let alpha = m.albedo_roughness.w;
-    let f0 = m.f0.rgb;
-    let o = normalize(frame.camera.xyz - x);
     let output = frame.counts.z;
     var direct = vec3f(0.0);
     if (output != 2u) {
-        direct = direct_light(x, n, o, albedo, f0, alpha);
+        direct = direct_light(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
     }
     var indirect = vec3f(0.0);
     if (output != 1u) {
-        if (SG_METHOD == 3u) {
-            let s = reference_sum[u32(px.y) * u32(frame.size.x) + u32(px.x)];
-            indirect = s.rgb / max(s.w, 1.0);
+        if (chunk.reference != 0u) {
+            let r = reference_sum[s.index];
+            indirect = r.rgb / max(r.w, 1.0);
         } else {
-            indirect = ir_indirect(x, n, o, albedo, f0, alpha);
+            indirect = indirect_sum[s.index].rgb;
         }
     }
     return vec4f(direct + indirect, 1.0);

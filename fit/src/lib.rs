@@ -9,6 +9,7 @@
 //! - [`report`]: the paper's metric and error figures for both.
 
 pub mod figures;
+pub mod ggx;
 pub mod lsq;
 pub mod paper;
 pub mod radial;

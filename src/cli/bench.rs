@@ -1,8 +1,282 @@
-//! `sgltc bench`: frame cost per mode, on the default scene and synthetic scenes.
+//! `sgltc bench`: frame cost of every mode on the default scene and on synthetic scenes of N
+//! reflector triangles, with and without per-tile culling, and what culling costs in error;
+//! plus the time the Monte Carlo reference needs to reach the error of `best`.
+//!
+//! Times are medians over `--frames` frames: GPU time from timestamp queries where the
+//! adapter has them (culling pass + receiver pass), else wall time of submit + wait.
 
+use super::render::parse_size;
 use super::Failure;
+use sgltc::gpu::Gpu;
+use sgltc::math::table::SgLtcTable;
+use sgltc::plot::{write_png_atomic, LinePlot, Series};
+use sgltc::render::{Mode, Output, Renderer, Settings};
+use sgltc::scene::{default_scene, synthetic, Scene};
 use std::path::Path;
+use std::time::Duration;
 
-pub fn run(_json: &Path, _frames: usize, _size: &str, _max_triangles: u32) -> Result<(), Failure> {
-    Err(Failure::Runtime("bench: not written yet".into()))
+/// Default culling budget ε of the benchmark (`Settings::cull`).
+pub const CULL_EPSILON: f32 = 1e-3;
+const COUNTS: [u32; 5] = [64, 256, 1024, 4096, 16384];
+
+/// What `sgltc bench` measures.
+pub struct BenchArgs<'a> {
+    pub json: &'a Path,
+    pub frames: usize,
+    pub size: &'a str,
+    pub max_triangles: u32,
+    pub modes: Vec<Mode>,
+    pub cull: f32,
+    pub reference: bool,
+}
+
+struct Row {
+    scene: String,
+    triangles: u32,
+    mode: Mode,
+    culled: bool,
+    ms: f64,
+    evaluations: f64,
+    error: Option<f64>,
+}
+
+fn fail(e: impl std::fmt::Display) -> Failure {
+    Failure::Runtime(e.to_string())
+}
+
+pub fn run(args: BenchArgs) -> Result<(), Failure> {
+    let BenchArgs { json, frames, size, max_triangles, modes, cull, reference } = args;
+    if !(cull.is_finite() && (0.0..1.0).contains(&cull)) {
+        return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {cull}")));
+    }
+    let (w, h) = parse_size(size)?;
+    let frames = frames.max(1);
+    super::render::check_writable(json)?;
+    let plot_path = json.with_extension("png");
+    let table = SgLtcTable::embedded().map_err(fail)?;
+    let gpu = Gpu::new_blocking().map_err(fail)?;
+    let timing = if gpu.timestamps { "GPU timestamps" } else { "wall time of submit + wait" };
+    println!(
+        "sgltc bench: {w}x{h}, median of {frames} frames, adapter {} ({timing}), culling ε = {cull}",
+        gpu.describe()
+    );
+    let mut sizes = vec![(w, h)];
+    if gpu.info.device_type != wgpu::DeviceType::Cpu && (w, h) != (1920, 1080) {
+        sizes.push((1920, 1080));
+    }
+    let mut rows = Vec::new();
+    for &(w, h) in &sizes {
+        let mut scenes: Vec<(String, Scene)> = vec![("default".into(), default_scene::load().map_err(fail)?)];
+        for &n in COUNTS.iter().filter(|&&n| n <= max_triangles) {
+            scenes.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7)));
+        }
+        for (name, scene) in scenes {
+            eprintln!("bench: {name} at {w}x{h} ...");
+            let mut r = Renderer::new(&gpu, scene, &table, w, h).map_err(fail)?;
+            rows.extend(bench_scene(&gpu, &mut r, &name, frames, &modes, cull)?);
+        }
+    }
+    print_rows(&rows);
+    let reference =
+        if reference { reference_equal_error(&gpu, &table, w.min(256), h.min(256))? } else { serde_json::Value::Null };
+    plot(&rows, &modes, w, h, &plot_path)?;
+    let doc = serde_json::json!({
+        "adapter": gpu.describe(),
+        "timing": timing,
+        "size": [w, h],
+        "frames": frames,
+        "cull_epsilon": cull,
+        "rows": rows.iter().map(|r| serde_json::json!({
+            "scene": r.scene, "reflector_triangles": r.triangles, "mode": r.mode.name(), "culled": r.culled,
+            "ms_per_frame": r.ms, "pixel_triangle_evaluations": r.evaluations,
+            "evaluations_per_second": r.evaluations / (r.ms * 1e-3), "relative_rmse_vs_unculled": r.error,
+        })).collect::<Vec<_>>(),
+        "reference_equal_error": reference,
+    });
+    super::write_atomic(json, serde_json::to_string_pretty(&doc).map_err(fail)?.as_bytes())?;
+    eprintln!("bench: wrote {} and {}", json.display(), plot_path.display());
+    Ok(())
+}
+
+fn settings(mode: Mode, cull: Option<f32>) -> Settings {
+    Settings { mode, output: Output::Full, cull, ..Default::default() }
+}
+
+/// Median frame time of `frames` frames (culling redone every frame, as when the view moves).
+fn median_ms(gpu: &Gpu, r: &mut Renderer, s: &Settings, frames: usize) -> Result<f64, Failure> {
+    let mut t = Vec::new();
+    for _ in 0..frames {
+        r.invalidate_culling();
+        let ft = r.render_timed(gpu, s).map_err(fail)?;
+        t.push(ft.gpu.unwrap_or(ft.wall));
+    }
+    t.sort();
+    Ok(t[t.len() / 2].as_secs_f64() * 1e3)
+}
+
+fn bench_scene(
+    gpu: &Gpu,
+    r: &mut Renderer,
+    name: &str,
+    frames: usize,
+    modes: &[Mode],
+    eps: f32,
+) -> Result<Vec<Row>, Failure> {
+    let n = r.reflector_count();
+    let (w, h) = r.size();
+    // Shadows, radiance and G-buffer once, outside the timings.
+    r.render(gpu, &settings(Mode::Ltc, None)).map_err(fail)?;
+    gpu.wait().map_err(fail)?;
+    let mut rows = Vec::new();
+    for &mode in modes {
+        let unculled_ms = median_ms(gpu, r, &settings(mode, None), frames)?;
+        let full = indirect(gpu, r, mode, None)?;
+        let culled_ms = median_ms(gpu, r, &settings(mode, Some(eps)), frames)?;
+        let culled = indirect(gpu, r, mode, Some(eps))?;
+        let kept: f64 = r.read_tile_counts(gpu).map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
+        let error = super::compare::rmse(&culled, &full).1;
+        eprintln!("bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {error:.2e})", mode.name());
+        let all = (w * h) as f64 * n as f64;
+        rows.push(Row {
+            scene: name.into(),
+            triangles: n,
+            mode,
+            culled: false,
+            ms: unculled_ms,
+            evaluations: all,
+            error: None,
+        });
+        rows.push(Row {
+            scene: name.into(),
+            triangles: n,
+            mode,
+            culled: true,
+            ms: culled_ms,
+            evaluations: kept,
+            error: Some(error),
+        });
+    }
+    Ok(rows)
+}
+
+fn indirect(
+    gpu: &Gpu,
+    r: &mut Renderer,
+    mode: Mode,
+    cull: Option<f32>,
+) -> Result<sgltc::render::output::HdrImage, Failure> {
+    r.invalidate_culling();
+    r.render(gpu, &Settings { output: Output::Indirect, ..settings(mode, cull) }).map_err(fail)?;
+    gpu.wait().map_err(fail)?;
+    r.read_hdr(gpu).map_err(fail)
+}
+
+fn find<'a>(rows: &'a [Row], scene: &str, mode: Mode, culled: bool) -> Option<&'a Row> {
+    rows.iter().find(|r| r.scene == scene && r.mode == mode && r.culled == culled)
+}
+
+fn print_rows(rows: &[Row]) {
+    println!();
+    println!(
+        "{:<18} {:>7} {:<7} {:>12} {:>12} {:>10} {:>11} {:>10}",
+        "scene", "N", "mode", "ms/frame", "culled ms", "speed-up", "kept/all", "cull err"
+    );
+    for r in rows.iter().filter(|r| !r.culled) {
+        let c = find(rows, &r.scene, r.mode, true);
+        println!(
+            "{:<18} {:>7} {:<7} {:>12.1} {:>12.1} {:>10.2} {:>11.4} {:>10.2e}",
+            r.scene,
+            r.triangles,
+            r.mode.name(),
+            r.ms,
+            c.map_or(f64::NAN, |c| c.ms),
+            c.map_or(f64::NAN, |c| r.ms / c.ms),
+            c.map_or(f64::NAN, |c| c.evaluations / r.evaluations),
+            c.and_then(|c| c.error).unwrap_or(f64::NAN)
+        );
+    }
+    println!();
+    println!("cost per pixel-triangle evaluation, unculled, same run:");
+    let mut scenes: Vec<&str> = rows.iter().map(|r| r.scene.as_str()).collect();
+    scenes.dedup();
+    for s in scenes {
+        let per = |m| find(rows, s, m, false).map(|r| r.ms * 1e6 / r.evaluations);
+        if let (Some(l), Some(t), Some(e)) = (per(Mode::Ltc), per(Mode::Taylor), per(Mode::Exact)) {
+            println!(
+                "  {s:<18} ltc {l:.2} ns, taylor {t:.2} ns, exact {e:.2} ns; ltc/exact {:.3}, best/ltc {:.2}",
+                l / e,
+                t / l
+            );
+        }
+    }
+}
+
+fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(), Failure> {
+    let mut plot = LinePlot::new()
+        .title(format!("Frame time vs reflector triangles ({w}x{h}, synthetic panel field)"))
+        .x_label("reflector triangles")
+        .y_label("ms per frame")
+        .log_x(true)
+        .log_y(true);
+    let colours = [[220, 60, 40], [30, 110, 220], [40, 160, 60]];
+    for (mode, colour) in modes.iter().zip(colours) {
+        for culled in [false, true] {
+            let pts: Vec<(f64, f64)> = rows
+                .iter()
+                .filter(|r| r.scene.starts_with("synthetic") && r.mode == *mode && r.culled == culled)
+                .map(|r| (r.triangles as f64, r.ms))
+                .collect();
+            let label = format!("{}{}", mode.name(), if culled { ", culled" } else { "" });
+            let s = Series::new(label, pts).color(colour);
+            plot = plot.series(if culled { s.dashed() } else { s });
+        }
+    }
+    write_png_atomic(path, &plot.render(820, 520)).map_err(|e| Failure::Input(e.to_string()))
+}
+
+/// On the default scene: the error of `best` against a converged reference, and how long
+/// a second, independent reference run takes to get as close (equal-error time).
+fn reference_equal_error(gpu: &Gpu, table: &SgLtcTable, w: u32, h: u32) -> Result<serde_json::Value, Failure> {
+    const TRUTH_SPP: u32 = 8192;
+    eprintln!("bench: reference at {w}x{h}, {TRUTH_SPP} spp for the ground truth ...");
+    let mut r = Renderer::new(gpu, default_scene::load().map_err(fail)?, table, w, h).map_err(fail)?;
+    let base = Settings { output: Output::Indirect, reference_samples_per_frame: 64, ..Default::default() };
+    r.render_converged(gpu, &Settings { mode: Mode::Reference, reference_seed: 1, ..base }, TRUTH_SPP).map_err(fail)?;
+    let truth = r.read_hdr(gpu).map_err(fail)?;
+    let best_ms = median_ms(gpu, &mut r, &Settings { mode: Mode::Taylor, output: Output::Full, ..base }, 3)?;
+    r.render(gpu, &Settings { mode: Mode::Taylor, ..base }).map_err(fail)?;
+    gpu.wait().map_err(fail)?;
+    let best_error = super::compare::rmse(&r.read_hdr(gpu).map_err(fail)?, &truth).1;
+    let reference = Settings { mode: Mode::Reference, reference_seed: 2, reference_samples_per_frame: 4, ..base };
+    let mut elapsed = Duration::ZERO;
+    let mut checkpoints = Vec::new();
+    let mut next = 4;
+    loop {
+        let ft = r.render_timed(gpu, &reference).map_err(fail)?;
+        elapsed += ft.gpu.unwrap_or(ft.wall);
+        let spp = r.reference_samples();
+        if spp >= next {
+            let e = super::compare::rmse(&r.read_hdr(gpu).map_err(fail)?, &truth).1;
+            checkpoints.push(serde_json::json!({"spp": spp, "ms": elapsed.as_secs_f64() * 1e3, "relative_rmse": e}));
+            eprintln!(
+                "bench: reference {spp} spp, {:.0} ms, relative RMSE {e:.4} (best: {best_error:.4})",
+                elapsed.as_secs_f64() * 1e3
+            );
+            if e <= best_error || spp >= TRUTH_SPP / 2 {
+                let reached = e <= best_error;
+                let ms = elapsed.as_secs_f64() * 1e3;
+                println!(
+                    "\nreference vs best on the default scene ({w}x{h}): best's relative RMSE vs converged reference {best_error:.4} in {best_ms:.1} ms; \
+                     the reference {} it after {spp} spp, {ms:.0} ms: equal-error speed-up {:.1}×",
+                    if reached { "reaches" } else { "has not reached" },
+                    ms / best_ms
+                );
+                return Ok(serde_json::json!({
+                    "size": [w, h], "truth_spp": TRUTH_SPP, "best_relative_rmse": best_error, "best_ms": best_ms,
+                    "reference_spp": spp, "reference_ms": ms, "reached": reached, "speedup": ms / best_ms, "checkpoints": checkpoints,
+                }));
+            }
+            next *= 2;
+        }
+    }
 }

@@ -2,12 +2,13 @@
 
 mod bench;
 mod bench_accuracy;
-mod compare;
+pub mod compare;
 mod debug_pixel;
 mod integrate;
 pub mod json;
 mod render;
 mod scene_files;
+mod view;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -72,6 +73,9 @@ enum Command {
         /// Also write linear radiance as PFM
         #[arg(long)]
         hdr: Option<PathBuf>,
+        /// Per-tile culling of reflector triangles with budget ε (e.g. 0.001); off by default
+        #[arg(long)]
+        cull: Option<f32>,
         /// The PNG to write
         #[arg(long)]
         out: PathBuf,
@@ -102,6 +106,50 @@ enum Command {
         /// Largest synthetic scene (reflector triangles)
         #[arg(long, default_value_t = 16384)]
         max_triangles: u32,
+        /// Modes to measure, comma-separated
+        #[arg(long, default_value = "ltc,taylor,exact")]
+        modes: String,
+        /// Culling budget ε of the culled measurements
+        #[arg(long, default_value_t = bench::CULL_EPSILON)]
+        cull: f32,
+        /// Skip the reference's equal-error measurement
+        #[arg(long)]
+        no_reference: bool,
+    },
+    /// The interactive viewer in a window (egui); with --frames N it renders N frames, writes
+    /// its screenshots and exits
+    View {
+        /// Scene file (.json) or OBJ; the built-in room when absent
+        #[arg(long)]
+        scene: Option<PathBuf>,
+        #[arg(long, default_value = "320x240")]
+        size: String,
+        /// ltc (the paper), taylor or best, exact, reference (progressive Monte Carlo)
+        #[arg(long, default_value = "best")]
+        mode: String,
+        /// full, direct, indirect, or error (|mode − reference| of the indirect light)
+        #[arg(long, default_value = "full")]
+        output: String,
+        /// The second mode of the error output
+        #[arg(long, default_value = "exact")]
+        reference: String,
+        #[arg(long, default_value_t = 1.0)]
+        exposure: f32,
+        /// Run this many frames with an image on screen, then exit
+        #[arg(long)]
+        frames: Option<u32>,
+        /// With --frames: write the image as shown on screen to this PNG
+        #[arg(long)]
+        screenshot: Option<PathBuf>,
+        /// With --frames: write the whole window to this PNG
+        #[arg(long)]
+        window_shot: Option<PathBuf>,
+        /// Change something every frame, to time frames: none, orbit (camera) or light
+        #[arg(long, default_value = "none")]
+        animate: String,
+        /// Per-tile culling of reflector triangles with budget ε (as for render); off by default
+        #[arg(long)]
+        cull: Option<f32>,
     },
     /// Write the built-in scene (OBJ, MTL, scene.json) into a folder
     MakeDefaultScene { dir: PathBuf },
@@ -134,18 +182,68 @@ pub fn main() -> ExitCode {
         Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
             bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
         }
-        Command::Render { scene, mode, output, size, spp, exposure, hdr, out } => render::run(render::RenderArgs {
+        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull } => {
+            render::run(render::RenderArgs {
+                scene: scene.as_deref(),
+                mode: &mode,
+                output: &output,
+                size: &size,
+                spp,
+                exposure,
+                out: &out,
+                hdr: hdr.as_deref(),
+                cull,
+            })
+        }
+        Command::MakeDefaultScene { dir } => scene_files::run(&dir),
+        Command::View {
+            scene,
+            size,
+            mode,
+            output,
+            reference,
+            exposure,
+            frames,
+            screenshot,
+            window_shot,
+            animate,
+            cull,
+        } => view::run(view::ViewArgs {
             scene: scene.as_deref(),
+            size: &size,
             mode: &mode,
             output: &output,
-            size: &size,
-            spp,
+            reference: &reference,
             exposure,
-            out: &out,
-            hdr: hdr.as_deref(),
+            frames,
+            screenshot: screenshot.as_deref(),
+            window_shot: window_shot.as_deref(),
+            animate: &animate,
+            cull,
         }),
-        Command::MakeDefaultScene { dir } => scene_files::run(&dir),
-        Command::Bench { json, frames, size, max_triangles } => bench::run(&json, frames, &size, max_triangles),
+        Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference } => {
+            let modes = modes
+                .split(',')
+                .map(|m| match sgltc::render::Mode::parse(m.trim()) {
+                    Some(sgltc::render::Mode::Reference) | None => {
+                        Err(Failure::Input(format!("--modes takes ltc, taylor, best, exact (got {m:?})")))
+                    }
+                    Some(mode) => Ok(mode),
+                })
+                .collect::<Result<Vec<_>, _>>();
+            match modes {
+                Ok(modes) => bench::run(bench::BenchArgs {
+                    json: &json,
+                    frames,
+                    size: &size,
+                    max_triangles,
+                    modes,
+                    cull,
+                    reference: !no_reference,
+                }),
+                Err(e) => Err(e),
+            }
+        }
         Command::Compare { a, b, out, scale } => compare::run(&a, &b, &out, scale),
         Command::DebugPixel { scene, size, x, y, cases } => {
             debug_pixel::run(scene.as_deref(), &size, x, y, cases.as_deref())

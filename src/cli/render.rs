@@ -19,6 +19,7 @@ pub struct RenderArgs<'a> {
     pub exposure: f32,
     pub out: &'a Path,
     pub hdr: Option<&'a Path>,
+    pub cull: Option<f32>,
 }
 
 pub fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
@@ -32,7 +33,13 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
     Ok((w, h))
 }
 
+/// The scene named on the command line: a file, `synthetic:N` (the benchmark's panel field
+/// of N reflector triangles), or the built-in room.
 pub fn load_scene(path: Option<&Path>) -> Result<Scene, Failure> {
+    if let Some(n) = path.and_then(|p| p.to_str()).and_then(|s| s.strip_prefix("synthetic:")) {
+        let n: u32 = n.parse().map_err(|_| Failure::Input(format!("synthetic:N needs a triangle count, got {n:?}")))?;
+        return Ok(sgltc::scene::synthetic::panel_field(n.max(2), 7));
+    }
     match path {
         Some(p) => file::load(p).map_err(|e| Failure::Input(e.to_string())),
         None => default_scene::load().map_err(|e| Failure::Runtime(e.to_string())),
@@ -67,6 +74,11 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     if !(args.exposure.is_finite() && args.exposure > 0.0) {
         return Err(Failure::Input("--exposure must be a positive number".into()));
     }
+    if let Some(e) = args.cull {
+        if !(e.is_finite() && (0.0..1.0).contains(&e)) {
+            return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {e}")));
+        }
+    }
     check_writable(args.out)?;
     if let Some(p) = args.hdr {
         check_writable(p)?;
@@ -83,8 +95,14 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         mode.name(),
         output.name()
     );
-    let settings =
-        Settings { mode, output, exposure: args.exposure, reference_samples_per_frame: 16.min(args.spp.max(1)) };
+    let settings = Settings {
+        mode,
+        output,
+        exposure: args.exposure,
+        reference_samples_per_frame: 16.min(args.spp.max(1)),
+        cull: args.cull,
+        ..Default::default()
+    };
     renderer.render(&gpu, &settings).map_err(|e| Failure::Runtime(e.to_string()))?;
     gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
     while mode == Mode::Reference && output != Output::Direct && renderer.reference_samples() < args.spp {

@@ -30,11 +30,14 @@ pub const MODULES: &[(&str, &str)] = &[
     ("shade", include_str!("../../wgsl/shade.wgsl")),
     ("reference_accumulate", include_str!("../../wgsl/reference_accumulate.wgsl")),
     ("tonemap", include_str!("../../wgsl/tonemap.wgsl")),
+    ("ggx_ltc", include_str!("../../wgsl/ggx_ltc.wgsl")),
+    ("ggx_batch", include_str!("../../wgsl/ggx_batch.wgsl")),
+    ("cull", include_str!("../../wgsl/cull.wgsl")),
 ];
 
 /// The modules that are entry shaders (they declare what the library modules expect).
 pub const ENTRY_POINTS: &[&str] =
-    &["batch", "gbuffer", "shadow_depth", "radiance", "shade", "reference_accumulate", "tonemap"];
+    &["batch", "gbuffer", "shadow_depth", "radiance", "shade", "reference_accumulate", "tonemap", "cull", "ggx_batch"];
 
 #[derive(Debug, PartialEq)]
 pub struct ShaderError(pub String);

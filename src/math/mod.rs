@@ -16,6 +16,7 @@
 pub mod broad;
 pub mod exact;
 pub mod frame;
+pub mod ggx_ltc;
 pub mod jet;
 pub mod ltc;
 pub mod method;

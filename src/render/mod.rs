@@ -23,7 +23,7 @@ use crate::math::table::SgLtcTable;
 use crate::scene::{Camera, Material, PointLight, Scene};
 use bytemuck::{Pod, Zeroable};
 use gpu_scene::{GpuScene, UploadCounts, MAX_LIGHTS};
-use pipelines::Pipelines;
+use pipelines::{Pipelines, CHUNK_STRIDE};
 use std::fmt;
 use targets::Targets;
 
@@ -118,11 +118,22 @@ pub struct Settings {
     pub exposure: f32,
     /// Reference samples per pixel added by each frame.
     pub reference_samples_per_frame: u32,
+    /// Seeds the reference's random numbers: two seeds give independent estimates.
+    pub reference_seed: u32,
+    /// Per-tile culling of reflector triangles with budget ε (`wgsl/cull.wgsl`), or off.
+    pub cull: Option<f32>,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { mode: Mode::Taylor, output: Output::Full, exposure: 1.0, reference_samples_per_frame: 16 }
+        Settings {
+            mode: Mode::Taylor,
+            output: Output::Full,
+            exposure: 1.0,
+            reference_samples_per_frame: 16,
+            reference_seed: 0,
+            cull: None,
+        }
     }
 }
 
@@ -155,6 +166,7 @@ struct FrameUniform {
     size: [f32; 4],
     counts: [u32; 4],
     params: [f32; 4],
+    cull: [f32; 4],
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -163,7 +175,16 @@ struct Dirty {
     radiance: bool,
     gbuffer: bool,
     reference: bool,
+    cull: bool,
 }
+
+/// Triangles a culling tile can list.
+pub const CULL_CAPACITY: u32 = 2048;
+/// Reflector triangles per receiver pass. lavapipe ends all loops of an invocation once they
+/// have run 65535 iterations together, and one triangle costs up to ~150 inner iterations.
+pub const CHUNK: u32 = 256;
+/// Side of a culling tile (`CULL_TILE` in `wgsl/scene_types.wgsl`).
+pub const CULL_TILE: u32 = 16;
 
 pub struct Renderer {
     scene: Scene,
@@ -175,6 +196,10 @@ pub struct Renderer {
     exposure: wgpu::Buffer,
     table: wgpu::Buffer,
     reference_sum: wgpu::Buffer,
+    tiles: Tiles,
+    last_cull: Option<f32>,
+    indirect_sum: wgpu::Buffer,
+    chunks: wgpu::Buffer,
     reference_frames: u32,
     reference_samples: u32,
     last_mode: Option<Mode>,
@@ -189,6 +214,7 @@ impl Renderer {
         check_size(gpu, width, height)?;
         let device = &gpu.device;
         let gpu_scene = GpuScene::new(device, &scene).map_err(RenderError)?;
+        let gpu_scene_reflectors = gpu_scene.reflector_count;
         let (lo, hi) = scene.bounds();
         let extent = (hi - lo).length().max(1e-3);
         let uniform = |label, size| {
@@ -211,12 +237,28 @@ impl Renderer {
             exposure: uniform("exposure", 16),
             table,
             reference_sum: reference_buffer(device, width, height),
+            tiles: Tiles::new(device, width, height),
+            last_cull: None,
+            indirect_sum: reference_buffer(device, width, height),
+            chunks: chunk_buffer(device, gpu_scene_reflectors),
             reference_frames: 0,
             reference_samples: 0,
             last_mode: None,
-            dirty: Dirty { shadows: true, radiance: true, gbuffer: true, reference: true },
+            dirty: Dirty { shadows: true, radiance: true, gbuffer: true, reference: true, cull: true },
         };
-        r.pipelines.rebind(device, &r.gpu_scene, &r.targets, &r.frame, &r.exposure, &r.table, &r.reference_sum);
+        r.pipelines.rebind(
+            &gpu.device,
+            &r.gpu_scene,
+            &r.targets,
+            &r.frame,
+            &r.exposure,
+            &r.table,
+            &r.reference_sum,
+            &r.tiles,
+            &r.indirect_sum,
+            &r.chunks,
+        );
+        gpu_check(gpu)?;
         Ok(r)
     }
 
@@ -248,6 +290,8 @@ impl Renderer {
         }
         self.targets = Targets::new(&gpu.device, width, height);
         self.reference_sum = reference_buffer(&gpu.device, width, height);
+        self.indirect_sum = reference_buffer(&gpu.device, width, height);
+        self.tiles = Tiles::new(&gpu.device, width, height);
         self.dirty.gbuffer = true;
         self.dirty.reference = true;
         self.rebind(gpu);
@@ -294,6 +338,7 @@ impl Renderer {
         }
         self.scene.reflector_edge = edge;
         self.gpu_scene.set_reflectors(&gpu.device, &self.scene);
+        self.chunks = chunk_buffer(&gpu.device, self.gpu_scene.reflector_count);
         self.dirty.radiance = true;
         self.dirty.reference = true;
         self.rebind(gpu);
@@ -309,6 +354,9 @@ impl Renderer {
             &self.exposure,
             &self.table,
             &self.reference_sum,
+            &self.tiles,
+            &self.indirect_sum,
+            &self.chunks,
         );
     }
 
@@ -325,13 +373,19 @@ impl Renderer {
                 self.gpu_scene.light_count,
                 self.gpu_scene.reflector_count,
                 settings.output.index(),
-                self.reference_frames,
+                self.reference_frames.wrapping_add(settings.reference_seed.wrapping_mul(0x9E37_79B9)),
             ],
             params: [
                 settings.exposure,
                 self.extent * 0.002,
                 settings.reference_samples_per_frame.max(1) as f32,
                 self.gpu_scene.reflector_area,
+            ],
+            cull: [
+                settings.cull.is_some() as u32 as f32,
+                settings.cull.unwrap_or(0.0),
+                self.tiles.across as f32,
+                self.tiles.capacity as f32,
             ],
         }
     }
@@ -388,22 +442,59 @@ impl Renderer {
             self.pipelines.encode_radiance(&mut encoder, self.gpu_scene.reflector_count);
             self.dirty.radiance = false;
         }
+        if self.dirty.radiance || self.dirty.gbuffer {
+            self.dirty.cull = true;
+        }
         if self.dirty.gbuffer {
             self.pipelines.encode_gbuffer(&mut encoder, &self.targets, &self.gpu_scene);
             self.dirty.gbuffer = false;
+        }
+        // The frame time covers culling (when it runs) and the receiver pass.
+        let mut timed_cull = false;
+        if settings.cull.is_some()
+            && settings.mode != Mode::Reference
+            && (self.dirty.cull || self.last_cull != settings.cull)
+        {
+            self.pipelines.encode_cull(&mut encoder, self.tiles.count(), timer.map(|t| t.compute_begin()));
+            timed_cull = timer.is_some();
+            self.dirty.cull = false;
+            self.last_cull = settings.cull;
         }
         if settings.mode == Mode::Reference && settings.output != Output::Direct {
             self.pipelines.encode_reference(&mut encoder, &self.targets);
             self.reference_frames += 1;
             self.reference_samples += settings.reference_samples_per_frame.max(1);
         }
-        self.pipelines.encode_shade(&mut encoder, &self.targets, settings.mode.shader_index(), timer);
-        if let Some(t) = timer {
-            t.resolve(&mut encoder);
+        // Interreflection in chunks of CHUNK triangles (or tile-list entries), then compose.
+        let sum_indirect = settings.mode != Mode::Reference && settings.output != Output::Direct;
+        let total = if settings.cull.is_some() { self.tiles.capacity } else { self.gpu_scene.reflector_count };
+        let chunks = if sum_indirect { total.div_ceil(CHUNK) } else { 0 };
+        let mut ranges = vec![[0, 0, (settings.mode == Mode::Reference) as u32, 0]];
+        ranges.extend((0..chunks).map(|k| [k * CHUNK, (k + 1) * CHUNK, 0, 0]));
+        let mut bytes = vec![0u8; ranges.len() * CHUNK_STRIDE as usize];
+        for (i, r) in ranges.iter().enumerate() {
+            bytes[i * CHUNK_STRIDE as usize..i * CHUNK_STRIDE as usize + 16].copy_from_slice(bytemuck::cast_slice(r));
         }
+        gpu.queue.write_buffer(&self.chunks, 0, &bytes);
+        if sum_indirect {
+            encoder.clear_buffer(&self.indirect_sum, 0, None);
+        }
+        let mut started = timed_cull;
+        for k in 0..chunks {
+            let ts = if started { None } else { timer.map(|t| t.render_begin()) };
+            started |= timer.is_some();
+            self.pipelines.encode_indirect(&mut encoder, &self.targets, settings.mode.shader_index(), k + 1, ts);
+        }
+        let compose_ts = timer.map(|t| if started { t.render_end() } else { t.render_writes() });
+        self.pipelines.encode_compose(&mut encoder, &self.targets, compose_ts);
         self.pipelines.encode_tonemap(&mut encoder, &self.targets);
         gpu.queue.submit([encoder.finish()]);
         gpu_check(gpu)
+    }
+
+    /// Makes the next culled frame rebuild its tile lists, as a moving camera would.
+    pub fn invalidate_culling(&mut self) {
+        self.dirty.cull = true;
     }
 
     /// Renders until the reference has `samples` samples per pixel (other modes: one frame).
@@ -473,9 +564,52 @@ impl Renderer {
             .collect())
     }
 
+    /// Per-tile counts of the triangles culling kept (after a culled frame), and the pixels
+    /// each tile covers: Σ count × pixels is the frame's pixel-triangle evaluations.
+    pub fn read_tile_counts(&self, gpu: &Gpu) -> Result<Vec<(u32, u32)>, RenderError> {
+        let n = self.tiles.count() as u64;
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("tile_counts_readback"),
+            size: n * 4,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        encoder.copy_buffer_to_buffer(&self.tiles.counts, 0, &buffer, 0, n * 4);
+        gpu.queue.submit([encoder.finish()]);
+        let bytes = gpu.read_buffer(&buffer).map_err(|e| RenderError(e.to_string()))?;
+        let (w, h) = self.size();
+        Ok(bytemuck::cast_slice::<u8, u32>(&bytes)
+            .iter()
+            .enumerate()
+            .map(|(i, &c)| {
+                let (tx, ty) = (i as u32 % self.tiles.across, i as u32 / self.tiles.across);
+                let pw = (w - tx * CULL_TILE).min(CULL_TILE);
+                let ph = (h - ty * CULL_TILE).min(CULL_TILE);
+                (c, pw * ph)
+            })
+            .collect())
+    }
+
     /// The display texture, for the viewer.
     pub fn display_view(&self) -> &wgpu::TextureView {
         &self.targets.ldr.view
+    }
+
+    /// The linear HDR target (`Rgba32Float`, `COPY_SRC`), for viewer passes that read the last
+    /// frame (the error view copies it).
+    pub fn hdr_texture(&self) -> &wgpu::Texture {
+        &self.targets.hdr.texture
+    }
+
+    /// Only the display transform, with a new exposure: the HDR image is left as the last
+    /// frame made it, so an exposure change costs one cheap pass instead of a frame.
+    pub fn retonemap(&mut self, gpu: &Gpu, exposure: f32) -> Result<(), RenderError> {
+        gpu.queue.write_buffer(&self.exposure, 0, bytemuck::cast_slice(&[exposure, 0.0, 0.0, 0.0]));
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tonemap") });
+        self.pipelines.encode_tonemap(&mut encoder, &self.targets);
+        gpu.queue.submit([encoder.finish()]);
+        gpu_check(gpu)
     }
 }
 
@@ -493,6 +627,52 @@ fn check_size(gpu: &Gpu, width: u32, height: u32) -> Result<(), RenderError> {
         return Err(RenderError(format!("image size {width}x{height} is not within 1x1 to {max}x{max}")));
     }
     Ok(())
+}
+
+/// Per-tile lists of the culling pass.
+pub(crate) struct Tiles {
+    pub across: u32,
+    pub down: u32,
+    pub capacity: u32,
+    pub counts: wgpu::Buffer,
+    pub lists: wgpu::Buffer,
+}
+
+impl Tiles {
+    fn new(device: &wgpu::Device, width: u32, height: u32) -> Tiles {
+        let (across, down) = (width.div_ceil(CULL_TILE), height.div_ceil(CULL_TILE));
+        let storage = |label, size: u64| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: size.max(4),
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: false,
+            })
+        };
+        let n = (across * down) as u64;
+        Tiles {
+            across,
+            down,
+            capacity: CULL_CAPACITY,
+            counts: storage("tile_counts", n * 4),
+            lists: storage("tile_lists", n * CULL_CAPACITY as u64 * 4),
+        }
+    }
+
+    fn count(&self) -> u32 {
+        self.across * self.down
+    }
+}
+
+/// The chunk uniforms of the receiver passes: entry 0 for composing, one per chunk after it.
+fn chunk_buffer(device: &wgpu::Device, reflectors: u32) -> wgpu::Buffer {
+    let chunks = reflectors.max(CULL_CAPACITY).div_ceil(CHUNK) as u64 + 1;
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("chunks"),
+        size: chunks * pipelines::CHUNK_STRIDE,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
 }
 
 fn reference_buffer(device: &wgpu::Device, width: u32, height: u32) -> wgpu::Buffer {

@@ -2,14 +2,16 @@
 
 use super::gpu_scene::{GpuScene, Vertex, MAX_LIGHTS};
 use super::targets::{Targets, DEPTH_FORMAT, GBUFFER_FORMAT, HDR_FORMAT, LDR_FORMAT};
+use super::Tiles;
 use crate::gpu::shader;
 use wgpu::{BindingType as B, ShaderStages as S};
 
 /// Resolution of each cube-map face of a light's shadow map.
 pub const SHADOW_RESOLUTION: u32 = 512;
 const SHADOW_LAYERS: u32 = 6 * MAX_LIGHTS as u32;
-/// Dynamic-offset stride of the per-face matrices.
+/// Dynamic-offset stride of the per-face matrices and of the chunk uniforms.
 const FACE_STRIDE: u64 = 256;
+pub const CHUNK_STRIDE: u64 = 256;
 
 fn entry(binding: u32, visibility: S, ty: B) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry { binding, visibility, ty, count: None }
@@ -73,7 +75,9 @@ pub struct Pipelines {
     radiance: wgpu::ComputePipeline,
     radiance_layout: wgpu::BindGroupLayout,
     radiance_bind: Option<wgpu::BindGroup>,
-    shade: Vec<wgpu::RenderPipeline>,
+    /// `fs_indirect` per SG_METHOD (ltc, taylor, exact).
+    indirect: Vec<wgpu::RenderPipeline>,
+    compose: wgpu::RenderPipeline,
     shade_layout: wgpu::BindGroupLayout,
     shade_bind: Option<wgpu::BindGroup>,
     reference: wgpu::ComputePipeline,
@@ -82,6 +86,9 @@ pub struct Pipelines {
     tonemap: wgpu::RenderPipeline,
     tonemap_layout: wgpu::BindGroupLayout,
     tonemap_bind: Option<wgpu::BindGroup>,
+    cull: wgpu::ComputePipeline,
+    cull_layout: wgpu::BindGroupLayout,
+    cull_bind: Option<wgpu::BindGroup>,
 }
 
 impl Pipelines {
@@ -260,14 +267,32 @@ impl Pipelines {
                 entry(9, fr, comparison()),
                 entry(10, fr, uniform()),
                 entry(11, fr, storage(true)),
+                entry(12, fr, storage(true)),
+                entry(13, fr, storage(true)),
+                entry(14, fr, storage(false)),
+                entry(
+                    15,
+                    fr,
+                    B::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: true,
+                        min_binding_size: None,
+                    },
+                ),
             ],
         );
         let shade_pl = pipeline_layout(device, &shade_layout);
-        let mut shade = Vec::new();
-        for method in 0..4 {
+        let mut indirect = Vec::new();
+        let silent = wgpu::ColorTargetState { format: HDR_FORMAT, blend: None, write_mask: wgpu::ColorWrites::empty() };
+        let mut compose = None;
+        for method in 0..3 {
             let m = module(device, "shade", &[("SG_METHOD", &format!("{method}u"))])?;
-            shade.push(fullscreen(device, &shade_pl, &m, HDR_FORMAT, "shade"));
+            indirect.push(fullscreen(device, &shade_pl, &m, "fs_indirect", silent.clone(), "indirect"));
+            if method == 1 {
+                compose = Some(fullscreen(device, &shade_pl, &m, "fs_compose", HDR_FORMAT.into(), "compose"));
+            }
         }
+        let compose = compose.ok_or("no compose pipeline")?;
         // Reference accumulation.
         let reference_layout = layout(
             device,
@@ -295,10 +320,35 @@ impl Pipelines {
             compilation_options: Default::default(),
             cache: None,
         });
+        // Per-tile culling.
+        let cull_layout = layout(
+            device,
+            "cull",
+            &[
+                entry(1, cs, uniform()),
+                entry(3, cs, storage(true)),
+                entry(4, cs, storage(true)),
+                entry(5, cs, storage(true)),
+                entry(6, cs, float_texture()),
+                entry(7, cs, float_texture()),
+                entry(12, cs, storage(false)),
+                entry(13, cs, storage(false)),
+            ],
+        );
+        let cm = module(device, "cull", &[])?;
+        let cull = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("cull"),
+            layout: Some(&pipeline_layout(device, &cull_layout)),
+            module: &cm,
+            entry_point: Some("main"),
+            compilation_options: Default::default(),
+            cache: None,
+        });
         // Display transform.
         let tonemap_layout = layout(device, "tonemap", &[entry(0, fr, float_texture()), entry(1, fr, uniform())]);
         let tm = module(device, "tonemap", &[])?;
-        let tonemap = fullscreen(device, &pipeline_layout(device, &tonemap_layout), &tm, LDR_FORMAT, "tonemap");
+        let tonemap =
+            fullscreen(device, &pipeline_layout(device, &tonemap_layout), &tm, "fs", LDR_FORMAT.into(), "tonemap");
         Ok(Pipelines {
             gbuffer,
             gbuffer_layout,
@@ -314,7 +364,8 @@ impl Pipelines {
             radiance,
             radiance_layout,
             radiance_bind: None,
-            shade,
+            indirect,
+            compose,
             shade_layout,
             shade_bind: None,
             reference,
@@ -323,6 +374,9 @@ impl Pipelines {
             tonemap,
             tonemap_layout,
             tonemap_bind: None,
+            cull,
+            cull_layout,
+            cull_bind: None,
         })
     }
 
@@ -337,6 +391,9 @@ impl Pipelines {
         exposure: &wgpu::Buffer,
         table: &wgpu::Buffer,
         reference_sum: &wgpu::Buffer,
+        tiles: &Tiles,
+        indirect_sum: &wgpu::Buffer,
+        chunks: &wgpu::Buffer,
     ) {
         use wgpu::BindingResource as R;
         let bind = |layout: &wgpu::BindGroupLayout, entries: &[(u32, R)]| {
@@ -374,6 +431,23 @@ impl Pipelines {
                 (9, R::Sampler(&self.shadow_sampler)),
                 (10, self.shadow_matrices.as_entire_binding()),
                 (11, reference_sum.as_entire_binding()),
+                (12, tiles.counts.as_entire_binding()),
+                (13, tiles.lists.as_entire_binding()),
+                (14, indirect_sum.as_entire_binding()),
+                (15, R::Buffer(wgpu::BufferBinding { buffer: chunks, offset: 0, size: wgpu::BufferSize::new(16) })),
+            ],
+        ));
+        self.cull_bind = Some(bind(
+            &self.cull_layout,
+            &[
+                (1, frame.as_entire_binding()),
+                (3, scene.materials.as_entire_binding()),
+                (4, scene.reflectors.as_entire_binding()),
+                (5, scene.radiance.as_entire_binding()),
+                (6, R::TextureView(&targets.position.view)),
+                (7, R::TextureView(&targets.normal.view)),
+                (12, tiles.counts.as_entire_binding()),
+                (13, tiles.lists.as_entire_binding()),
             ],
         ));
         self.reference_bind = Some(bind(
@@ -474,6 +548,19 @@ impl Pipelines {
         pass.draw(0..scene.vertex_count, 0..1);
     }
 
+    pub fn encode_cull(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        tiles: u32,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("cull"), timestamp_writes: timestamps });
+        pass.set_pipeline(&self.cull);
+        pass.set_bind_group(0, self.cull_bind.as_ref(), &[]);
+        pass.dispatch_workgroups(tiles.div_ceil(64).max(1), 1, 1);
+    }
+
     pub fn encode_reference(&self, encoder: &mut wgpu::CommandEncoder, targets: &Targets) {
         let mut pass = encoder.begin_compute_pass(&Default::default());
         pass.set_pipeline(&self.reference);
@@ -481,18 +568,40 @@ impl Pipelines {
         pass.dispatch_workgroups(targets.width.div_ceil(8), targets.height.div_ceil(8), 1);
     }
 
-    pub fn encode_shade(
+    /// Adds the triangles of chunk `chunk` (an index into the renderer's chunk uniforms) to
+    /// the indirect sum.
+    pub fn encode_indirect(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         targets: &Targets,
         method: usize,
-        timer: Option<&crate::gpu::context::Timer>,
+        chunk: u32,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
-        self.fullscreen_pass(encoder, &targets.hdr.view, &self.shade[method], self.shade_bind.as_ref(), timer);
+        let offset = chunk * CHUNK_STRIDE as u32;
+        self.fullscreen_pass(
+            encoder,
+            &targets.hdr.view,
+            &self.indirect[method],
+            self.shade_bind.as_ref(),
+            &[offset],
+            timestamps,
+        );
+    }
+
+    /// Direct light plus the indirect sum (or the reference) into the HDR target; chunk
+    /// uniform 0 says which.
+    pub fn encode_compose(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &Targets,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        self.fullscreen_pass(encoder, &targets.hdr.view, &self.compose, self.shade_bind.as_ref(), &[0], timestamps);
     }
 
     pub fn encode_tonemap(&self, encoder: &mut wgpu::CommandEncoder, targets: &Targets) {
-        self.fullscreen_pass(encoder, &targets.ldr.view, &self.tonemap, self.tonemap_bind.as_ref(), None);
+        self.fullscreen_pass(encoder, &targets.ldr.view, &self.tonemap, self.tonemap_bind.as_ref(), &[], None);
     }
 
     fn fullscreen_pass(
@@ -501,7 +610,8 @@ impl Pipelines {
         view: &wgpu::TextureView,
         pipeline: &wgpu::RenderPipeline,
         bind: Option<&wgpu::BindGroup>,
-        timer: Option<&crate::gpu::context::Timer>,
+        offsets: &[u32],
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("fullscreen"),
@@ -511,11 +621,11 @@ impl Pipelines {
                 resolve_target: None,
                 ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
             })],
-            timestamp_writes: timer.map(|t| t.render_writes()),
+            timestamp_writes: timestamps,
             ..Default::default()
         });
         pass.set_pipeline(pipeline);
-        pass.set_bind_group(0, bind, &[]);
+        pass.set_bind_group(0, bind, offsets);
         pass.draw(0..3, 0..1);
     }
 }
@@ -524,7 +634,8 @@ fn fullscreen(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     module: &wgpu::ShaderModule,
-    format: wgpu::TextureFormat,
+    entry: &str,
+    target: wgpu::ColorTargetState,
     label: &str,
 ) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -538,9 +649,9 @@ fn fullscreen(
         },
         fragment: Some(wgpu::FragmentState {
             module,
-            entry_point: Some("fs"),
+            entry_point: Some(entry),
             compilation_options: Default::default(),
-            targets: &[Some(format.into())],
+            targets: &[Some(target)],
         }),
         primitive: Default::default(),
         depth_stencil: None,

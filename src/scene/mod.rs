@@ -9,6 +9,7 @@ pub mod default_scene;
 pub mod file;
 pub mod obj;
 pub mod subdivide;
+pub mod synthetic;
 
 use glam::Vec3;
 use std::fmt;

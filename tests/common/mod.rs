@@ -17,7 +17,7 @@ pub fn renderer(gpu: &Gpu, scene: Scene, w: u32, h: u32) -> Renderer {
 }
 
 pub fn settings(mode: Mode, output: Output) -> Settings {
-    Settings { mode, output, exposure: 1.0, reference_samples_per_frame: 16 }
+    Settings { mode, output, exposure: 1.0, reference_samples_per_frame: 16, ..Default::default() }
 }
 
 /// Renders and returns linear RGB.

@@ -1,0 +1,83 @@
+//! Everything the panel edits. The viewport compares it with what the renderer has and makes
+//! only the calls a change needs: lights and materials are buffer writes, the camera a new
+//! G-buffer, the reflector edge a new subdivision, the size new targets.
+
+use super::options::{ViewOutput, ViewerOptions};
+use super::orbit::Orbit;
+use crate::render::{Mode, Output, Settings};
+use crate::scene::{Material, PointLight, Scene};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Controls {
+    pub mode: Mode,
+    pub output: ViewOutput,
+    /// The second image of the error view.
+    pub error_reference: Mode,
+    /// The error mapped to the top of the colour map (linear radiance).
+    pub error_scale: f32,
+    pub exposure: f32,
+    pub lights: Vec<PointLight>,
+    pub materials: Vec<Material>,
+    /// Which materials belong to reflector meshes (for the panel's labels).
+    pub reflector_material: Vec<bool>,
+    pub reflector_edge: f32,
+    pub width: u32,
+    pub height: u32,
+    pub orbit: Orbit,
+    /// Reference samples per pixel added per frame.
+    pub samples_per_frame: u32,
+    /// The reference stops accumulating here, so an idle viewer goes idle.
+    pub reference_cap: u32,
+    /// λ of the lobe plot.
+    pub plot_lambda: f64,
+    /// Per-tile culling of reflector triangles with this budget ε, or none.
+    pub cull: Option<f32>,
+}
+
+impl Controls {
+    pub fn new(scene: &Scene, options: &ViewerOptions) -> Controls {
+        let mut c = Controls {
+            mode: options.mode,
+            output: options.output,
+            error_reference: options.error_reference,
+            error_scale: 0.05,
+            exposure: options.exposure,
+            lights: Vec::new(),
+            materials: Vec::new(),
+            reflector_material: Vec::new(),
+            reflector_edge: 1.0,
+            width: options.width,
+            height: options.height,
+            orbit: Orbit::from_camera(&scene.camera),
+            samples_per_frame: 16,
+            reference_cap: 1024,
+            plot_lambda: 10.0,
+            cull: options.cull,
+        };
+        c.take_scene(scene);
+        c
+    }
+
+    /// Adopts a newly loaded scene's lights, materials, subdivision and camera; keeps the
+    /// view settings.
+    pub fn take_scene(&mut self, scene: &Scene) {
+        self.lights = scene.lights.clone();
+        self.materials = scene.materials.clone();
+        self.reflector_material =
+            (0..scene.materials.len()).map(|i| scene.meshes.iter().any(|m| m.reflector && m.material == i)).collect();
+        self.reflector_edge = scene.reflector_edge;
+        self.orbit = Orbit::from_camera(&scene.camera);
+    }
+
+    /// The renderer settings of a frame of `mode` and `output`.
+    pub fn settings(&self, mode: Mode, output: Output) -> Settings {
+        Settings {
+            mode,
+            output,
+            exposure: self.exposure,
+            reference_samples_per_frame: self.samples_per_frame.max(1),
+            cull: self.cull,
+            ..Default::default()
+        }
+    }
+}

@@ -1,0 +1,235 @@
+//! The error view on the GPU: the HDR images of two modes, copied out of the renderer, and
+//! a pass that colour-maps `|a − b|` into a display texture. No readback, so the browser
+//! (which cannot block on the GPU) shows it the same way as the native viewer.
+
+use crate::gpu::Gpu;
+use crate::plot::{colormap, Colormap};
+use crate::render::targets::{HDR_FORMAT, LDR_FORMAT};
+use crate::render::Renderer;
+
+/// Which of the two HDR copies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    /// The current mode.
+    A,
+    /// The reference mode.
+    B,
+}
+
+pub struct ErrorView {
+    pub width: u32,
+    pub height: u32,
+    a: wgpu::Texture,
+    b: wgpu::Texture,
+    out: wgpu::Texture,
+    pub out_view: wgpu::TextureView,
+    params: wgpu::Buffer,
+    bind: wgpu::BindGroup,
+    pipeline: wgpu::RenderPipeline,
+}
+
+impl ErrorView {
+    pub fn new(gpu: &Gpu, width: u32, height: u32) -> ErrorView {
+        let device = &gpu.device;
+        let texture = |label, format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let copy_in =
+            wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC;
+        let a = texture("error_a", HDR_FORMAT, copy_in);
+        let b = texture("error_b", HDR_FORMAT, copy_in);
+        let out = texture(
+            "error_out",
+            LDR_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+        );
+        let lut = lut_texture(gpu);
+        let params = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("error_params"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let tex_entry = |binding, filterable| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        };
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("error_view"),
+            entries: &[
+                tex_entry(0, false),
+                tex_entry(1, false),
+                tex_entry(2, true),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 3,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let (va, vb, vl) = (view(&a), view(&b), view(&lut));
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("error_view"),
+            layout: &layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&va) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&vb) },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&vl) },
+                wgpu::BindGroupEntry { binding: 3, resource: params.as_entire_binding() },
+            ],
+        });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("error_view"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("error_view.wgsl").into()),
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("error_view"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("error_view"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[Some(LDR_FORMAT.into())],
+            }),
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            multiview_mask: None,
+            cache: None,
+        });
+        let out_view = view(&out);
+        ErrorView { width, height, a, b, out, out_view, params, bind, pipeline }
+    }
+
+    /// Copies the renderer's last HDR image into `slot`.
+    pub fn capture(&self, gpu: &Gpu, renderer: &Renderer, slot: Slot) {
+        let mut encoder =
+            gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("error_copy") });
+        encoder.copy_texture_to_texture(
+            renderer.hdr_texture().as_image_copy(),
+            self.slot(slot).as_image_copy(),
+            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
+        );
+        gpu.queue.submit([encoder.finish()]);
+    }
+
+    /// Writes the colour-mapped error of the two slots into the output texture.
+    pub fn draw(&self, gpu: &Gpu, scale: f32) {
+        let inv = if scale.is_finite() && scale > 0.0 { 1.0 / scale } else { 1.0 };
+        gpu.queue.write_buffer(&self.params, 0, bytemuck::cast_slice(&[inv, 0.0, 0.0, 0.0]));
+        let mut encoder =
+            gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("error_view") });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("error_view"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.out_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                ..Default::default()
+            });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        gpu.queue.submit([encoder.finish()]);
+    }
+
+    fn slot(&self, slot: Slot) -> &wgpu::Texture {
+        match slot {
+            Slot::A => &self.a,
+            Slot::B => &self.b,
+        }
+    }
+
+    /// RMSE and relative RMSE (against B) of the two slots, read back: native only, where
+    /// blocking on the GPU is allowed.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn rmse(&self, gpu: &Gpu) -> Result<(f64, f64), String> {
+        use crate::render::output::read_hdr;
+        let a = read_hdr(gpu, &self.a, self.width, self.height).map_err(|e| e.to_string())?;
+        let b = read_hdr(gpu, &self.b, self.width, self.height).map_err(|e| e.to_string())?;
+        let n = (a.rgb.len() * 3).max(1) as f64;
+        let (mut se, mut ss) = (0.0, 0.0);
+        for (p, q) in a.rgb.iter().zip(&b.rgb) {
+            for c in 0..3 {
+                se += (p[c] as f64 - q[c] as f64).powi(2);
+                ss += (q[c] as f64).powi(2);
+            }
+        }
+        let rmse = (se / n).sqrt();
+        Ok((rmse, if ss > 0.0 { rmse / (ss / n).sqrt() } else { f64::INFINITY }))
+    }
+
+    /// The output texture (kept alive with the view).
+    pub fn output(&self) -> &wgpu::Texture {
+        &self.out
+    }
+}
+
+/// The inferno map of `sgltc compare`, as a 256×1 texture of sRGB-encoded bytes.
+fn lut_texture(gpu: &Gpu) -> wgpu::Texture {
+    let bytes: Vec<u8> = (0..256)
+        .flat_map(|i| {
+            let [r, g, b] = colormap(Colormap::Inferno, i as f64 / 255.0);
+            [r, g, b, 255]
+        })
+        .collect();
+    let size = wgpu::Extent3d { width: 256, height: 1, depth_or_array_layers: 1 };
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("error_lut"),
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8Unorm,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    gpu.queue.write_texture(
+        texture.as_image_copy(),
+        &bytes,
+        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(256 * 4), rows_per_image: Some(1) },
+        size,
+    );
+    texture
+}

@@ -1,0 +1,191 @@
+//! What the viewer is asked to show at start: from `sgltc view`'s flags natively, from a
+//! JSON string the page passes in the browser. Bad values are errors, never panics.
+
+use crate::render::{Mode, Output};
+use crate::scene::Scene;
+use serde::Deserialize;
+
+/// What the image panel shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewOutput {
+    /// One of the renderer's outputs.
+    Light(Output),
+    /// `|a − b|` of the indirect light of the current mode and a reference mode.
+    Error,
+}
+
+impl ViewOutput {
+    pub const ALL: [ViewOutput; 4] = [
+        ViewOutput::Light(Output::Full),
+        ViewOutput::Light(Output::Direct),
+        ViewOutput::Light(Output::Indirect),
+        ViewOutput::Error,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ViewOutput::Light(o) => o.name(),
+            ViewOutput::Error => "error",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<ViewOutput> {
+        match s {
+            "error" => Some(ViewOutput::Error),
+            _ => Output::parse(s).map(ViewOutput::Light),
+        }
+    }
+}
+
+/// A change applied every frame, so that every frame renders anew (frame-time measurements).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Animate {
+    None,
+    /// The camera turns: G-buffer and receiver pass each frame.
+    Orbit,
+    /// The light moves: shadows, reflector radiance and receiver pass each frame.
+    Light,
+}
+
+impl Animate {
+    pub fn parse(s: &str) -> Option<Animate> {
+        match s {
+            "none" => Some(Animate::None),
+            "orbit" => Some(Animate::Orbit),
+            "light" => Some(Animate::Light),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct ViewerOptions {
+    /// The scene; the built-in room when `None`.
+    pub scene: Option<Scene>,
+    /// Where the scene came from, for the panel.
+    pub scene_label: String,
+    pub width: u32,
+    pub height: u32,
+    pub mode: Mode,
+    pub output: ViewOutput,
+    /// The second mode of the error view.
+    pub error_reference: Mode,
+    pub exposure: f32,
+    /// Stop after this many frames with an image on screen (tests and measurements); run
+    /// until closed when `None`.
+    pub frames: Option<u32>,
+    /// With `frames`: the image as shown on screen, written as PNG before exiting (native).
+    pub screenshot: Option<std::path::PathBuf>,
+    /// With `frames`: the whole window, written as PNG before exiting (native).
+    pub window_shot: Option<std::path::PathBuf>,
+    pub animate: Animate,
+    /// Per-tile culling budget ε (as `sgltc render --cull`), or none.
+    pub cull: Option<f32>,
+}
+
+impl Default for ViewerOptions {
+    fn default() -> Self {
+        ViewerOptions {
+            scene: None,
+            scene_label: "default scene".into(),
+            width: 320,
+            height: 240,
+            mode: Mode::Taylor,
+            output: ViewOutput::Light(Output::Full),
+            error_reference: Mode::Exact,
+            exposure: 1.0,
+            frames: None,
+            screenshot: None,
+            window_shot: None,
+            animate: Animate::None,
+            cull: crate::render::Settings::default().cull,
+        }
+    }
+}
+
+/// The page's options, e.g. `{"width": 160, "height": 120, "mode": "taylor"}`; every field
+/// may be left out.
+#[derive(Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+struct PageOptions {
+    width: Option<u32>,
+    height: Option<u32>,
+    mode: Option<String>,
+    output: Option<String>,
+    reference: Option<String>,
+    exposure: Option<f32>,
+    animate: Option<String>,
+    cull: Option<f32>,
+}
+
+impl ViewerOptions {
+    /// Checks what flags and pages can get wrong; `Err` says which value and why.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.width == 0
+            || self.height == 0
+            || self.width > crate::render::MAX_SIZE
+            || self.height > crate::render::MAX_SIZE
+        {
+            return Err(format!("image size {}x{} is not within 1x1 to 8192x8192", self.width, self.height));
+        }
+        if !(self.exposure.is_finite() && self.exposure > 0.0) {
+            return Err(format!("exposure must be a positive number, got {}", self.exposure));
+        }
+        if self.cull.is_some_and(|e| !(0.0..1.0).contains(&e)) {
+            return Err(format!("the culling budget must be in [0, 1), got {:?}", self.cull));
+        }
+        if self.frames == Some(0) {
+            return Err("frames must be at least 1".into());
+        }
+        Ok(())
+    }
+
+    /// Options from the page's JSON (an empty string means all defaults).
+    pub fn from_json(text: &str) -> Result<ViewerOptions, String> {
+        let page: PageOptions = if text.trim().is_empty() {
+            PageOptions::default()
+        } else {
+            serde_json::from_str(text).map_err(|e| format!("bad viewer options: {e}"))?
+        };
+        let mut o = ViewerOptions::default();
+        o.width = page.width.unwrap_or(o.width);
+        o.height = page.height.unwrap_or(o.height);
+        if let Some(m) = page.mode {
+            o.mode = parse_mode(&m)?;
+        }
+        if let Some(m) = page.reference {
+            o.error_reference = parse_mode(&m)?;
+        }
+        if let Some(s) = page.output {
+            o.output =
+                ViewOutput::parse(&s).ok_or_else(|| format!("unknown output {s:?} (full, direct, indirect, error)"))?;
+        }
+        if let Some(a) = page.animate {
+            o.animate = Animate::parse(&a).ok_or_else(|| format!("unknown animation {a:?} (none, orbit, light)"))?;
+        }
+        o.exposure = page.exposure.unwrap_or(o.exposure);
+        o.cull = page.cull.or(o.cull);
+        o.validate()?;
+        Ok(o)
+    }
+}
+
+pub fn parse_mode(s: &str) -> Result<Mode, String> {
+    Mode::parse(s).ok_or_else(|| format!("unknown mode {s:?} (ltc, taylor, best, exact, reference)"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn page_options() {
+        let o =
+            ViewerOptions::from_json(r#"{"width": 160, "height": 120, "mode": "best", "output": "error"}"#).unwrap();
+        assert_eq!((o.width, o.height, o.mode, o.output), (160, 120, Mode::Taylor, ViewOutput::Error));
+        assert!(ViewerOptions::from_json("").is_ok());
+        assert!(ViewerOptions::from_json(r#"{"mode": "fast"}"#).unwrap_err().contains("fast"));
+        assert!(ViewerOptions::from_json(r#"{"width": 0}"#).is_err());
+        assert!(ViewerOptions::from_json(r#"{"colour": 1}"#).is_err());
+    }
+}

@@ -1,0 +1,50 @@
+//! Packs the GGX LTC table (`src/math/ggx_ltc.rs`) into the uniform buffer layout of
+//! `wgsl/ggx_ltc.wgsl`: a header `(√α_min, alpha_count, view_count, 0)`, then two `vec4`
+//! rows per cell `k = i · view_count + j`: `(m00, m02, m20, m22)` of `M⁻¹` and
+//! `(n1 / u, n2 / u, n1, 0)`, padded to the WGSL array's fixed length (32 KiB in all, within
+//! WebGPU's 64 KiB uniform binding).
+
+use crate::math::ggx_ltc::GgxLtcTable;
+
+/// Cells the uniform can hold (`GGX_TABLE_MAX_CELLS` in WGSL).
+pub const MAX_CELLS: usize = 1024;
+
+pub fn pack(table: &GgxLtcTable) -> Result<Vec<[f32; 4]>, String> {
+    let n = table.cells.len();
+    if n > MAX_CELLS {
+        return Err(format!("GGX LTC table has {n} cells; the GPU layout holds {MAX_CELLS}"));
+    }
+    let mut rows = vec![[0.0f32; 4]; 1 + 2 * MAX_CELLS];
+    rows[0] = [table.sqrt_alpha_min() as f32, table.alpha_count as f32, table.view_count as f32, 0.0];
+    for (k, c) in table.cells.iter().enumerate() {
+        rows[1 + 2 * k] = c.minv.map(|m| m as f32);
+        rows[2 + 2 * k] = [(c.n1 / c.upper) as f32, (c.n2 / c.upper) as f32, c.n1 as f32, 0.0];
+    }
+    Ok(rows)
+}
+
+/// A uniform buffer holding the packed table.
+pub fn create_buffer(device: &wgpu::Device, table: &GgxLtcTable) -> Result<wgpu::Buffer, String> {
+    use wgpu::util::DeviceExt;
+    let rows = pack(table)?;
+    Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("ggx_ltc_table"),
+        contents: bytemuck::cast_slice(&rows),
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn packs_the_embedded_table() {
+        let t = GgxLtcTable::embedded().unwrap();
+        let rows = pack(&t).unwrap();
+        assert_eq!(rows.len(), 1 + 2 * MAX_CELLS);
+        assert_eq!(rows[0][1] as usize * rows[0][2] as usize, t.cells.len());
+        let k = 5 * t.view_count + 7;
+        assert_eq!(rows[1 + 2 * k][3], t.cells[k].minv[3] as f32);
+    }
+}

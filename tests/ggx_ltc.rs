@@ -1,0 +1,255 @@
+//! The WGSL GGX LTC evaluation (`wgsl/ggx_ltc.wgsl`, run through the test entry
+//! `wgsl/ggx_batch.wgsl` on the adapter wgpu finds: lavapipe in CI) agrees with the f64 Rust
+//! mirror (`sgltc::math::ggx_ltc`) to 1e-4 of the directional albedo n1.
+//!
+//! There is no skipping: without an adapter the test fails and says how to install one.
+
+use bytemuck::{Pod, Zeroable};
+use glam::DVec3;
+use sgltc::gpu::{ggx_table, shader, Gpu};
+use sgltc::math::ggx_ltc::GgxLtcTable;
+use wgpu::util::DeviceExt;
+
+const MAX_POLY_VERTS: usize = 8;
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct GpuCase {
+    o_alpha: [f32; 4],
+    f0: [f32; 4],
+    first_vertex: u32,
+    vertex_count: u32,
+    pad: [u32; 2],
+}
+
+/// One case, with every input already rounded to f32 (so that both sides see the same).
+struct Case {
+    vertices: Vec<DVec3>,
+    o: DVec3,
+    alpha: f64,
+    f0: DVec3,
+}
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn dir(&mut self) -> DVec3 {
+        let z = 2.0 * self.next() - 1.0;
+        let phi = std::f64::consts::TAU * self.next();
+        let s = (1.0 - z * z).sqrt();
+        DVec3::new(s * phi.cos(), s * phi.sin(), z)
+    }
+}
+
+fn f32_vec(v: DVec3) -> DVec3 {
+    DVec3::new(v.x as f32 as f64, v.y as f32 as f64, v.z as f32 as f64)
+}
+
+fn cases() -> Vec<Case> {
+    let mut rng = Rng(2024);
+    let mut out = Vec::new();
+    for k in 0..400 {
+        // Convex polygons of 3 to 5 vertices around a random centre (mostly above the
+        // horizon, some straddling it, a few below), at a random distance.
+        let n = if k % 5 == 4 { 3 + (k / 5) % 3 } else { 3 };
+        let mut centre = rng.dir();
+        centre.z = centre.z.abs() * 1.2 - 0.2;
+        let centre = centre.normalize();
+        let (t, b) = sgltc::math::frame::basis(centre);
+        let size = 0.05 + 1.2 * rng.next();
+        let dist = 0.1 + 5.0 * rng.next();
+        let turn = std::f64::consts::TAU * rng.next();
+        let vertices = (0..n)
+            .map(|i| {
+                let a = turn + std::f64::consts::TAU * (i as f64 + 0.25 * rng.next()) / n as f64;
+                f32_vec(dist * (centre + size * (a.cos() * t + a.sin() * b)))
+            })
+            .collect();
+        let mut o = rng.dir();
+        o.z = o.z.abs().max(0.02);
+        let alpha = (0.01 + 1.1 * rng.next()).powi(2).min(1.2);
+        let f0 = if k % 3 == 0 { DVec3::ONE } else { DVec3::new(rng.next(), rng.next(), rng.next()) * 0.3 };
+        out.push(Case { vertices, o: f32_vec(o.normalize()), alpha: alpha as f32 as f64, f0: f32_vec(f0) });
+    }
+    // Edge cases: o along the normal, o below the horizon, a polygon seen edge-on, one
+    // entirely below the horizon, one holding the normal, grazing view.
+    let tri = vec![DVec3::new(0.3, -0.2, 1.0), DVec3::new(0.1, 0.6, 0.9), DVec3::new(-0.5, 0.1, 1.2)];
+    let f0 = DVec3::splat(0.04);
+    out.push(Case { vertices: tri.clone(), o: DVec3::Z, alpha: 0.3, f0 });
+    out.push(Case { vertices: tri.clone(), o: f32_vec(DVec3::new(0.6, 0.0, -0.8)), alpha: 0.3, f0 });
+    out.push(Case { vertices: vec![DVec3::X, DVec3::Y, -DVec3::X], o: DVec3::Z, alpha: 0.5, f0 });
+    let below = vec![DVec3::new(0.1, 0.0, -1.0), DVec3::new(0.0, 0.1, -1.0), DVec3::new(-0.1, -0.1, -1.0)];
+    out.push(Case { vertices: below, o: DVec3::Z, alpha: 0.5, f0 });
+    out.push(Case { vertices: tri.clone(), o: f32_vec(DVec3::new(0.999, 0.0, 0.0447).normalize()), alpha: 0.1, f0 });
+    out
+}
+
+fn gpu() -> Gpu {
+    Gpu::new_blocking().unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Runs `ggx_ltc_batch` on every case; returns RGB per case.
+/// `max_verts` specialises `MAX_POLY_VERTS` (3: the renderer's triangles).
+fn run_gpu(gpu: &Gpu, table: &GgxLtcTable, cases: &[Case], max_verts: usize) -> Vec<[f32; 4]> {
+    let device = &gpu.device;
+    let max = format!("{max_verts}u");
+    let module = shader::create_module(device, "ggx_batch", &[("MAX_POLY_VERTS", &max)]).unwrap();
+    let uniform = |binding| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    };
+    let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    };
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("ggx_batch"),
+        entries: &[uniform(0), uniform(1), storage(2, true), storage(3, true), storage(4, false)],
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("ggx_batch"),
+        bind_group_layouts: &[Some(&layout)],
+        immediate_size: 0,
+    });
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some("ggx_ltc_batch"),
+        layout: Some(&pipeline_layout),
+        module: &module,
+        entry_point: Some("ggx_ltc_batch"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    let mut gpu_cases = Vec::new();
+    let mut verts: Vec<[f32; 4]> = Vec::new();
+    for c in cases {
+        assert!(c.vertices.len() <= max_verts);
+        gpu_cases.push(GpuCase {
+            o_alpha: [c.o.x as f32, c.o.y as f32, c.o.z as f32, c.alpha as f32],
+            f0: [c.f0.x as f32, c.f0.y as f32, c.f0.z as f32, 0.0],
+            first_vertex: verts.len() as u32,
+            vertex_count: c.vertices.len() as u32,
+            pad: [0; 2],
+        });
+        verts.extend(c.vertices.iter().map(|v| [v.x as f32, v.y as f32, v.z as f32, 0.0]));
+    }
+    let init = |label, contents: &[u8], usage| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+    };
+    let table_buf = ggx_table::create_buffer(device, table).unwrap();
+    let params = init("params", bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]), wgpu::BufferUsages::UNIFORM);
+    let case_buf = init("cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
+    let vert_buf = init("vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
+    let size = (cases.len() * 16) as u64;
+    let out = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("results"),
+        size,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("ggx_batch"),
+        layout: &layout,
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: table_buf.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: params.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 2, resource: case_buf.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 3, resource: vert_buf.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
+        ],
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.dispatch_workgroups((cases.len() as u32).div_ceil(64), 1, 1);
+    }
+    encoder.copy_buffer_to_buffer(&out, 0, &readback, 0, size);
+    gpu.queue.submit([encoder.finish()]);
+    let bytes = gpu.read_buffer(&readback).unwrap();
+    if let Some(e) = gpu.take_error() {
+        panic!("wgpu error: {e}");
+    }
+    bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec()
+}
+
+/// Largest `|GPU − Rust| / n1` and its case index; the number of cases that see the lobe.
+fn compare(table: &GgxLtcTable, cases: &[Case], results: &[[f32; 4]]) -> ((f64, usize), usize) {
+    let mut worst = (0.0f64, 0usize);
+    let mut nonzero = 0;
+    for (i, c) in cases.iter().enumerate() {
+        let cpu = table.polygon_integral(&c.vertices, c.o, c.alpha, c.f0);
+        let g = DVec3::new(results[i][0] as f64, results[i][1] as f64, results[i][2] as f64);
+        assert!(g.is_finite(), "case {i}: GPU gave {g}");
+        let n1 = table.lookup(c.alpha, c.o.z.max(0.0)).n1;
+        let err = (g - cpu).abs().max_element() / n1;
+        if cpu.max_element() > 1e-3 * n1 {
+            nonzero += 1;
+        }
+        if err > worst.0 {
+            worst = (err, i);
+        }
+    }
+    (worst, nonzero)
+}
+
+#[test]
+fn wgsl_ggx_ltc_agrees_with_rust() {
+    let gpu = gpu();
+    eprintln!("adapter: {}", gpu.describe());
+    let table = GgxLtcTable::embedded().unwrap();
+    let cases = cases();
+    let results = run_gpu(&gpu, &table, &cases, MAX_POLY_VERTS);
+    let ((err, i), nonzero) = compare(&table, &cases, &results);
+    let c = &cases[i];
+    eprintln!(
+        "max |GPU − Rust| / n1 = {err:.2e} over {} cases ({nonzero} with a visible share of the lobe); worst: case {i}, \
+         alpha {}, cos_o {}",
+        cases.len(),
+        c.alpha,
+        c.o.z
+    );
+    assert!(nonzero > 100, "too few cases see the lobe ({nonzero})");
+    assert!(
+        err <= 1e-4,
+        "case {i}: GPU {:?} vs Rust {}",
+        results[i],
+        table.polygon_integral(&c.vertices, c.o, c.alpha, c.f0)
+    );
+    // The edge cases: o below the horizon, the edge-on and the hidden polygon give zero.
+    let n = cases.len();
+    for k in [n - 4, n - 3, n - 2] {
+        assert_eq!(results[k], [0.0; 4], "edge case {k}");
+    }
+    // The same for triangles with the shader specialised to MAX_POLY_VERTS = 3 (its clipped
+    // polygons hold 6 vertices; two clips of a triangle need 5).
+    let triangles: Vec<Case> = cases.into_iter().filter(|c| c.vertices.len() == 3).collect();
+    let results = run_gpu(&gpu, &table, &triangles, 3);
+    let ((err3, i3), _) = compare(&table, &triangles, &results);
+    eprintln!("triangles, MAX_POLY_VERTS = 3: max |GPU − Rust| / n1 = {err3:.2e} over {}", triangles.len());
+    assert!(err3 <= 1e-4, "triangle case {i3}: GPU {:?}", results[i3]);
+}
