@@ -4,7 +4,8 @@
 //
 // Per triangle T, the polygon T subtends is clipped to the receiver's hemisphere, then:
 // - T's diffuse radiance L_d is a uniform polygonal light: for the diffuse receiver, the
-//   exact Lambert form factor; for the glossy receiver, its warped GGX lobe (an SG) over T;
+//   exact Lambert form factor; for the glossy receiver, the GGX BRDF through its fitted LTC
+//   (Heitz et al. 2016, wgsl/ggx_ltc.wgsl) — no SG on this path;
 // - T's glossy radiance, one SG per light, times the receiver's lobe: for the diffuse
 //   receiver the clamped-cosine SG, for the glossy one the warped GGX lobe, whose smooth
 //   factor F G / (4 n·o) is taken at the lobe's axis. Each product is one SG, integrated
@@ -34,7 +35,10 @@ fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
 struct Receiver {
     x: vec3f,
     n: vec3f,
+    o_local: vec3f,
     albedo: vec3f,
+    f0: vec3f,
+    alpha: f32,
     glossy: bool,
     spec_lobe: Sg,
     spec_h: vec3f,
@@ -49,7 +53,8 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
     let n_l = max(spec_lobe.axis.z, 1e-4);
     let h = normalize(spec_lobe.axis + o_local);
     let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(n_l, n_o, alpha) / (4.0 * n_o));
-    return Receiver(x, n, albedo, max(f0.r, max(f0.g, f0.b)) > 0.0, spec_lobe, spec_h, sg_clamped_cosine(up));
+    let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    return Receiver(x, n, o_local, albedo, f0, alpha, glossy, spec_lobe, spec_h, sg_clamped_cosine(up));
 }
 
 // Radiance reflector triangle t sends to the receiver toward the viewer.
@@ -73,10 +78,11 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         return vec3f(0.0);
     }
     let rad = radiance[t];
-    // Diffuse part of T: exact form factor for the Lambert receiver.
+    // Diffuse part of T: exact form factor for the Lambert receiver, the GGX LTC for the
+    // glossy one.
     var c = r.albedo * rad.diffuse.rgb * ltc_integral(&q, 1.0);
     if (r.glossy) {
-        c += rad.diffuse.rgb * r.spec_h * ir_sg_integral(r.spec_lobe, &q);
+        c += rad.diffuse.rgb * ggx_ltc_integral(&q, r.o_local, r.alpha, r.f0);
     }
     // Glossy part of T: light arriving along ω left T along -ω.
     for (var l = 0u; l < frame.counts.x; l++) {

@@ -10,6 +10,7 @@
 // #import sg
 // #import shadow
 // #import direct
+// #import ggx_ltc
 // #import interreflection
 //
 // The receiver passes. `fs_indirect` adds the one-bounce interreflection from reflector
@@ -24,6 +25,8 @@ const SG_METHOD: u32 = 1u;
 const MAX_POLY_VERTS: u32 = 3u;
 const SG_TABLE_GROUP: u32 = 0u;
 const SG_TABLE_BINDING: u32 = 0u;
+const GGX_TABLE_GROUP: u32 = 0u;
+const GGX_TABLE_BINDING: u32 = 16u;
 
 @group(0) @binding(1) var<uniform> frame: Frame;
 @group(0) @binding(2) var<storage, read> lights: array<Light>;

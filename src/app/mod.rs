@@ -180,9 +180,10 @@ impl ViewerApp {
             return;
         }
         if let Ok(mut o) = self.outcome.lock() {
-            if o.is_none() {
-                *o = Some(result);
+            if o.is_some() {
+                return; // already ending; the window closes with the next frame
             }
+            *o = Some(result);
         }
         print_times(&self.times);
         if let Some(vp) = &self.viewport {

@@ -3,12 +3,10 @@
 
 use super::render::{load_scene, parse_size};
 use super::Failure;
-use glam::DVec3;
 use sgltc::gpu::Gpu;
 use sgltc::math::method::Method;
 use sgltc::math::table::SgLtcTable;
-use sgltc::render::chain::{self, Receiver};
-use sgltc::render::gpu_scene::reflector_triangles;
+use sgltc::render::chain;
 use sgltc::render::{Mode, Output, Renderer, Settings};
 use std::path::Path;
 
@@ -17,7 +15,6 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     let scene = load_scene(scene)?;
     let table = SgLtcTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
-    let reflectors = reflector_triangles(&scene);
     let mut r = Renderer::new(&gpu, scene, &table, w, h).map_err(|e| Failure::Input(e.to_string()))?;
     let run = |e: sgltc::render::RenderError| Failure::Runtime(e.to_string());
     let mut shader = Vec::new();
@@ -26,30 +23,20 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
         let hdr = r.read_hdr(&gpu).map_err(run)?;
         shader.push((mode, hdr.rgb[(y * w + x) as usize]));
     }
-    let Some((p, m, n)) = r.read_gbuffer_pixel(&gpu, x, y).map_err(run)? else {
+    let Some((p, _, n)) = r.read_gbuffer_pixel(&gpu, x, y).map_err(run)? else {
         println!("pixel ({x}, {y}) shows the background");
         return Ok(());
     };
-    let radiance = r.read_radiance(&gpu).map_err(run)?;
-    let s = r.scene();
-    let mat = &s.materials[m];
-    let rec = Receiver {
-        x: chain::d(p),
-        n: chain::d(n).normalize(),
-        o: (chain::d(s.camera.eye) - chain::d(p)).normalize(),
-        albedo: chain::d(mat.albedo),
-        f0: chain::d(mat.f0),
-        alpha: mat.roughness as f64,
-    };
-    println!("pixel ({x}, {y}): x = {}, n = {}, material {:?}", rec.x, rec.n, mat.name);
+    println!("pixel ({x}, {y}): x = {p}, n = {n}");
     for (mode, v) in shader {
         println!("shader {:>6}: {:?}", mode.name(), v);
     }
     let mut terms = Vec::new();
     for method in [Method::Ltc, Method::Taylor, Method::Exact] {
-        let (v, t) = chain::indirect(&rec, &reflectors, &radiance, s.lights.len(), method, &table);
-        println!("mirror {:>6}: {:?}", method.name(), v.to_array());
-        terms = t;
+        if let Some((v, t)) = chain::pixel(&gpu, &r, x, y, method, &table).map_err(run)? {
+            println!("mirror {:>6}: {:?}", method.name(), v.to_array());
+            terms = t;
+        }
     }
     if let Some(path) = cases {
         let json: Vec<serde_json::Value> = terms
@@ -63,6 +50,5 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
         super::write_atomic(path, text.as_bytes())?;
         println!("wrote {} SG integrals to {}", terms.len(), path.display());
     }
-    let _ = DVec3::ZERO;
     Ok(())
 }

@@ -56,7 +56,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     };
     options.validate().map_err(Failure::Input)?;
     // Room for the panel beside the image at its pixel size.
-    let inner = [(width as f32 + 370.0).max(900.0), (height as f32 + 40.0).max(640.0)];
+    let inner = [(width as f32 + 370.0).max(900.0), (height as f32 + 40.0).max(720.0)];
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default().with_title("sgltc viewer").with_inner_size(inner),
         renderer: eframe::Renderer::Wgpu,

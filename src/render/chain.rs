@@ -105,7 +105,7 @@ pub fn indirect(
             weight * v
         };
         if glossy {
-            c += add(spec_lobe, rad.diffuse * spec_h);
+            c += rad.diffuse * crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0);
         }
         for &(axis, lambda, amp) in rad.lobes.iter().take(lights) {
             if amp.max_element() <= 0.0 {
@@ -140,4 +140,30 @@ pub fn clip_upper(p: &[DVec3]) -> Vec<DVec3> {
 /// `Vec3` to `DVec3`.
 pub fn d(v: Vec3) -> DVec3 {
     v.as_dvec3()
+}
+
+/// The mirror's indirect light at pixel `(px, py)` of what `renderer` last drew (G-buffer and
+/// reflector radiance read back from the GPU), or `None` on background.
+pub fn pixel(
+    gpu: &crate::gpu::Gpu,
+    renderer: &super::Renderer,
+    px: u32,
+    py: u32,
+    method: Method,
+    table: &SgLtcTable,
+) -> Result<Option<(DVec3, Vec<Term>)>, super::RenderError> {
+    let Some((p, m, n)) = renderer.read_gbuffer_pixel(gpu, px, py)? else { return Ok(None) };
+    let radiance = renderer.read_radiance(gpu)?;
+    let s = renderer.scene();
+    let mat = &s.materials[m];
+    let rec = Receiver {
+        x: d(p),
+        n: d(n).normalize(),
+        o: (d(s.camera.eye) - d(p)).normalize(),
+        albedo: d(mat.albedo),
+        f0: d(mat.f0),
+        alpha: mat.roughness as f64,
+    };
+    let reflectors = super::gpu_scene::reflector_triangles(s);
+    Ok(Some(indirect(&rec, &reflectors, &radiance, s.lights.len(), method, table)))
 }

@@ -200,6 +200,7 @@ pub struct Renderer {
     last_cull: Option<f32>,
     indirect_sum: wgpu::Buffer,
     chunks: wgpu::Buffer,
+    ggx_table: wgpu::Buffer,
     reference_frames: u32,
     reference_samples: u32,
     last_mode: Option<Mode>,
@@ -226,6 +227,8 @@ impl Renderer {
             })
         };
         let table = crate::gpu::table::create_buffer(device, table).map_err(RenderError)?;
+        let ggx = crate::math::ggx_ltc::GgxLtcTable::embedded().map_err(|e| RenderError(e.to_string()))?;
+        let ggx_table = crate::gpu::ggx_table::create_buffer(device, &ggx).map_err(RenderError)?;
         let pipelines = Pipelines::new(device).map_err(RenderError)?;
         let mut r = Renderer {
             scene,
@@ -241,6 +244,7 @@ impl Renderer {
             last_cull: None,
             indirect_sum: reference_buffer(device, width, height),
             chunks: chunk_buffer(device, gpu_scene_reflectors),
+            ggx_table,
             reference_frames: 0,
             reference_samples: 0,
             last_mode: None,
@@ -257,6 +261,7 @@ impl Renderer {
             &r.tiles,
             &r.indirect_sum,
             &r.chunks,
+            &r.ggx_table,
         );
         gpu_check(gpu)?;
         Ok(r)
@@ -357,6 +362,7 @@ impl Renderer {
             &self.tiles,
             &self.indirect_sum,
             &self.chunks,
+            &self.ggx_table,
         );
     }
 

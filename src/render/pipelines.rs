@@ -279,6 +279,7 @@ impl Pipelines {
                         min_binding_size: None,
                     },
                 ),
+                entry(16, fr, uniform()),
             ],
         );
         let shade_pl = pipeline_layout(device, &shade_layout);
@@ -394,6 +395,7 @@ impl Pipelines {
         tiles: &Tiles,
         indirect_sum: &wgpu::Buffer,
         chunks: &wgpu::Buffer,
+        ggx_table: &wgpu::Buffer,
     ) {
         use wgpu::BindingResource as R;
         let bind = |layout: &wgpu::BindGroupLayout, entries: &[(u32, R)]| {
@@ -435,6 +437,7 @@ impl Pipelines {
                 (13, tiles.lists.as_entire_binding()),
                 (14, indirect_sum.as_entire_binding()),
                 (15, R::Buffer(wgpu::BufferBinding { buffer: chunks, offset: 0, size: wgpu::BufferSize::new(16) })),
+                (16, ggx_table.as_entire_binding()),
             ],
         ));
         self.cull_bind = Some(bind(
