@@ -13,7 +13,8 @@ fn integrate(args: &[&str], stdin: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("sgltc runs");
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    // A run that rejects its arguments may exit before reading: a broken pipe is fine.
+    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
     child.wait_with_output().unwrap()
 }
 
