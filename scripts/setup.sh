@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
 # Installs what sgltc needs on a fresh Debian/Ubuntu machine; safe to run again.
 # - lavapipe (software Vulkan) and EGL/GLES for llvmpipe: the adapter the tests run on;
-# - Xvfb for the native viewer test.
+# - Xvfb for the native viewer test;
+# - for the browser demo and its test: Chromium (Debian's), Node with npm, the wasm32 target,
+#   wasm-bindgen-cli 0.2.130 (= the wasm-bindgen crate in Cargo.lock), playwright-core (npm ci).
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 need=()
 for pkg in mesa-vulkan-drivers libvulkan1 libegl1 libgles2 libegl-mesa0 xvfb xauth; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
 done
+[ -x /usr/bin/chromium ] || need+=(chromium)
+command -v node >/dev/null || need+=(nodejs)
+command -v npm >/dev/null || need+=(npm)
 if [ ${#need[@]} -gt 0 ]; then
   SUDO=""
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
@@ -17,4 +23,19 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 
 command -v cargo >/dev/null || { echo "setup: cargo not found; install Rust from https://rustup.rs" >&2; exit 1; }
+
+if command -v rustup >/dev/null && ! rustup target list --installed | grep -q '^wasm32-unknown-unknown$'; then
+  echo "setup: adding the wasm32-unknown-unknown target"
+  rustup target add wasm32-unknown-unknown
+fi
+WASM_BINDGEN_VERSION=0.2.130
+if ! wasm-bindgen --version 2>/dev/null | grep -q " $WASM_BINDGEN_VERSION"; then
+  # Not --locked: a locked dependency version is missing from the registry (TOOLCHAIN.md).
+  echo "setup: installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 3 min)"
+  cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
+fi
+if [ ! -f node_modules/playwright-core/package.json ]; then
+  echo "setup: npm ci (playwright-core; it drives /usr/bin/chromium and downloads no browser)"
+  npm ci --no-audit --no-fund
+fi
 echo "setup: done"

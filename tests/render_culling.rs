@@ -18,7 +18,10 @@ fn culling_is_accurate_selective_and_reproducible() {
     let kept: f64 = r.read_tile_counts(&gpu).unwrap().iter().map(|&(c, px)| c as f64 * px as f64).sum();
     let fraction = kept / (w * h * r.reflector_count()) as f64;
     let error = common::relative_rmse(&culled, &full);
-    eprintln!("culling ε = 1e-4: keeps {:.1}% of pixel-triangle evaluations, relative RMSE {error:.2e}", 100.0 * fraction);
+    eprintln!(
+        "culling ε = 1e-4: keeps {:.1}% of pixel-triangle evaluations, relative RMSE {error:.2e}",
+        100.0 * fraction
+    );
     assert!(error <= 0.01, "culling error {error}");
     assert!(fraction < 0.5, "culling should drop most far panels, kept {fraction}");
     r.invalidate_culling();

@@ -222,21 +222,20 @@ impl ViewerApp {
                 d.clear();
             }
             for f in files {
-                let name = f.path().file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
                 let sink = self.dropped.clone();
                 #[cfg(not(target_arch = "wasm32"))]
                 {
                     // A path on disk: MTL files next to the OBJ are found there.
-                    let path = f.path().to_path_buf();
+                    let name = f.path().display().to_string();
+                    let read = f.bytes().map(|bytes| scene_input::InputFile { name, bytes });
                     if let Ok(mut d) = sink.lock() {
-                        d.push(
-                            f.bytes().map(|bytes| scene_input::InputFile { name: path.display().to_string(), bytes }),
-                        );
-                    }
-                    let _ = name;
+                        d.push(read);
+                    };
                 }
                 #[cfg(target_arch = "wasm32")]
                 {
+                    // The browser gives only the file name and reads asynchronously.
+                    let name = f.path().file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
                     let ctx = ctx.clone();
                     wasm_bindgen_futures::spawn_local(async move {
                         let r = f.bytes_async().await.map(|bytes| scene_input::InputFile { name, bytes });
@@ -388,11 +387,9 @@ impl ViewerApp {
         let finished = vp.take_finished();
         let idle = !vp.busy() && !vp.needs_work(&self.controls) && !self.announced;
         if let Some(stats) = finished {
-            if stats.renders > 0 {
-                self.times.push(stats);
-                if self.options.frames.is_some() {
-                    print_frame(self.times.len(), &stats);
-                }
+            self.times.push(stats);
+            if self.options.frames.is_some() {
+                print_frame(self.times.len(), &stats);
             }
             self.frames += 1;
         } else if idle && self.frames > 0 && self.options.frames.is_some() && !self.capture.pending() {
@@ -502,6 +499,7 @@ fn animate(c: &mut Controls, a: Animate) {
     match a {
         Animate::None => {}
         Animate::Orbit => c.orbit.spin(0.05),
+        Animate::Exposure => c.exposure = if c.exposure > 4.0 { 0.5 } else { c.exposure * 1.25 },
         Animate::Light => {
             if let Some(l) = c.lights.first_mut() {
                 let r = glam::Vec2::new(l.position.x - c.orbit.target.x, l.position.z - c.orbit.target.z);

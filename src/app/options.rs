@@ -45,6 +45,8 @@ pub enum Animate {
     Orbit,
     /// The light moves: shadows, reflector radiance and receiver pass each frame.
     Light,
+    /// The exposure changes: only the display transform each frame.
+    Exposure,
 }
 
 impl Animate {
@@ -53,6 +55,7 @@ impl Animate {
             "none" => Some(Animate::None),
             "orbit" => Some(Animate::Orbit),
             "light" => Some(Animate::Light),
+            "exposure" => Some(Animate::Exposure),
             _ => None,
         }
     }
@@ -161,7 +164,8 @@ impl ViewerOptions {
                 ViewOutput::parse(&s).ok_or_else(|| format!("unknown output {s:?} (full, direct, indirect, error)"))?;
         }
         if let Some(a) = page.animate {
-            o.animate = Animate::parse(&a).ok_or_else(|| format!("unknown animation {a:?} (none, orbit, light)"))?;
+            o.animate =
+                Animate::parse(&a).ok_or_else(|| format!("unknown animation {a:?} (none, orbit, light, exposure)"))?;
         }
         o.exposure = page.exposure.unwrap_or(o.exposure);
         o.cull = page.cull.or(o.cull);

@@ -160,6 +160,9 @@ impl ViewerApp {
         let (w, h) = vp.size();
         ui.label(format!("{w}×{h}, {} reflector triangles", vp.reflector_count()));
         match vp.last {
+            Some(t) if t.renders == 0 => {
+                ui.label(format!("last step {:.1} ms (display transform / colouring only)", t.wall * 1e3));
+            }
             Some(t) => {
                 let gpu = match t.gpu {
                     Some(g) => format!(" · GPU {:.1} ms", g * 1e3),

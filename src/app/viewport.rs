@@ -22,7 +22,8 @@ pub struct FrameStats {
     pub wall: f64,
     /// The receiver passes on the GPU clock, seconds, where the adapter has timestamps.
     pub gpu: Option<f64>,
-    /// Renderer frames in the step (two for a fresh error image).
+    /// Renderer frames in the step (two for a fresh error image; none when only the display
+    /// transform or the error colouring ran).
     pub renders: u32,
 }
 
@@ -379,12 +380,13 @@ impl Viewport {
 
     /// Natively the step is done; in the browser, completion is a queue callback.
     #[cfg(not(target_arch = "wasm32"))]
-    fn finish(&mut self, _start: f64, stats: FrameStats) {
+    fn finish(&mut self, start: f64, mut stats: FrameStats) {
         let _ = self.gpu.wait();
-        self.finished = Some(stats);
-        if stats.renders > 0 {
-            self.last = Some(stats);
+        if stats.renders == 0 {
+            stats.wall = clock::now() - start;
         }
+        self.finished = Some(stats);
+        self.last = Some(stats);
     }
 
     #[cfg(target_arch = "wasm32")]
@@ -409,9 +411,7 @@ impl Viewport {
             let stats = FrameStats { wall: end - f.start, gpu: None, renders: f.renders };
             self.in_flight = None;
             self.finished = Some(stats);
-            if stats.renders > 0 {
-                self.last = Some(stats);
-            }
+            self.last = Some(stats);
         }
     }
 

@@ -144,7 +144,7 @@ enum Command {
         /// With --frames: write the whole window to this PNG
         #[arg(long)]
         window_shot: Option<PathBuf>,
-        /// Change something every frame, to time frames: none, orbit (camera) or light
+        /// Change something every frame, to time frames: none, orbit (camera), light or exposure
         #[arg(long, default_value = "none")]
         animate: String,
         /// Per-tile culling of reflector triangles with budget ε (as for render); off by default

@@ -27,8 +27,9 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(args.size)?;
     let output = ViewOutput::parse(args.output)
         .ok_or_else(|| Failure::Input(format!("unknown output {:?} (full, direct, indirect, error)", args.output)))?;
-    let animate = Animate::parse(args.animate)
-        .ok_or_else(|| Failure::Input(format!("unknown animation {:?} (none, orbit, light)", args.animate)))?;
+    let animate = Animate::parse(args.animate).ok_or_else(|| {
+        Failure::Input(format!("unknown animation {:?} (none, orbit, light, exposure)", args.animate))
+    })?;
     if (args.screenshot.is_some() || args.window_shot.is_some()) && args.frames.is_none() {
         return Err(Failure::Input("--screenshot and --window-shot need --frames N".into()));
     }
@@ -68,7 +69,11 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     let frames = args.frames;
     eframe::run_native("sgltc viewer", native, Box::new(move |cc| Ok(Box::new(ViewerApp::new(cc, options, sink)))))
         .map_err(|e| {
-            Failure::Runtime(format!("cannot open the viewer window: {e}; {}", sgltc::gpu::context::INSTALL_HINT))
+            Failure::Runtime(format!(
+                "cannot open the viewer window ({e}); the viewer needs a display (X11 or Wayland; headless, \
+                 run it under xvfb-run -a, from apt-get install -y xvfb xauth) and a GPU adapter: {}",
+                sgltc::gpu::context::INSTALL_HINT
+            ))
         })?;
     let result = outcome.lock().ok().and_then(|mut o| o.take());
     match (frames, result) {

@@ -493,6 +493,9 @@ impl Renderer {
         }
         let compose_ts = timer.map(|t| if started { t.render_end() } else { t.render_writes() });
         self.pipelines.encode_compose(&mut encoder, &self.targets, compose_ts);
+        if let Some(t) = timer {
+            t.resolve(&mut encoder);
+        }
         self.pipelines.encode_tonemap(&mut encoder, &self.targets);
         gpu.queue.submit([encoder.finish()]);
         gpu_check(gpu)
