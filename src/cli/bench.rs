@@ -16,7 +16,7 @@ use std::path::Path;
 use std::time::Duration;
 
 /// Default culling budget ε of the benchmark (`Settings::cull`).
-pub const CULL_EPSILON: f32 = 1e-3;
+pub const CULL_EPSILON: f32 = 1e-4;
 const COUNTS: [u32; 5] = [64, 256, 1024, 4096, 16384];
 
 /// What `sgltc bench` measures.

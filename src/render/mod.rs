@@ -178,8 +178,9 @@ struct Dirty {
     cull: bool,
 }
 
-/// Triangles a culling tile can list.
-pub const CULL_CAPACITY: u32 = 2048;
+/// Most triangles a culling tile can list (less when there are fewer reflectors, or when the
+/// lists would pass a 128 MiB storage binding).
+pub const CULL_CAPACITY: u32 = 8192;
 /// Reflector triangles per receiver pass. lavapipe ends all loops of an invocation once they
 /// have run 65535 iterations together, and one triangle costs up to ~150 inner iterations.
 pub const CHUNK: u32 = 256;
@@ -240,7 +241,7 @@ impl Renderer {
             exposure: uniform("exposure", 16),
             table,
             reference_sum: reference_buffer(device, width, height),
-            tiles: Tiles::new(device, width, height),
+            tiles: Tiles::new(device, width, height, gpu_scene_reflectors),
             last_cull: None,
             indirect_sum: reference_buffer(device, width, height),
             chunks: chunk_buffer(device, gpu_scene_reflectors),
@@ -296,7 +297,7 @@ impl Renderer {
         self.targets = Targets::new(&gpu.device, width, height);
         self.reference_sum = reference_buffer(&gpu.device, width, height);
         self.indirect_sum = reference_buffer(&gpu.device, width, height);
-        self.tiles = Tiles::new(&gpu.device, width, height);
+        self.tiles = Tiles::new(&gpu.device, width, height, self.gpu_scene.reflector_count);
         self.dirty.gbuffer = true;
         self.dirty.reference = true;
         self.rebind(gpu);
@@ -344,6 +345,8 @@ impl Renderer {
         self.scene.reflector_edge = edge;
         self.gpu_scene.set_reflectors(&gpu.device, &self.scene);
         self.chunks = chunk_buffer(&gpu.device, self.gpu_scene.reflector_count);
+        let (w, h) = self.size();
+        self.tiles = Tiles::new(&gpu.device, w, h, self.gpu_scene.reflector_count);
         self.dirty.radiance = true;
         self.dirty.reference = true;
         self.rebind(gpu);
@@ -648,8 +651,10 @@ pub(crate) struct Tiles {
 }
 
 impl Tiles {
-    fn new(device: &wgpu::Device, width: u32, height: u32) -> Tiles {
+    fn new(device: &wgpu::Device, width: u32, height: u32, reflectors: u32) -> Tiles {
         let (across, down) = (width.div_ceil(CULL_TILE), height.div_ceil(CULL_TILE));
+        let fits = ((128u64 << 20) / (4 * (across * down) as u64)) as u32;
+        let capacity = CULL_CAPACITY.min(reflectors.max(1)).min(fits);
         let storage = |label, size: u64| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -662,9 +667,9 @@ impl Tiles {
         Tiles {
             across,
             down,
-            capacity: CULL_CAPACITY,
+            capacity,
             counts: storage("tile_counts", n * 4),
-            lists: storage("tile_lists", n * CULL_CAPACITY as u64 * 4),
+            lists: storage("tile_lists", n * capacity as u64 * 4),
         }
     }
 
@@ -675,7 +680,7 @@ impl Tiles {
 
 /// The chunk uniforms of the receiver passes: entry 0 for composing, one per chunk after it.
 fn chunk_buffer(device: &wgpu::Device, reflectors: u32) -> wgpu::Buffer {
-    let chunks = reflectors.max(CULL_CAPACITY).div_ceil(CHUNK) as u64 + 1;
+    let chunks = reflectors.max(1).div_ceil(CHUNK) as u64 + 1;
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("chunks"),
         size: chunks * pipelines::CHUNK_STRIDE,
