@@ -6,9 +6,9 @@
 
 use bytemuck::{Pod, Zeroable};
 use glam::DVec3;
-use sgltc::gpu::{ggx_table, shader, Gpu};
+use sgltc::accuracy::Rng;
+use sgltc::gpu::{dispatch, ggx_table, shader, Gpu};
 use sgltc::math::ggx_ltc::GgxLtcTable;
-use wgpu::util::DeviceExt;
 
 const MAX_POLY_VERTS: usize = 8;
 
@@ -30,51 +30,34 @@ struct Case {
     f0: DVec3,
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn dir(&mut self) -> DVec3 {
-        let z = 2.0 * self.next() - 1.0;
-        let phi = std::f64::consts::TAU * self.next();
-        let s = (1.0 - z * z).sqrt();
-        DVec3::new(s * phi.cos(), s * phi.sin(), z)
-    }
-}
-
 fn f32_vec(v: DVec3) -> DVec3 {
     DVec3::new(v.x as f32 as f64, v.y as f32 as f64, v.z as f32 as f64)
 }
 
 fn cases() -> Vec<Case> {
-    let mut rng = Rng(2024);
+    let mut rng = Rng::new(2024);
     let mut out = Vec::new();
     for k in 0..400 {
         // Convex polygons of 3 to 5 vertices around a random centre (mostly above the
         // horizon, some straddling it, a few below), at a random distance.
         let n = if k % 5 == 4 { 3 + (k / 5) % 3 } else { 3 };
-        let mut centre = rng.dir();
+        let mut centre = rng.unit_vector();
         centre.z = centre.z.abs() * 1.2 - 0.2;
         let centre = centre.normalize();
         let (t, b) = sgltc::math::frame::basis(centre);
-        let size = 0.05 + 1.2 * rng.next();
-        let dist = 0.1 + 5.0 * rng.next();
-        let turn = std::f64::consts::TAU * rng.next();
+        let size = 0.05 + 1.2 * rng.uniform();
+        let dist = 0.1 + 5.0 * rng.uniform();
+        let turn = std::f64::consts::TAU * rng.uniform();
         let vertices = (0..n)
             .map(|i| {
-                let a = turn + std::f64::consts::TAU * (i as f64 + 0.25 * rng.next()) / n as f64;
+                let a = turn + std::f64::consts::TAU * (i as f64 + 0.25 * rng.uniform()) / n as f64;
                 f32_vec(dist * (centre + size * (a.cos() * t + a.sin() * b)))
             })
             .collect();
-        let mut o = rng.dir();
+        let mut o = rng.unit_vector();
         o.z = o.z.abs().max(0.02);
-        let alpha = (0.01 + 1.1 * rng.next()).powi(2).min(1.2);
-        let f0 = if k % 3 == 0 { DVec3::ONE } else { DVec3::new(rng.next(), rng.next(), rng.next()) * 0.3 };
+        let alpha = (0.01 + 1.1 * rng.uniform()).powi(2).min(1.2);
+        let f0 = if k % 3 == 0 { DVec3::ONE } else { DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 0.3 };
         out.push(Case { vertices, o: f32_vec(o.normalize()), alpha: alpha as f32 as f64, f0: f32_vec(f0) });
     }
     // Edge cases: o along the normal, o below the horizon, a polygon seen edge-on, one
@@ -150,51 +133,25 @@ fn run_gpu(gpu: &Gpu, table: &GgxLtcTable, cases: &[Case], max_verts: usize) -> 
         });
         verts.extend(c.vertices.iter().map(|v| [v.x as f32, v.y as f32, v.z as f32, 0.0]));
     }
-    let init = |label, contents: &[u8], usage| {
-        device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
-    };
     let table_buf = ggx_table::create_buffer(device, table).unwrap();
-    let params = init("params", bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]), wgpu::BufferUsages::UNIFORM);
-    let case_buf = init("cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
-    let vert_buf = init("vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
-    let size = (cases.len() * 16) as u64;
-    let out = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("results"),
-        size,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("readback"),
-        size,
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("ggx_batch"),
-        layout: &layout,
-        entries: &[
-            wgpu::BindGroupEntry { binding: 0, resource: table_buf.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 1, resource: params.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 2, resource: case_buf.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 3, resource: vert_buf.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
-        ],
-    });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    {
-        let mut pass = encoder.begin_compute_pass(&Default::default());
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bind, &[]);
-        pass.dispatch_workgroups((cases.len() as u32).div_ceil(64), 1, 1);
-    }
-    encoder.copy_buffer_to_buffer(&out, 0, &readback, 0, size);
-    gpu.queue.submit([encoder.finish()]);
-    let bytes = gpu.read_buffer(&readback).unwrap();
-    if let Some(e) = gpu.take_error() {
-        panic!("wgpu error: {e}");
-    }
-    bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec()
+    let params = dispatch::buffer(
+        gpu,
+        "params",
+        bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]),
+        wgpu::BufferUsages::UNIFORM,
+    );
+    let case_buf = dispatch::buffer(gpu, "cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
+    let vert_buf = dispatch::buffer(gpu, "vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
+    let inputs = [
+        (0, table_buf.as_entire_binding()),
+        (1, params.as_entire_binding()),
+        (2, case_buf.as_entire_binding()),
+        (3, vert_buf.as_entire_binding()),
+    ];
+    let groups = (cases.len() as u32).div_ceil(64);
+    let run = dispatch::run(gpu, &pipeline, &layout, &inputs, 4, (cases.len() * 16) as u64, groups)
+        .unwrap_or_else(|e| panic!("{e}"));
+    bytemuck::cast_slice::<u8, [f32; 4]>(&run.bytes).to_vec()
 }
 
 /// Largest `|GPU − Rust| / n1` and its case index; the number of cases that see the lobe.

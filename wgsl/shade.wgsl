@@ -1,4 +1,5 @@
 // #import scene_types
+// #import fullscreen
 // #import frame
 // #import polygon
 // #import ltc
@@ -49,12 +50,6 @@ struct Chunk {
     last: u32,
     reference: u32,
     pad: u32,
-}
-
-@vertex
-fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {
-    let uv = vec2f(f32((i << 1u) & 2u), f32(i & 2u));
-    return vec4f(uv * 2.0 - 1.0, 0.0, 1.0);
 }
 
 struct Surface {

@@ -1,14 +1,10 @@
+// #import fullscreen
+//
 // Display transform: exposure, the ACES filmic fit of Narkowicz (2015), sRGB encoding.
 // The HDR input stays linear; this only makes the PNG and the on-screen image.
 
 @group(0) @binding(0) var hdr: texture_2d<f32>;
 @group(0) @binding(1) var<uniform> exposure: vec4f;
-
-@vertex
-fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {
-    let uv = vec2f(f32((i << 1u) & 2u), f32(i & 2u));
-    return vec4f(uv * 2.0 - 1.0, 0.0, 1.0);
-}
 
 fn aces(x: vec3f) -> vec3f {
     return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), vec3f(0.0), vec3f(1.0));

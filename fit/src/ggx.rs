@@ -33,6 +33,7 @@
 //! visible-normal sampler's unit square: the integrand is continuous (G1 vanishes at the
 //! horizon), so this is far more accurate than Monte Carlo.
 
+use sgltc::accuracy::Rng;
 use sgltc::math::ggx_ltc::{
     self as g, alpha_grid, cos_grid, ltc_density, sample_vndf, smith_g1, upper_mass, Cell, DVec3, GgxLtcTable, FORMAT,
 };
@@ -81,27 +82,14 @@ impl Params {
     }
 }
 
-/// A deterministic generator (splitmix64).
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// `n × n` jittered strata of the unit square.
 pub fn stratified(n: usize, seed: u64) -> Vec<(f64, f64)> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut out = Vec::with_capacity(n * n);
     for i in 0..n {
         for j in 0..n {
-            let u1 = (i as f64 + rng.next_f64()) / n as f64;
-            let u2 = (j as f64 + rng.next_f64()) / n as f64;
+            let u1 = (i as f64 + rng.uniform()) / n as f64;
+            let u2 = (j as f64 + rng.uniform()) / n as f64;
             out.push((u1, u2));
         }
     }

@@ -29,7 +29,7 @@ pub struct ErrorView {
 }
 
 impl ErrorView {
-    pub fn new(gpu: &Gpu, width: u32, height: u32) -> ErrorView {
+    pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<ErrorView, String> {
         let device = &gpu.device;
         let texture = |label, format, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
@@ -101,10 +101,7 @@ impl ErrorView {
                 wgpu::BindGroupEntry { binding: 3, resource: params.as_entire_binding() },
             ],
         });
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("error_view"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("error_view.wgsl").into()),
-        });
+        let module = crate::gpu::shader::create_module(device, "error_view", &[]).map_err(|e| e.to_string())?;
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("error_view"),
             bind_group_layouts: &[Some(&layout)],
@@ -132,7 +129,7 @@ impl ErrorView {
             cache: None,
         });
         let out_view = view(&out);
-        ErrorView { width, height, a, b, out, out_view, params, bind, pipeline }
+        Ok(ErrorView { width, height, a, b, out, out_view, params, bind, pipeline })
     }
 
     /// Copies the renderer's last HDR image into `slot`.
@@ -188,16 +185,7 @@ impl ErrorView {
         use crate::render::output::read_hdr;
         let a = read_hdr(gpu, &self.a, self.width, self.height).map_err(|e| e.to_string())?;
         let b = read_hdr(gpu, &self.b, self.width, self.height).map_err(|e| e.to_string())?;
-        let n = (a.rgb.len() * 3).max(1) as f64;
-        let (mut se, mut ss) = (0.0, 0.0);
-        for (p, q) in a.rgb.iter().zip(&b.rgb) {
-            for c in 0..3 {
-                se += (p[c] as f64 - q[c] as f64).powi(2);
-                ss += (q[c] as f64).powi(2);
-            }
-        }
-        let rmse = (se / n).sqrt();
-        Ok((rmse, if ss > 0.0 { rmse / (ss / n).sqrt() } else { f64::INFINITY }))
+        Ok(crate::render::output::rmse(&a.rgb, &b.rgb))
     }
 
     /// The output texture (kept alive with the view).

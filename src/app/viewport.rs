@@ -293,7 +293,7 @@ impl Viewport {
     fn step_error(&mut self, c: &Controls, stats: &mut FrameStats) -> Result<(), String> {
         let (w, h) = self.size();
         if self.error.as_ref().is_none_or(|v| (v.width, v.height) != (w, h)) {
-            self.error = Some(ErrorView::new(&self.gpu, w, h));
+            self.error = Some(ErrorView::new(&self.gpu, w, h)?);
             self.targets_generation += 1;
             self.error_key = None;
         }

@@ -6,18 +6,9 @@ use sgltc::plot::{write_png_atomic, Colormap, Heatmap};
 use sgltc::render::output::HdrImage;
 use std::path::Path;
 
-/// RMSE over all pixels and channels, and RMSE / RMS(b).
+/// RMSE and relative RMSE of `a` against the reference `b`.
 pub fn rmse(a: &HdrImage, b: &HdrImage) -> (f64, f64) {
-    let n = (a.rgb.len() * 3).max(1) as f64;
-    let (mut se, mut ss) = (0.0, 0.0);
-    for (p, q) in a.rgb.iter().zip(&b.rgb) {
-        for c in 0..3 {
-            se += (p[c] as f64 - q[c] as f64).powi(2);
-            ss += (q[c] as f64).powi(2);
-        }
-    }
-    let rmse = (se / n).sqrt();
-    (rmse, if ss > 0.0 { rmse / (ss / n).sqrt() } else { f64::INFINITY })
+    sgltc::render::output::rmse(&a.rgb, &b.rgb)
 }
 
 fn load(path: &Path) -> Result<HdrImage, Failure> {

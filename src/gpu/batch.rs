@@ -1,13 +1,12 @@
 //! Batch evaluation of SG-over-polygon integrals with the WGSL integrators
 //! (`wgsl/batch.wgsl`): one compute invocation per case.
 
-use super::{shader, table, Gpu, GpuError};
+use super::{dispatch, shader, table, Gpu, GpuError};
 use crate::math::method::Method;
 use crate::math::polygon::Case;
 use crate::math::table::SgLtcTable;
 use bytemuck::{Pod, Zeroable};
-use std::time::{Duration, Instant};
-use wgpu::util::DeviceExt;
+use std::time::Duration;
 
 /// Vertices per polygon the WGSL batch entry accepts (`MAX_POLY_VERTS`).
 pub const MAX_POLY_VERTS: usize = 16;
@@ -141,65 +140,27 @@ impl BatchIntegrator {
         if verts.is_empty() {
             verts.push([0.0; 4]);
         }
-        let device = &gpu.device;
-        let init = |label, contents: &[u8], usage| {
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
-        };
-        let params = init("params", bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]), wgpu::BufferUsages::UNIFORM);
-        let case_buf = init("cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
-        let vert_buf = init("vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
-        let size = (cases.len() * 4) as u64;
-        let out = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("results"),
-            size,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("batch"),
-            layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: self.table.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: params.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: case_buf.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 3, resource: vert_buf.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
-            ],
-        });
+        let params = dispatch::buffer(
+            gpu,
+            "params",
+            bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]),
+            wgpu::BufferUsages::UNIFORM,
+        );
+        let case_buf = dispatch::buffer(gpu, "cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
+        let vert_buf = dispatch::buffer(gpu, "vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
         let all_triangles = cases.iter().all(|c| c.vertices.len() == 3);
         let set = if all_triangles { &self.triangles } else { &self.polygons };
         let pipeline = &set.iter().find(|(m, _)| *m == method).expect("every method has a pipeline").1;
-        let timer = gpu.timestamps.then(|| super::context::Timer::new(gpu));
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("integrate"),
-                timestamp_writes: timer.as_ref().map(|t| t.compute_writes()),
-            });
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, &bind, &[]);
-            pass.dispatch_workgroups((cases.len() as u32).div_ceil(WORKGROUP), 1, 1);
-        }
-        if let Some(t) = &timer {
-            t.resolve(&mut encoder);
-        }
-        encoder.copy_buffer_to_buffer(&out, 0, &readback, 0, size);
-        let start = Instant::now();
-        gpu.queue.submit([encoder.finish()]);
-        gpu.wait()?;
-        let wall = start.elapsed();
-        let bytes = gpu.read_buffer(&readback)?;
-        let values = bytemuck::cast_slice::<u8, f32>(&bytes).iter().map(|&v| v as f64).collect();
-        let (elapsed, timed_on_gpu) = match &timer {
-            Some(t) => (t.read(gpu)?, true),
-            None => (wall, false),
-        };
+        let inputs = [
+            (0, self.table.as_entire_binding()),
+            (1, params.as_entire_binding()),
+            (2, case_buf.as_entire_binding()),
+            (3, vert_buf.as_entire_binding()),
+        ];
+        let groups = (cases.len() as u32).div_ceil(WORKGROUP);
+        let run = dispatch::run(gpu, pipeline, &self.layout, &inputs, 4, (cases.len() * 4) as u64, groups)?;
+        let values = bytemuck::cast_slice::<u8, f32>(&run.bytes).iter().map(|&v| v as f64).collect();
+        let (elapsed, timed_on_gpu) = (run.elapsed, run.timed_on_gpu);
         Ok(BatchRun { values, elapsed, timed_on_gpu })
     }
 }

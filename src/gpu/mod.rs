@@ -3,6 +3,7 @@
 
 pub mod batch;
 pub mod context;
+pub mod dispatch;
 pub mod ggx_table;
 pub mod shader;
 pub mod table;

@@ -33,11 +33,23 @@ pub const MODULES: &[(&str, &str)] = &[
     ("ggx_ltc", include_str!("../../wgsl/ggx_ltc.wgsl")),
     ("ggx_batch", include_str!("../../wgsl/ggx_batch.wgsl")),
     ("cull", include_str!("../../wgsl/cull.wgsl")),
+    ("fullscreen", include_str!("../../wgsl/fullscreen.wgsl")),
+    ("error_view", include_str!("../../wgsl/error_view.wgsl")),
 ];
 
 /// The modules that are entry shaders (they declare what the library modules expect).
-pub const ENTRY_POINTS: &[&str] =
-    &["batch", "gbuffer", "shadow_depth", "radiance", "shade", "reference_accumulate", "tonemap", "cull", "ggx_batch"];
+pub const ENTRY_POINTS: &[&str] = &[
+    "batch",
+    "gbuffer",
+    "shadow_depth",
+    "radiance",
+    "shade",
+    "reference_accumulate",
+    "tonemap",
+    "cull",
+    "ggx_batch",
+    "error_view",
+];
 
 #[derive(Debug, PartialEq)]
 pub struct ShaderError(pub String);

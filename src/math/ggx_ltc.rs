@@ -410,17 +410,7 @@ pub fn reflect(o: DVec3, h: DVec3) -> DVec3 {
 mod tests {
     use super::*;
 
-    /// A small deterministic generator (splitmix64).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::accuracy::Rng;
 
     fn view(cos_o: f64, azimuth: f64) -> DVec3 {
         let s = (1.0 - cos_o * cos_o).sqrt();
@@ -453,16 +443,16 @@ mod tests {
 
     fn random_triangle(rng: &mut Rng) -> [DVec3; 3] {
         // A centre in the upper hemisphere (some near the horizon), a size up to ~1 rad.
-        let z = 1.0 - rng.next() * 1.05;
-        let phi = 2.0 * PI * rng.next();
+        let z = 1.0 - rng.uniform() * 1.05;
+        let phi = 2.0 * PI * rng.uniform();
         let s = (1.0 - z * z).max(0.0).sqrt();
         let centre = DVec3::new(s * phi.cos(), s * phi.sin(), z);
-        let size = 0.05 + 0.9 * rng.next();
+        let size = 0.05 + 0.9 * rng.uniform();
         let (t, b) = crate::math::frame::basis(centre);
         let mut v = [DVec3::ZERO; 3];
         for (k, vk) in v.iter_mut().enumerate() {
-            let ang = 2.0 * PI * (k as f64 + 0.3 * rng.next()) / 3.0;
-            *vk = (centre + size * (1.0 + 0.5 * rng.next()) * (ang.cos() * t + ang.sin() * b)).normalize();
+            let ang = 2.0 * PI * (k as f64 + 0.3 * rng.uniform()) / 3.0;
+            *vk = (centre + size * (1.0 + 0.5 * rng.uniform()) * (ang.cos() * t + ang.sin() * b)).normalize();
         }
         v
     }
@@ -498,11 +488,11 @@ mod tests {
             let err = hemisphere(t.alpha_at(i), t.cos_at(j));
             assert!(err < 1e-12, "cell ({i}, {j}): relative error {err}");
         }
-        let mut rng = Rng(3);
+        let mut rng = Rng::new(3);
         let mut worst = 0.0f64;
         for _ in 0..50 {
-            let alpha = (t.sqrt_alpha_min() + (1.0 - t.sqrt_alpha_min()) * rng.next()).powi(2);
-            let err = hemisphere(alpha, 0.05 + 0.95 * rng.next());
+            let alpha = (t.sqrt_alpha_min() + (1.0 - t.sqrt_alpha_min()) * rng.uniform()).powi(2);
+            let err = hemisphere(alpha, 0.05 + 0.95 * rng.uniform());
             assert!(err < 2e-3, "alpha {alpha}: relative error {err}");
             worst = worst.max(err);
         }
@@ -512,11 +502,11 @@ mod tests {
     /// A triangle around `centre` (unit), of angular radius about `size`, randomly turned.
     fn triangle_around(rng: &mut Rng, centre: DVec3, size: f64) -> [DVec3; 3] {
         let (t, b) = crate::math::frame::basis(centre);
-        let turn = 2.0 * PI * rng.next();
+        let turn = 2.0 * PI * rng.uniform();
         let mut v = [DVec3::ZERO; 3];
         for (k, vk) in v.iter_mut().enumerate() {
-            let ang = turn + 2.0 * PI * (k as f64 + 0.3 * rng.next()) / 3.0;
-            let r = size.tan() * (0.7 + 0.6 * rng.next());
+            let ang = turn + 2.0 * PI * (k as f64 + 0.3 * rng.uniform()) / 3.0;
+            let r = size.tan() * (0.7 + 0.6 * rng.uniform());
             *vk = (centre + r * (ang.cos() * t + ang.sin() * b)).normalize();
         }
         v
@@ -541,20 +531,20 @@ mod tests {
         // largest L1 of the four cells around (α, θ_o), plus 2e-3 for interpolation and
         // the brute force's own error.
         let t = embedded_table();
-        let mut rng = Rng(7);
+        let mut rng = Rng::new(7);
         let (mut worst, mut sum2, mut worst_rel) = (0.0f64, 0.0, 0.0f64);
         let count = 48;
         for case in 0..count {
-            let alpha = (t.sqrt_alpha_min() + (1.0 - t.sqrt_alpha_min()) * rng.next()).powi(2);
-            let cos_o = 0.08 + 0.92 * rng.next();
-            let o = view(cos_o, 2.0 * PI * rng.next());
+            let alpha = (t.sqrt_alpha_min() + (1.0 - t.sqrt_alpha_min()) * rng.uniform()).powi(2);
+            let cos_o = 0.08 + 0.92 * rng.uniform();
+            let o = view(cos_o, 2.0 * PI * rng.uniform());
             // Even cases: anywhere, any size (some across the horizon); odd cases: on the
             // lobe's peak (the mirror direction), on the lobe's scale.
             let tri = if case % 2 == 0 {
                 random_triangle(&mut rng)
             } else {
                 let mirror = DVec3::new(-o.x, -o.y, o.z);
-                let size = (2.0 * alpha * (0.5 + rng.next())).min(1.0);
+                let size = (2.0 * alpha * (0.5 + rng.uniform())).min(1.0);
                 triangle_around(&mut rng, mirror, size)
             };
             let f0 = if case % 4 < 2 { DVec3::ONE } else { DVec3::new(0.04, 0.5, 0.9) };

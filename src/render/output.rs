@@ -88,6 +88,21 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
     })
 }
 
+/// RMSE of `a − b` over every pixel and channel, and that RMSE relative to the RMS of `b`
+/// (the reference): the error figures of `sgltc compare`, the viewer and the tests.
+pub fn rmse(a: &[[f32; 3]], b: &[[f32; 3]]) -> (f64, f64) {
+    let n = (a.len() * 3).max(1) as f64;
+    let (mut se, mut ss) = (0.0, 0.0);
+    for (p, q) in a.iter().zip(b) {
+        for c in 0..3 {
+            se += (p[c] as f64 - q[c] as f64).powi(2);
+            ss += (q[c] as f64).powi(2);
+        }
+    }
+    let rmse = (se / n).sqrt();
+    (rmse, if ss > 0.0 { rmse / (ss / n).sqrt() } else { f64::INFINITY })
+}
+
 impl HdrImage {
     /// Portable float map: `PF`, width height, `-1` (little endian), rows bottom to top.
     pub fn to_pfm(&self) -> Vec<u8> {

@@ -241,15 +241,7 @@ impl Pipelines {
                 entry(7, cs, uniform()),
             ],
         );
-        let rm = module(device, "radiance", &[])?;
-        let radiance = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("radiance"),
-            layout: Some(&pipeline_layout(device, &radiance_layout)),
-            module: &rm,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
+        let radiance = compute(device, &radiance_layout, "radiance")?;
         // Receiver pass, one pipeline per SG_METHOD.
         let shade_layout = layout(
             device,
@@ -312,15 +304,7 @@ impl Pipelines {
                 entry(11, cs, storage(false)),
             ],
         );
-        let am = module(device, "reference_accumulate", &[])?;
-        let reference = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("reference"),
-            layout: Some(&pipeline_layout(device, &reference_layout)),
-            module: &am,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
+        let reference = compute(device, &reference_layout, "reference_accumulate")?;
         // Per-tile culling.
         let cull_layout = layout(
             device,
@@ -336,15 +320,7 @@ impl Pipelines {
                 entry(13, cs, storage(false)),
             ],
         );
-        let cm = module(device, "cull", &[])?;
-        let cull = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("cull"),
-            layout: Some(&pipeline_layout(device, &cull_layout)),
-            module: &cm,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
+        let cull = compute(device, &cull_layout, "cull")?;
         // Display transform.
         let tonemap_layout = layout(device, "tonemap", &[entry(0, fr, float_texture()), entry(1, fr, uniform())]);
         let tm = module(device, "tonemap", &[])?;
@@ -631,6 +607,23 @@ impl Pipelines {
         pass.set_bind_group(0, bind, offsets);
         pass.draw(0..3, 0..1);
     }
+}
+
+/// The compute pipeline of entry module `entry` (entry point `main`).
+fn compute(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    entry: &str,
+) -> Result<wgpu::ComputePipeline, String> {
+    let m = module(device, entry, &[])?;
+    Ok(device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(entry),
+        layout: Some(&pipeline_layout(device, layout)),
+        module: &m,
+        entry_point: Some("main"),
+        compilation_options: Default::default(),
+        cache: None,
+    }))
 }
 
 fn fullscreen(

@@ -28,14 +28,7 @@ pub fn hdr(gpu: &Gpu, r: &mut Renderer, mode: Mode, output: Output, spp: u32) ->
 
 /// RMSE of `a − b` relative to the RMS of `b`.
 pub fn relative_rmse(a: &[[f32; 3]], b: &[[f32; 3]]) -> f64 {
-    let (mut se, mut ss) = (0.0, 0.0);
-    for (p, q) in a.iter().zip(b) {
-        for c in 0..3 {
-            se += (p[c] as f64 - q[c] as f64).powi(2);
-            ss += (q[c] as f64).powi(2);
-        }
-    }
-    (se / ss).sqrt()
+    sgltc::render::output::rmse(a, b).1
 }
 
 pub fn quad(name: &str, material: usize, corners: [Vec3; 4], reflector: bool) -> Mesh {

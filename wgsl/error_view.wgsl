@@ -1,3 +1,5 @@
+// #import fullscreen
+//
 // The viewer's error image: per pixel the mean over channels of |a - b| (linear radiance,
 // as `sgltc compare` maps it), divided by the scale and looked up in a 256-entry colour map
 // whose entries are already sRGB-encoded (the display texture holds encoded values).
@@ -7,12 +9,6 @@
 @group(0) @binding(2) var lut: texture_2d<f32>;
 // x: 1 / scale
 @group(0) @binding(3) var<uniform> params: vec4f;
-
-@vertex
-fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {
-    let uv = vec2f(f32((i << 1u) & 2u), f32(i & 2u));
-    return vec4f(uv * 2.0 - 1.0, 0.0, 1.0);
-}
 
 @fragment
 fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
