@@ -6,10 +6,14 @@
 //! 2. outgoing radiance of every reflector triangle, a diffuse part and one SG per light
 //!    (`wgsl/radiance.wgsl`, compute);
 //! 3. the G-buffer of all receivers (`wgsl/gbuffer.wgsl`);
-//! 4. for `reference`, more Monte Carlo samples (`wgsl/reference_accumulate.wgsl`, compute);
-//! 5. the receiver pass: direct lighting plus the SG chain summed over reflector triangles
-//!    (`wgsl/shade.wgsl`, one pipeline per method) into a linear HDR image;
-//! 6. the display transform into an 8-bit image (`wgsl/tonemap.wgsl`).
+//! 4. with `Settings::cull`, per 16×16 tile the list of reflector triangles whose bounded
+//!    contribution matters (`wgsl/cull.wgsl`, compute);
+//! 5. for `reference`, more Monte Carlo samples (`wgsl/reference_accumulate.wgsl`, compute);
+//!    otherwise the receiver passes: the SG chain summed over the reflector triangles (or the
+//!    tile's list) in chunks of [`CHUNK`] into a buffer (`wgsl/shade.wgsl` `fs_indirect`, one
+//!    pipeline per method);
+//! 6. direct lighting plus that sum into a linear HDR image (`fs_compose`);
+//! 7. the display transform into an 8-bit image (`wgsl/tonemap.wgsl`).
 
 pub mod camera;
 pub mod chain;
