@@ -50,6 +50,11 @@ fn renders_the_default_scene_and_compares_renders() {
     let rel = v["relative_rmse"].as_f64().unwrap();
     assert!(rel > 0.0 && rel < 0.2, "taylor vs ltc relative RMSE {rel}");
     assert!(image::open(&err).is_ok());
+    let fig = dir.join("fig.png");
+    let out = sgltc(&["montage", &format!("{}=render", s(&png)), &format!("{}=error", s(&err)), "--out", &s(&fig)]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (fig, err) = (image::open(&fig).unwrap(), image::open(&err).unwrap());
+    assert!(fig.width() > 40 + err.width() && fig.height() > err.height(), "both images side by side");
 }
 
 fn fails(args: &[&str], needle: &str, out_file: &Path) {
@@ -93,4 +98,5 @@ fn bad_input_is_reported_without_output() {
     fails(&["render", "--size", "8x8", "--out", nowhere.to_str().unwrap()], "cannot write", nowhere);
     let pfm = write("x.pfm", "not a pfm");
     fails(&["compare", &pfm, &pfm, "--out", o], "not a colour PFM", &png);
+    fails(&["montage", "/no/such.png", "--out", o], "cannot read /no/such.png", &png);
 }

@@ -2,8 +2,9 @@
 //! reflector triangles, with and without per-tile culling, and what culling costs in error;
 //! plus the time the Monte Carlo reference needs to reach the error of `best`.
 //!
-//! Times are medians over `--frames` frames: GPU time from timestamp queries where the
-//! adapter has them (culling pass + receiver pass), else wall time of submit + wait.
+//! Times are medians over `--frames` frames of the `indirect` output: GPU time from timestamp
+//! queries where the adapter has them (culling pass + receiver passes), else wall time of
+//! submit + wait.
 
 use super::render::parse_size;
 use super::Failure;
@@ -114,6 +115,21 @@ fn median_ms(gpu: &Gpu, r: &mut Renderer, s: &Settings, frames: usize) -> Result
     Ok(t[t.len() / 2].as_secs_f64() * 1e3)
 }
 
+/// Median frame time of the `indirect` output, and the last frame's linear image: the timed
+/// frames double as the image the culling error is measured on (a frame at 16k triangles
+/// takes minutes on a software adapter).
+fn timed_indirect(
+    gpu: &Gpu,
+    r: &mut Renderer,
+    mode: Mode,
+    cull: Option<f32>,
+    frames: usize,
+) -> Result<(f64, sgltc::render::output::HdrImage), Failure> {
+    let ms = median_ms(gpu, r, &Settings { output: Output::Indirect, ..settings(mode, cull) }, frames)?;
+    gpu.wait().map_err(fail)?;
+    Ok((ms, r.read_hdr(gpu).map_err(fail)?))
+}
+
 fn bench_scene(
     gpu: &Gpu,
     r: &mut Renderer,
@@ -129,10 +145,8 @@ fn bench_scene(
     gpu.wait().map_err(fail)?;
     let mut rows = Vec::new();
     for &mode in modes {
-        let unculled_ms = median_ms(gpu, r, &settings(mode, None), frames)?;
-        let full = indirect(gpu, r, mode, None)?;
-        let culled_ms = median_ms(gpu, r, &settings(mode, Some(eps)), frames)?;
-        let culled = indirect(gpu, r, mode, Some(eps))?;
+        let (unculled_ms, full) = timed_indirect(gpu, r, mode, None, frames)?;
+        let (culled_ms, culled) = timed_indirect(gpu, r, mode, Some(eps), frames)?;
         let kept: f64 = r.read_tile_counts(gpu).map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let error = super::compare::rmse(&culled, &full).1;
         eprintln!("bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {error:.2e})", mode.name());
@@ -157,18 +171,6 @@ fn bench_scene(
         });
     }
     Ok(rows)
-}
-
-fn indirect(
-    gpu: &Gpu,
-    r: &mut Renderer,
-    mode: Mode,
-    cull: Option<f32>,
-) -> Result<sgltc::render::output::HdrImage, Failure> {
-    r.invalidate_culling();
-    r.render(gpu, &Settings { output: Output::Indirect, ..settings(mode, cull) }).map_err(fail)?;
-    gpu.wait().map_err(fail)?;
-    r.read_hdr(gpu).map_err(fail)
 }
 
 fn find<'a>(rows: &'a [Row], scene: &str, mode: Mode, culled: bool) -> Option<&'a Row> {

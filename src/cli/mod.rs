@@ -6,6 +6,7 @@ pub mod compare;
 mod debug_pixel;
 mod integrate;
 pub mod json;
+mod montage;
 mod render;
 mod scene_files;
 mod view;
@@ -153,6 +154,12 @@ enum Command {
     },
     /// Write the built-in scene (OBJ, MTL, scene.json) into a folder
     MakeDefaultScene { dir: PathBuf },
+    /// PNGs side by side, each `FILE.png` or `FILE.png=caption`, into one figure
+    Montage {
+        images: Vec<String>,
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// One pixel's indirect light from the shader and from the f64 mirror of its chain
     DebugPixel {
         #[arg(long)]
@@ -196,6 +203,7 @@ pub fn main() -> ExitCode {
             })
         }
         Command::MakeDefaultScene { dir } => scene_files::run(&dir),
+        Command::Montage { images, out } => montage::run(&images, &out),
         Command::View {
             scene,
             size,

@@ -462,19 +462,22 @@ impl Renderer {
             self.pipelines.encode_gbuffer(&mut encoder, &self.targets, &self.gpu_scene);
             self.dirty.gbuffer = false;
         }
-        // The frame time covers culling (when it runs) and the receiver pass.
-        let mut timed_cull = false;
+        // The frame time covers culling (when it runs) or the reference's samples, and the
+        // receiver passes.
+        let mut started = false;
         if settings.cull.is_some()
             && settings.mode != Mode::Reference
             && (self.dirty.cull || self.last_cull != settings.cull)
         {
             self.pipelines.encode_cull(&mut encoder, self.tiles.count(), timer.map(|t| t.compute_begin()));
-            timed_cull = timer.is_some();
+            started = timer.is_some();
             self.dirty.cull = false;
             self.last_cull = settings.cull;
         }
         if settings.mode == Mode::Reference && settings.output != Output::Direct {
-            self.pipelines.encode_reference(&mut encoder, &self.targets);
+            let ts = if started { None } else { timer.map(|t| t.compute_begin()) };
+            started |= timer.is_some();
+            self.pipelines.encode_reference(&mut encoder, &self.targets, ts);
             self.reference_frames += 1;
             self.reference_samples += settings.reference_samples_per_frame.max(1);
         }
@@ -492,7 +495,6 @@ impl Renderer {
         if sum_indirect {
             encoder.clear_buffer(&self.indirect_sum, 0, None);
         }
-        let mut started = timed_cull;
         for k in 0..chunks {
             let ts = if started { None } else { timer.map(|t| t.render_begin()) };
             started |= timer.is_some();

@@ -540,8 +540,16 @@ impl Pipelines {
         pass.dispatch_workgroups(tiles.div_ceil(64).max(1), 1, 1);
     }
 
-    pub fn encode_reference(&self, encoder: &mut wgpu::CommandEncoder, targets: &Targets) {
-        let mut pass = encoder.begin_compute_pass(&Default::default());
+    pub fn encode_reference(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &Targets,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("reference"),
+            timestamp_writes: timestamps,
+        });
         pass.set_pipeline(&self.reference);
         pass.set_bind_group(0, self.reference_bind.as_ref(), &[]);
         pass.dispatch_workgroups(targets.width.div_ceil(8), targets.height.div_ceil(8), 1);

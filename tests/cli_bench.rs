@@ -1,0 +1,80 @@
+//! `sgltc bench` end to end at a tiny size: the figures it writes are complete and consistent
+//! (every scene × mode × culled/unculled, culling keeps at most all evaluations and costs
+//! little error), and bad arguments are refused without output. No times are asserted.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn sgltc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sgltc"))
+        .args(args)
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .output()
+        .expect("sgltc runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sgltc-cli-bench-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn bench_writes_consistent_figures() {
+    let dir = scratch("ok");
+    let json = dir.join("bench.json");
+    let out = sgltc(&[
+        "bench",
+        "--size",
+        "32x24",
+        "--frames",
+        "1",
+        "--max-triangles",
+        "256",
+        "--no-reference",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("ltc/exact"), "prints the cost ratios: {stdout}");
+    let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let rows = doc["rows"].as_array().unwrap();
+    // default, synthetic-64, synthetic-256; ltc, taylor, exact; unculled and culled.
+    assert_eq!(rows.len(), 3 * 3 * 2, "{rows:#?}");
+    for pair in rows.chunks(2) {
+        let (full, culled) = (&pair[0], &pair[1]);
+        assert_eq!(full["culled"], false);
+        assert_eq!(culled["culled"], true);
+        assert_eq!(full["scene"], culled["scene"]);
+        let ms = full["ms_per_frame"].as_f64().unwrap();
+        assert!(ms.is_finite() && ms > 0.0, "{full}");
+        let all = full["pixel_triangle_evaluations"].as_f64().unwrap();
+        let n = full["reflector_triangles"].as_f64().unwrap();
+        assert_eq!(all, 32.0 * 24.0 * n, "{full}");
+        let kept = culled["pixel_triangle_evaluations"].as_f64().unwrap();
+        assert!(kept > 0.0 && kept <= all, "culling keeps {kept} of {all}");
+        let err = culled["relative_rmse_vs_unculled"].as_f64().unwrap();
+        assert!((0.0..0.01).contains(&err), "culling error {err} in {culled}");
+    }
+    assert!(image::open(dir.join("bench.png")).is_ok(), "plot written beside the JSON");
+}
+
+#[test]
+fn bench_refuses_bad_arguments() {
+    let dir = scratch("bad");
+    let json = dir.join("bench.json");
+    let j = json.to_str().unwrap();
+    for (args, needle) in [
+        (vec!["bench", "--cull", "2", "--json", j], "--cull"),
+        (vec!["bench", "--size", "0x4", "--json", j], "--size"),
+        (vec!["bench", "--modes", "reference", "--json", j], "--modes"),
+    ] {
+        let out = sgltc(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        assert!(!json.exists(), "{args:?} left a file behind");
+    }
+}
