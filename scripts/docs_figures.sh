@@ -31,12 +31,12 @@ $sgltc montage --out docs/render/error_vs_reference.png "$tmp/ltc_vs_reference.p
   "$tmp/taylor_vs_reference.png=taylor (best) vs reference"
 $sgltc render --size 320x240 --out docs/render/full_taylor.png
 
-echo "== synthetic panel field, 4096 reflector triangles, 192x192: per-tile culling"
-$sgltc render --scene synthetic:4096 --size 192x192 --mode taylor --output indirect \
+echo "== synthetic panel field, 4096 reflector triangles, 256x256: per-tile culling"
+$sgltc render --scene synthetic:4096 --size 256x256 --mode taylor --output indirect --exposure 4 \
   --hdr "$tmp/all.pfm" --out "$tmp/all.png"
-$sgltc render --scene synthetic:4096 --size 192x192 --mode taylor --output indirect --cull 1e-4 \
+$sgltc render --scene synthetic:4096 --size 256x256 --mode taylor --output indirect --exposure 4 --cull 1e-4 \
   --hdr "$tmp/culled.pfm" --out "$tmp/culled.png"
 $sgltc compare "$tmp/culled.pfm" "$tmp/all.pfm" --out "$tmp/culled_err.png"
-$sgltc montage --out docs/perf/culling_synthetic_4096.png "$tmp/all.png=all 4096 triangles" \
-  "$tmp/culled.png=per-tile culling, eps 1e-4" "$tmp/culled_err.png=|culled - all|"
+$sgltc montage --out docs/perf/culling_synthetic_4096.png "$tmp/all.png=all triangles" \
+  "$tmp/culled.png=culled, eps 1e-4" "$tmp/culled_err.png=|culled - all|"
 echo "wrote docs/render/*.png and docs/perf/culling_synthetic_4096.png"
