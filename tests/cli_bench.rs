@@ -3,21 +3,12 @@
 //! little error), and bad arguments are refused without output. No times are asserted.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn sgltc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sgltc"))
-        .args(args)
-        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
-        .output()
-        .expect("sgltc runs")
-}
+mod common;
+use common::sgltc;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("sgltc-cli-bench-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("cli-bench", name)
 }
 
 #[test]

@@ -1,4 +1,5 @@
-//! Shared helpers of the rendering tests: the adapter, renderers, synthetic scenes.
+//! Shared helpers of the integration tests: the adapter, renderers, synthetic scenes, and
+//! running the `sgltc` binary in a scratch folder.
 #![allow(dead_code)]
 
 use glam::Vec3;
@@ -6,6 +7,23 @@ use sgltc::gpu::Gpu;
 use sgltc::math::table::SgLtcTable;
 use sgltc::render::{Mode, Output, Renderer, Settings};
 use sgltc::scene::{Camera, Material, Mesh, PointLight, Scene};
+
+/// Runs the `sgltc` binary (with a runtime dir, which the Vulkan loader wants) to completion.
+pub fn sgltc(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_sgltc"))
+        .args(args)
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .output()
+        .expect("sgltc runs")
+}
+
+/// A fresh, empty folder for one test's files.
+pub fn scratch(test: &str, name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("sgltc-{test}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
 
 /// The adapter wgpu finds (lavapipe in CI). No adapter is a failure, with how to get one.
 pub fn gpu() -> Gpu {
