@@ -83,43 +83,8 @@ fn run_gpu(gpu: &Gpu, table: &GgxLtcTable, cases: &[Case], max_verts: usize) -> 
     let device = &gpu.device;
     let max = format!("{max_verts}u");
     let module = shader::create_module(device, "ggx_batch", &[("MAX_POLY_VERTS", &max)]).unwrap();
-    let uniform = |binding| wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::COMPUTE,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    };
-    let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::COMPUTE,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    };
-    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("ggx_batch"),
-        entries: &[uniform(0), uniform(1), storage(2, true), storage(3, true), storage(4, false)],
-    });
-    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("ggx_batch"),
-        bind_group_layouts: &[Some(&layout)],
-        immediate_size: 0,
-    });
-    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-        label: Some("ggx_ltc_batch"),
-        layout: Some(&pipeline_layout),
-        module: &module,
-        entry_point: Some("ggx_ltc_batch"),
-        compilation_options: Default::default(),
-        cache: None,
-    });
+    let kernel = dispatch::BatchKernel::new(device, "ggx_batch");
+    let pipeline = kernel.pipeline(device, &module, "ggx_ltc_batch");
     let mut gpu_cases = Vec::new();
     let mut verts: Vec<[f32; 4]> = Vec::new();
     for c in cases {
@@ -134,22 +99,16 @@ fn run_gpu(gpu: &Gpu, table: &GgxLtcTable, cases: &[Case], max_verts: usize) -> 
         verts.extend(c.vertices.iter().map(|v| [v.x as f32, v.y as f32, v.z as f32, 0.0]));
     }
     let table_buf = ggx_table::create_buffer(device, table).unwrap();
-    let params = dispatch::buffer(
-        gpu,
-        "params",
-        bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]),
-        wgpu::BufferUsages::UNIFORM,
-    );
-    let case_buf = dispatch::buffer(gpu, "cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
-    let vert_buf = dispatch::buffer(gpu, "vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
-    let inputs = [
-        (0, table_buf.as_entire_binding()),
-        (1, params.as_entire_binding()),
-        (2, case_buf.as_entire_binding()),
-        (3, vert_buf.as_entire_binding()),
-    ];
-    let groups = (cases.len() as u32).div_ceil(64);
-    let run = dispatch::run(gpu, &pipeline, &layout, &inputs, 4, (cases.len() * 16) as u64, groups)
+    let run = kernel
+        .run(
+            gpu,
+            &pipeline,
+            &table_buf,
+            cases.len(),
+            bytemuck::cast_slice(&gpu_cases),
+            bytemuck::cast_slice(&verts),
+            16,
+        )
         .unwrap_or_else(|e| panic!("{e}"));
     bytemuck::cast_slice::<u8, [f32; 4]>(&run.bytes).to_vec()
 }

@@ -1,7 +1,8 @@
 //! Batch evaluation of SG-over-polygon integrals with the WGSL integrators
 //! (`wgsl/batch.wgsl`): one compute invocation per case.
 
-use super::{dispatch, shader, table, Gpu, GpuError};
+use super::dispatch::{BatchKernel, BATCH_WORKGROUP};
+use super::{shader, table, Gpu, GpuError};
 use crate::math::method::Method;
 use crate::math::polygon::Case;
 use crate::math::table::SgLtcTable;
@@ -10,7 +11,6 @@ use std::time::Duration;
 
 /// Vertices per polygon the WGSL batch entry accepts (`MAX_POLY_VERTS`).
 pub const MAX_POLY_VERTS: usize = 16;
-const WORKGROUP: u32 = 64;
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
@@ -27,7 +27,7 @@ struct GpuCase {
 /// the renderer's case, whose small polygon arrays stay in registers) and one for general
 /// polygons of up to [`MAX_POLY_VERTS`] vertices.
 pub struct BatchIntegrator {
-    layout: wgpu::BindGroupLayout,
+    kernel: BatchKernel,
     triangles: Vec<(Method, wgpu::ComputePipeline)>,
     polygons: Vec<(Method, wgpu::ComputePipeline)>,
     table: wgpu::Buffer,
@@ -53,56 +53,16 @@ fn entry_point(method: Method) -> &'static str {
 impl BatchIntegrator {
     pub fn new(gpu: &Gpu, sg_table: &SgLtcTable) -> Result<BatchIntegrator, GpuError> {
         let device = &gpu.device;
-        let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        let uniform = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("batch"),
-            entries: &[uniform(0), uniform(1), storage(2, true), storage(3, true), storage(4, false)],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("batch"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
+        let kernel = BatchKernel::new(device, "batch");
         let pipelines = |max_verts: usize| -> Result<Vec<(Method, wgpu::ComputePipeline)>, GpuError> {
             let max = format!("{max_verts}u");
             let module = shader::create_module(device, "batch", &[("MAX_POLY_VERTS", &max)])
                 .map_err(|e| GpuError::Device(e.to_string()))?;
-            Ok(Method::ALL
-                .iter()
-                .map(|&m| {
-                    let p = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                        label: Some(entry_point(m)),
-                        layout: Some(&pipeline_layout),
-                        module: &module,
-                        entry_point: Some(entry_point(m)),
-                        compilation_options: Default::default(),
-                        cache: None,
-                    });
-                    (m, p)
-                })
-                .collect())
+            Ok(Method::ALL.iter().map(|&m| (m, kernel.pipeline(device, &module, entry_point(m)))).collect())
         };
         let table = table::create_buffer(device, sg_table).map_err(GpuError::Unsupported)?;
-        Ok(BatchIntegrator { layout, triangles: pipelines(3)?, polygons: pipelines(MAX_POLY_VERTS)?, table })
+        let (triangles, polygons) = (pipelines(3)?, pipelines(MAX_POLY_VERTS)?);
+        Ok(BatchIntegrator { kernel, triangles, polygons, table })
     }
 
     /// Evaluates every case with `method` on the GPU.
@@ -110,7 +70,7 @@ impl BatchIntegrator {
     /// Vertices are sent as unit directions (computed in f64): the spherical polygon depends
     /// on directions only, and this keeps points at any distance within f32 range.
     pub fn run(&self, gpu: &Gpu, method: Method, cases: &[Case]) -> Result<BatchRun, GpuError> {
-        let max_cases = WORKGROUP as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
+        let max_cases = BATCH_WORKGROUP as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
         if cases.len() > max_cases {
             return Err(GpuError::Unsupported(format!("{} cases in one batch (at most {max_cases})", cases.len())));
         }
@@ -137,28 +97,12 @@ impl BatchIntegrator {
         if gpu_cases.is_empty() {
             return Ok(BatchRun { values: Vec::new(), elapsed: Duration::ZERO, timed_on_gpu: false });
         }
-        if verts.is_empty() {
-            verts.push([0.0; 4]);
-        }
-        let params = dispatch::buffer(
-            gpu,
-            "params",
-            bytemuck::cast_slice(&[cases.len() as u32, 0, 0, 0]),
-            wgpu::BufferUsages::UNIFORM,
-        );
-        let case_buf = dispatch::buffer(gpu, "cases", bytemuck::cast_slice(&gpu_cases), wgpu::BufferUsages::STORAGE);
-        let vert_buf = dispatch::buffer(gpu, "vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
         let all_triangles = cases.iter().all(|c| c.vertices.len() == 3);
         let set = if all_triangles { &self.triangles } else { &self.polygons };
         let pipeline = &set.iter().find(|(m, _)| *m == method).expect("every method has a pipeline").1;
-        let inputs = [
-            (0, self.table.as_entire_binding()),
-            (1, params.as_entire_binding()),
-            (2, case_buf.as_entire_binding()),
-            (3, vert_buf.as_entire_binding()),
-        ];
-        let groups = (cases.len() as u32).div_ceil(WORKGROUP);
-        let run = dispatch::run(gpu, pipeline, &self.layout, &inputs, 4, (cases.len() * 4) as u64, groups)?;
+        let cases_bytes = bytemuck::cast_slice(&gpu_cases);
+        let run =
+            self.kernel.run(gpu, pipeline, &self.table, cases.len(), cases_bytes, bytemuck::cast_slice(&verts), 4)?;
         let values = bytemuck::cast_slice::<u8, f32>(&run.bytes).iter().map(|&v| v as f64).collect();
         let (elapsed, timed_on_gpu) = (run.elapsed, run.timed_on_gpu);
         Ok(BatchRun { values, elapsed, timed_on_gpu })

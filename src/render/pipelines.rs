@@ -19,6 +19,10 @@ fn entry(binding: u32, visibility: S, ty: B) -> wgpu::BindGroupLayoutEntry {
 fn uniform() -> B {
     B::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None }
 }
+/// A uniform bound at a per-draw offset (shadow faces, receiver-pass chunks).
+fn dynamic_uniform() -> B {
+    B::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: true, min_binding_size: None }
+}
 fn storage(read_only: bool) -> B {
     B::Buffer { ty: wgpu::BufferBindingType::Storage { read_only }, has_dynamic_offset: false, min_binding_size: None }
 }
@@ -98,75 +102,19 @@ impl Pipelines {
         let cs = S::COMPUTE;
         // G-buffer.
         let gbuffer_layout = layout(device, "gbuffer", &[entry(0, vf, uniform())]);
-        let gm = module(device, "gbuffer", &[])?;
-        let gbuffer = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("gbuffer"),
-            layout: Some(&pipeline_layout(device, &gbuffer_layout)),
-            vertex: wgpu::VertexState {
-                module: &gm,
-                entry_point: Some("vs"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &VERTEX_ATTRIBUTES,
-                })],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &gm,
-                entry_point: Some("fs"),
-                compilation_options: Default::default(),
-                targets: &[Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            multiview_mask: None,
-            cache: None,
-        });
-        // Shadow maps.
-        let shadow_layout = layout(
+        let gbuffer_targets = [Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())];
+        let gbuffer = mesh_pipeline(
             device,
-            "shadow_depth",
-            &[entry(
-                0,
-                S::VERTEX,
-                B::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: true, min_binding_size: None },
-            )],
-        );
-        let sm = module(device, "shadow_depth", &[])?;
-        let shadow = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("shadow_depth"),
-            layout: Some(&pipeline_layout(device, &shadow_layout)),
-            vertex: wgpu::VertexState {
-                module: &sm,
-                entry_point: Some("vs"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &POSITION_ATTRIBUTE,
-                })],
-            },
-            fragment: None,
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: wgpu::DepthBiasState { constant: 2, slope_scale: 2.0, clamp: 0.0 },
-            }),
-            multisample: Default::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+            "gbuffer",
+            &gbuffer_layout,
+            &VERTEX_ATTRIBUTES,
+            &gbuffer_targets,
+            Default::default(),
+        )?;
+        // Shadow maps.
+        let shadow_layout = layout(device, "shadow_depth", &[entry(0, S::VERTEX, dynamic_uniform())]);
+        let shadow_bias = wgpu::DepthBiasState { constant: 2, slope_scale: 2.0, clamp: 0.0 };
+        let shadow = mesh_pipeline(device, "shadow_depth", &shadow_layout, &POSITION_ATTRIBUTE, &[], shadow_bias)?;
         let shadow_faces = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("shadow_faces"),
             size: FACE_STRIDE * SHADOW_LAYERS as u64,
@@ -262,15 +210,7 @@ impl Pipelines {
                 entry(12, fr, storage(true)),
                 entry(13, fr, storage(true)),
                 entry(14, fr, storage(false)),
-                entry(
-                    15,
-                    fr,
-                    B::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: true,
-                        min_binding_size: None,
-                    },
-                ),
+                entry(15, fr, dynamic_uniform()),
                 entry(16, fr, uniform()),
             ],
         );
@@ -615,6 +555,50 @@ impl Pipelines {
         pass.set_bind_group(0, bind, offsets);
         pass.draw(0..3, 0..1);
     }
+}
+
+/// A pipeline drawing the scene's vertex buffer with a depth test, from module `entry`
+/// (`vs`, and `fs` when there are colour `targets`): the G-buffer and the shadow maps.
+fn mesh_pipeline(
+    device: &wgpu::Device,
+    entry: &str,
+    layout: &wgpu::BindGroupLayout,
+    attributes: &[wgpu::VertexAttribute],
+    targets: &[Option<wgpu::ColorTargetState>],
+    bias: wgpu::DepthBiasState,
+) -> Result<wgpu::RenderPipeline, String> {
+    let m = module(device, entry, &[])?;
+    Ok(device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(entry),
+        layout: Some(&pipeline_layout(device, layout)),
+        vertex: wgpu::VertexState {
+            module: &m,
+            entry_point: Some("vs"),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<Vertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes,
+            })],
+        },
+        fragment: (!targets.is_empty()).then(|| wgpu::FragmentState {
+            module: &m,
+            entry_point: Some("fs"),
+            compilation_options: Default::default(),
+            targets,
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias,
+        }),
+        multisample: Default::default(),
+        multiview_mask: None,
+        cache: None,
+    }))
 }
 
 /// The compute pipeline of entry module `entry` (entry point `main`).
