@@ -20,7 +20,7 @@ if command -v rustup >/dev/null && ! rustup target list --installed | grep -q wa
   exit 1
 fi
 
-cargo build --release --lib --target wasm32-unknown-unknown
+cargo build --release --lib --target wasm32-unknown-unknown --no-default-features --features app
 rm -rf web/pkg
 wasm-bindgen --target web --no-typescript --out-dir web/pkg "$target_dir/wasm32-unknown-unknown/release/sgltc.wasm"
 if [ "${SGLTC_WASM_OPT:-0}" = 1 ]; then

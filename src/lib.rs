@@ -5,11 +5,16 @@
 //! - [`gpu`]: the same integrals in WGSL (`wgsl/`), run through wgpu.
 
 pub mod accuracy;
+#[cfg(feature = "app")]
 pub mod app;
+#[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod math;
+#[cfg(feature = "plot")]
 pub mod plot;
+#[cfg(feature = "gpu")]
 pub mod render;
+#[cfg(feature = "scene")]
 pub mod scene;
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(feature = "app", target_arch = "wasm32"))]
 pub mod web;
