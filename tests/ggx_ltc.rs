@@ -8,7 +8,8 @@ use bytemuck::{Pod, Zeroable};
 use glam::DVec3;
 use sgltc::accuracy::Rng;
 use sgltc::gpu::{dispatch, ggx_table, shader, Gpu};
-use sgltc::math::ggx_ltc::GgxLtcTable;
+use sgltc::math::ggx_ltc::polygon_integral_with;
+use sgltc::math::ggx_table::GgxTable;
 
 const MAX_POLY_VERTS: usize = 8;
 
@@ -79,7 +80,7 @@ fn gpu() -> Gpu {
 
 /// Runs `ggx_ltc_batch` on every case; returns RGB per case.
 /// `max_verts` specialises `MAX_POLY_VERTS` (3: the renderer's triangles).
-fn run_gpu(gpu: &Gpu, table: &GgxLtcTable, cases: &[Case], max_verts: usize) -> Vec<[f32; 4]> {
+fn run_gpu(gpu: &Gpu, table: &GgxTable, cases: &[Case], max_verts: usize) -> Vec<[f32; 4]> {
     let device = &gpu.device;
     let max = format!("{max_verts}u");
     let module = shader::create_module(device, "ggx_batch", &[("MAX_POLY_VERTS", &max)]).unwrap();
@@ -114,11 +115,11 @@ fn run_gpu(gpu: &Gpu, table: &GgxLtcTable, cases: &[Case], max_verts: usize) -> 
 }
 
 /// Largest `|GPU − Rust| / n1` and its case index; the number of cases that see the lobe.
-fn compare(table: &GgxLtcTable, cases: &[Case], results: &[[f32; 4]]) -> ((f64, usize), usize) {
+fn compare(table: &GgxTable, cases: &[Case], results: &[[f32; 4]]) -> ((f64, usize), usize) {
     let mut worst = (0.0f64, 0usize);
     let mut nonzero = 0;
     for (i, c) in cases.iter().enumerate() {
-        let cpu = table.polygon_integral(&c.vertices, c.o, c.alpha, c.f0);
+        let cpu = polygon_integral_with(&table, &c.vertices, c.o, c.alpha, c.f0);
         let g = DVec3::new(results[i][0] as f64, results[i][1] as f64, results[i][2] as f64);
         assert!(g.is_finite(), "case {i}: GPU gave {g}");
         let n1 = table.lookup(c.alpha, c.o.z.max(0.0)).n1;
@@ -137,7 +138,7 @@ fn compare(table: &GgxLtcTable, cases: &[Case], results: &[[f32; 4]]) -> ((f64, 
 fn wgsl_ggx_ltc_agrees_with_rust() {
     let gpu = gpu();
     eprintln!("adapter: {}", gpu.describe());
-    let table = GgxLtcTable::embedded().unwrap();
+    let table = GgxTable::embedded().unwrap();
     let cases = cases();
     let results = run_gpu(&gpu, &table, &cases, MAX_POLY_VERTS);
     let ((err, i), nonzero) = compare(&table, &cases, &results);
@@ -154,7 +155,7 @@ fn wgsl_ggx_ltc_agrees_with_rust() {
         err <= 1e-4,
         "case {i}: GPU {:?} vs Rust {}",
         results[i],
-        table.polygon_integral(&c.vertices, c.o, c.alpha, c.f0)
+        polygon_integral_with(&table, &c.vertices, c.o, c.alpha, c.f0)
     );
     // The edge cases: o below the horizon, the edge-on and the hidden polygon give zero.
     let n = cases.len();

@@ -10,7 +10,7 @@ use sgltc::gpu::Gpu;
 use sgltc::math::method::{integrate, Method};
 use sgltc::math::polygon::Case;
 use sgltc::math::sg::lobe_total;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 
 fn gpu() -> Gpu {
     Gpu::new_blocking().unwrap_or_else(|e| panic!("{e}"))
@@ -50,7 +50,7 @@ fn cases() -> Vec<Case> {
 fn wgsl_integrators_agree_with_rust() {
     let gpu = gpu();
     eprintln!("adapter: {}", gpu.describe());
-    let table = SgLtcTable::embedded().unwrap();
+    let table = SgTable::embedded().unwrap();
     let batch = BatchIntegrator::new(&gpu, &table).unwrap();
     let cases = cases();
     for method in Method::ALL {

@@ -5,13 +5,13 @@
 
 mod common;
 use sgltc::math::method::Method;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use sgltc::render::{chain, Mode, Output};
 use sgltc::scene::{default_scene, synthetic};
 
 fn check(name: &str, scene: sgltc::scene::Scene, pixels: &[(u32, u32)]) {
     let gpu = common::gpu();
-    let table = SgLtcTable::embedded().unwrap();
+    let table = SgTable::embedded().unwrap();
     let (w, h) = (48, 36);
     let mut r = common::renderer(&gpu, scene, w, h);
     let mut checked = 0;

@@ -25,7 +25,7 @@ struct GgxLtc {
     scale: vec4f,
 }
 
-// Bilinear in (√α, v), clamped to the grid (src/math/ggx_ltc.rs::GgxLtcTable::locate).
+// Bilinear in (√α, v), clamped to the grid (src/math/ggx_ltc.rs::GgxTable::locate).
 fn ggx_table_lookup(alpha: f32, cos_o: f32) -> GgxLtc {
     let h = ggx_table.header;
     let last_a = h.y - 1.0;

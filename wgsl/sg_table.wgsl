@@ -1,4 +1,4 @@
-// The SG -> LTC lookup: the fitted table (assets/sg_ltc_table.json) interpolated linearly
+// The SG -> LTC lookup: the fitted table (assets/sg_table.json) interpolated linearly
 // in log2 λ. Mirrors src/math/table.rs; packed by src/gpu/table.rs. The entry module
 // declares `const SG_TABLE_GROUP: u32` and `const SG_TABLE_BINDING: u32`.
 //

@@ -6,12 +6,12 @@ use crate::report;
 use crate::taylor;
 use sgltc::math::ltc;
 use sgltc::math::sg::lobe_total;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use sgltc::plot::{side_by_side, write_png_atomic, Colormap, Heatmap, LegendPos, LinePlot, Series};
 use std::path::{Path, PathBuf};
 
 /// Writes every figure into `dir` and returns their paths.
-pub fn write_all(table: &SgLtcTable, dir: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn write_all(table: &SgTable, dir: &Path) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let mut written = Vec::new();
     let mut save = |name: &str, img: &image::RgbImage| -> Result<(), String> {
@@ -29,7 +29,7 @@ pub fn write_all(table: &SgLtcTable, dir: &Path) -> Result<Vec<PathBuf>, String>
 }
 
 /// Radial profiles, peak-1 SG against each fit times the SG's total (the paper's Fig. 4).
-fn profile_plot(table: &SgLtcTable, lambda: f64) -> image::RgbImage {
+fn profile_plot(table: &SgTable, lambda: f64) -> image::RgbImage {
     let total = lobe_total(lambda);
     let a = table.paper_a(lambda);
     let p = table.taylor(lambda);
@@ -47,7 +47,7 @@ fn profile_plot(table: &SgLtcTable, lambda: f64) -> image::RgbImage {
 }
 
 /// The lobe seen from above (orthographic, out to 4/√λ), each fit, and their errors.
-fn lobe_images(table: &SgLtcTable, lambda: f64) -> image::RgbImage {
+fn lobe_images(table: &SgTable, lambda: f64) -> image::RgbImage {
     let n = 160;
     let total = lobe_total(lambda);
     let a = table.paper_a(lambda);
@@ -93,7 +93,7 @@ fn lobe_images(table: &SgLtcTable, lambda: f64) -> image::RgbImage {
 }
 
 /// Worst error over any region, in units of the SG's total, for both fits.
-fn error_plot(table: &SgLtcTable) -> image::RgbImage {
+fn error_plot(table: &SgTable) -> image::RgbImage {
     let lambdas: Vec<f64> = (0..=64).map(|i| 0.5 * 2f64.powf(i as f64 * 14.3 / 64.0)).collect();
     let paper: Vec<(f64, f64)> =
         lambdas.iter().map(|&l| (l, report::worst_region_error(l, report::paper_model(table.paper_a(l))))).collect();

@@ -1,4 +1,4 @@
-//! The GGX LTC table (`assets/ggx_ltc_table.json`, format in `sgltc::math::ggx_ltc`): per
+//! The GGX LTC table (`assets/ggx_table.json`, format in `sgltc::math::ggx_ltc`): per
 //! cell `(α, θ_o)` an LTC `D_M` fitted to the normalised lobe `p(ω) = f_spec(ω, o) cos θ_ω / n1`
 //! of the project's GGX BRDF (Smith G1 separable, Fresnel factored out), after Heitz et al.
 //! 2016, but fitted here from scratch.
@@ -34,9 +34,9 @@
 //! horizon), so this is far more accurate than Monte Carlo.
 
 use sgltc::accuracy::Rng;
-use sgltc::math::ggx_ltc::{
-    self as g, alpha_grid, cos_grid, ltc_density, sample_vndf, smith_g1, upper_mass, Cell, DVec3, GgxLtcTable, FORMAT,
-};
+use sgltc::math::brdf::{self, sample_vndf, smith_g1};
+use sgltc::math::ggx_ltc::{ltc_density, minv_matrix, upper_mass, DVec3};
+use sgltc::math::ggx_table::{alpha_grid, cos_grid, Cell, GgxTable, FORMAT};
 use std::f64::consts::PI;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -146,7 +146,7 @@ impl Lobe {
             .vndf
             .iter()
             .filter_map(|&(u1, u2)| {
-                let w = g::reflect(self.o, sample_vndf(self.o, self.alpha, u1, u2));
+                let w = brdf::reflect(self.o, sample_vndf(self.o, self.alpha, u1, u2));
                 let (p, q) = self.p_q(w);
                 (q > 0.0).then_some((w, p, q))
             })
@@ -161,7 +161,7 @@ impl Lobe {
         if h.z.is_nan() || h.z <= 0.0 {
             return (0.0, 0.0);
         }
-        let q = g::ggx_d(h.z / len, self.alpha) * self.g1o / (4.0 * self.o.z);
+        let q = brdf::ggx_d(h.z / len, self.alpha) * self.g1o / (4.0 * self.o.z);
         let p = if w.z > 0.0 { q * smith_g1(w.z, self.alpha) / self.n1 } else { 0.0 };
         (p, q)
     }
@@ -170,7 +170,7 @@ impl Lobe {
     /// cosine samples `cosine` (mapped by `M`) and the visible-normal samples fixed by
     /// [`Lobe::with_samples`] (their counts must agree).
     pub fn l1(&self, minv: [f64; 4], cosine: &[DVec3]) -> f64 {
-        let m = g::minv_matrix(minv).inverse();
+        let m = minv_matrix(minv).inverse();
         let mut sum = 0.0;
         for &wc in cosine {
             let w = (m * wc).normalize();
@@ -192,7 +192,7 @@ pub fn moments(alpha: f64, o: DVec3, n: usize) -> (f64, f64) {
     for a in 0..n {
         for b in 0..n {
             let h = sample_vndf(o, alpha, (a as f64 + 0.5) / n as f64, (b as f64 + 0.5) / n as f64);
-            let i = g::reflect(o, h);
+            let i = brdf::reflect(o, h);
             if i.z > 0.0 {
                 let g1 = smith_g1(i.z, alpha);
                 let m = 1.0 - o.dot(h).clamp(0.0, 1.0);
@@ -303,7 +303,7 @@ fn cell(lobe: &Lobe, p: Params, l1: f64) -> Cell {
 
 /// Fits every cell. Deterministic: the same bits on every run, for any thread count.
 /// `progress(rows_done, rows)` is called on the calling thread.
-pub fn fit_table(mut progress: impl FnMut(usize, usize)) -> GgxLtcTable {
+pub fn fit_table(mut progress: impl FnMut(usize, usize)) -> GgxTable {
     let samples = Samples::new(FIT_STRATA, FIT_SEED);
     // Normal incidence, rough to smooth.
     let mut first = vec![Params::IDENTITY; ALPHA_COUNT];
@@ -335,7 +335,7 @@ pub fn fit_table(mut progress: impl FnMut(usize, usize)) -> GgxLtcTable {
             progress(done + 1, ALPHA_COUNT);
         }
     });
-    GgxLtcTable {
+    GgxTable {
         format: FORMAT.to_string(),
         version: 1,
         alpha_min: ALPHA_MIN,
@@ -373,7 +373,7 @@ pub struct Accuracy {
     pub leak: Vec<f64>,
 }
 
-pub fn accuracy(table: &GgxLtcTable, strata: usize) -> Accuracy {
+pub fn accuracy(table: &GgxTable, strata: usize) -> Accuracy {
     let samples = Samples::new(strata, FIT_SEED ^ 0x1234_5678_9ABC_DEF0);
     let l1 = table
         .cells
@@ -386,7 +386,7 @@ pub fn accuracy(table: &GgxLtcTable, strata: usize) -> Accuracy {
 
 /// The heatmap of `∫|D_M − p|` over the grid (rows: α from `alpha_min` at the top to 1;
 /// columns: `v = √(1 − cos θ_o)`).
-pub fn l1_figure(table: &GgxLtcTable, l1: &[f64]) -> Result<image::RgbImage, String> {
+pub fn l1_figure(table: &GgxTable, l1: &[f64]) -> Result<image::RgbImage, String> {
     use sgltc::plot::{Colormap, Heatmap};
     Heatmap::new(l1, table.view_count, table.alpha_count)
         .map(|h| {

@@ -1,4 +1,4 @@
-//! `sgltc-fit`: fits the SG→LTC tables in `assets/sg_ltc_table.json` and reports on them.
+//! `sgltc-fit`: fits the SG→LTC tables in `assets/sg_table.json` and reports on them.
 //!
 //! Both fits work on radial profiles: an SG `exp(λ(cos θ − 1))` and every LTC lobe of the
 //! form `diag(a, a, 1)` depend on θ alone, so a fit is a one-dimensional problem per λ.
@@ -16,7 +16,7 @@ pub mod radial;
 pub mod report;
 pub mod taylor;
 
-use sgltc::math::table::{Entry, SgLtcTable, FORMAT};
+use sgltc::math::sg_table::{Entry, SgTable, FORMAT};
 
 /// Range and density of the table: λ from 2^-4 to 2^14, eight samples per octave.
 pub const LOG2_LAMBDA_MIN: f64 = -4.0;
@@ -24,7 +24,7 @@ pub const LOG2_LAMBDA_MAX: f64 = 14.0;
 pub const SAMPLES_PER_OCTAVE: u32 = 8;
 
 /// Fits every entry of the table. Deterministic: the same inputs give the same bits.
-pub fn fit_table(mut progress: impl FnMut(usize, usize)) -> SgLtcTable {
+pub fn fit_table(mut progress: impl FnMut(usize, usize)) -> SgTable {
     let count = ((LOG2_LAMBDA_MAX - LOG2_LAMBDA_MIN) * SAMPLES_PER_OCTAVE as f64) as usize + 1;
     let lambdas: Vec<f64> =
         (0..count).map(|i| (LOG2_LAMBDA_MIN + i as f64 / SAMPLES_PER_OCTAVE as f64).exp2()).collect();
@@ -53,7 +53,7 @@ pub fn fit_table(mut progress: impl FnMut(usize, usize)) -> SgLtcTable {
             }
         })
         .collect();
-    SgLtcTable {
+    SgTable {
         format: FORMAT.to_string(),
         version: 1,
         log2_lambda_min: LOG2_LAMBDA_MIN,

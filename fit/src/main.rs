@@ -2,14 +2,14 @@
 //! table; `sgltc-fit report [--plots DIR] [--table FILE] [--ggx-table FILE]` prints one JSON
 //! object of accuracy figures and writes the figures.
 
-use sgltc::math::ggx_ltc::GgxLtcTable;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::ggx_table::GgxTable;
+use sgltc::math::sg_table::SgTable;
 use sgltc_fit::{ggx, paper, report, taylor};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-const DEFAULT_TABLE: &str = "assets/sg_ltc_table.json";
-const DEFAULT_GGX_TABLE: &str = "assets/ggx_ltc_table.json";
+const DEFAULT_TABLE: &str = "assets/sg_table.json";
+const DEFAULT_GGX_TABLE: &str = "assets/ggx_table.json";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -54,12 +54,12 @@ fn run(args: &[String]) -> Result<(), String> {
         Some("report") => {
             let path = flag(args, "--table")?.unwrap_or_else(|| DEFAULT_TABLE.into());
             let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read table {path}: {e}"))?;
-            let table = SgLtcTable::from_json(&text).map_err(|e| format!("{path}: {e}"))?;
+            let table = SgTable::from_json(&text).map_err(|e| format!("{path}: {e}"))?;
             let plots = flag(args, "--plots")?.map(PathBuf::from);
             let mut json = report_json(&table, plots.as_deref())?;
             let ggx_path = flag(args, "--ggx-table")?.unwrap_or_else(|| DEFAULT_GGX_TABLE.into());
             let text = std::fs::read_to_string(&ggx_path).map_err(|e| format!("cannot read table {ggx_path}: {e}"))?;
-            let ggx_table = GgxLtcTable::from_json(&text).map_err(|e| format!("{ggx_path}: {e}"))?;
+            let ggx_table = GgxTable::from_json(&text).map_err(|e| format!("{ggx_path}: {e}"))?;
             json["ggx"] = ggx_report(&ggx_table, plots.as_deref())?;
             let json = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
             use std::io::Write;
@@ -73,7 +73,7 @@ fn run(args: &[String]) -> Result<(), String> {
     }
 }
 
-fn report_json(table: &SgLtcTable, plots: Option<&std::path::Path>) -> Result<serde_json::Value, String> {
+fn report_json(table: &SgTable, plots: Option<&std::path::Path>) -> Result<serde_json::Value, String> {
     let figures = match plots {
         Some(dir) => sgltc_fit::figures::write_all(table, dir)?.iter().map(|p| p.display().to_string()).collect(),
         None => Vec::new(),
@@ -109,7 +109,7 @@ fn report_json(table: &SgLtcTable, plots: Option<&std::path::Path>) -> Result<se
 /// The GGX LTC table's figures: `∫|D_M − p|` per cell re-estimated with random numbers
 /// independent of the fit's (min / median / max and the worst cell), the mass the fitted
 /// lobes leak below the horizon, and the albedo range; with `--plots`, `ggx_ltc_l1.png`.
-fn ggx_report(table: &GgxLtcTable, plots: Option<&std::path::Path>) -> Result<serde_json::Value, String> {
+fn ggx_report(table: &GgxTable, plots: Option<&std::path::Path>) -> Result<serde_json::Value, String> {
     let acc = ggx::accuracy(table, 48);
     let mut sorted = acc.l1.clone();
     sorted.sort_by(f64::total_cmp);

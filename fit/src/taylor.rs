@@ -12,7 +12,7 @@ use crate::lsq;
 use crate::radial::Radial;
 use sgltc::math::ltc::lobe_series;
 use sgltc::math::sg::lobe_total;
-use sgltc::math::table::{TaylorParams, TAYLOR_TERMS};
+use sgltc::math::sg_table::{TaylorParams, TAYLOR_TERMS};
 use std::f64::consts::PI;
 
 /// Below this λ the uniform and `z` terms are fitted; above, the SG's mass below its

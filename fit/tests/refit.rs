@@ -1,10 +1,10 @@
 //! The committed table is what the fit tool produces: refit and compare.
 
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 
 #[test]
 fn committed_table_is_reproduced_by_the_fit() {
-    let committed = SgLtcTable::embedded().expect("assets/sg_ltc_table.json parses");
+    let committed = SgTable::embedded().expect("assets/sg_table.json parses");
     let refit = sgltc_fit::fit_table(|_, _| {});
     assert_eq!(committed.entries.len(), refit.entries.len());
     assert_eq!(committed.log2_lambda_min, refit.log2_lambda_min);

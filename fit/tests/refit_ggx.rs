@@ -1,10 +1,10 @@
 //! The committed GGX LTC table is what the fit tool produces: refit and compare.
 
-use sgltc::math::ggx_ltc::GgxLtcTable;
+use sgltc::math::ggx_table::GgxTable;
 
 #[test]
 fn committed_ggx_table_is_reproduced_by_the_fit() {
-    let committed = GgxLtcTable::embedded().expect("assets/ggx_ltc_table.json parses and validates");
+    let committed = GgxTable::embedded().expect("assets/ggx_table.json parses and validates");
     let start = std::time::Instant::now();
     let refit = sgltc_fit::ggx::fit_table(|_, _| {});
     eprintln!("GGX LTC refit: {:.1} s", start.elapsed().as_secs_f64());

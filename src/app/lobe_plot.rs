@@ -4,7 +4,7 @@
 
 use crate::math::ltc::lobe;
 use crate::math::sg::lobe_total;
-use crate::math::table::SgLtcTable;
+use crate::math::sg_table::SgTable;
 
 /// The three curves at `n` angles over θ ∈ [0, θ_max]: `(θ in degrees, value)`.
 pub struct LobeCurves {
@@ -19,7 +19,7 @@ pub fn theta_max(lambda: f64) -> f64 {
     (6.0 / lambda.max(1e-6).sqrt()).min(std::f64::consts::PI * 0.75)
 }
 
-pub fn curves(table: &SgLtcTable, lambda: f64, n: usize) -> LobeCurves {
+pub fn curves(table: &SgTable, lambda: f64, n: usize) -> LobeCurves {
     let total = lobe_total(lambda);
     let a = table.paper_a(lambda);
     let taylor = table.taylor(lambda);
@@ -37,7 +37,7 @@ pub fn curves(table: &SgLtcTable, lambda: f64, n: usize) -> LobeCurves {
 }
 
 /// Shows the plot and a λ slider.
-pub fn show(ui: &mut egui::Ui, table: &SgLtcTable, lambda: &mut f64) {
+pub fn show(ui: &mut egui::Ui, table: &SgTable, lambda: &mut f64) {
     ui.add(egui::Slider::new(lambda, 0.5..=10000.0).logarithmic(true).text("λ"));
     let c = curves(table, *lambda, 256);
     egui_plot::Plot::new("lobe_plot")
@@ -66,7 +66,7 @@ mod tests {
 
     #[test]
     fn fits_start_near_the_sg_peak() {
-        let table = SgLtcTable::embedded().unwrap();
+        let table = SgTable::embedded().unwrap();
         for lambda in [2.0, 10.0, 50.0, 1000.0] {
             let c = curves(&table, lambda, 64);
             assert_eq!(c.sg[0][1], 1.0);

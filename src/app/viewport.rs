@@ -10,7 +10,7 @@ use super::controls::Controls;
 use super::error_view::{ErrorView, Slot};
 use super::options::ViewOutput;
 use crate::gpu::Gpu;
-use crate::math::table::SgLtcTable;
+use crate::math::sg_table::SgTable;
 use crate::render::{gpu_scene::UploadCounts, Mode, Output, Renderer, Settings};
 use crate::scene::Scene;
 use std::sync::{Arc, Mutex};
@@ -62,7 +62,7 @@ struct InFlight {
 pub struct Viewport {
     pub gpu: Gpu,
     renderer: Renderer,
-    table: SgLtcTable,
+    table: SgTable,
     render_state: egui_wgpu::RenderState,
     ctx: egui::Context,
     error: Option<ErrorView>,
@@ -95,7 +95,7 @@ impl Viewport {
     ) -> Result<Viewport, String> {
         let gpu =
             Gpu::from_device(render_state.adapter.clone(), render_state.device.clone(), render_state.queue.clone());
-        let table = SgLtcTable::embedded().map_err(|e| e.to_string())?;
+        let table = SgTable::embedded().map_err(|e| e.to_string())?;
         let renderer = Renderer::new(&gpu, scene, &table, width, height).map_err(|e| e.to_string())?;
         let texture = render_state.renderer.write().register_native_texture(
             &gpu.device,
@@ -126,7 +126,7 @@ impl Viewport {
     }
 
     /// The SG→LTC table the renderer uses (the lobe plot shows its fits).
-    pub fn table(&self) -> &SgLtcTable {
+    pub fn table(&self) -> &SgTable {
         &self.table
     }
 

@@ -9,7 +9,7 @@
 use super::render::parse_size;
 use super::Failure;
 use sgltc::gpu::Gpu;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use sgltc::plot::{write_png_atomic, LinePlot, Series};
 use sgltc::render::{Mode, Output, Renderer, Settings};
 use sgltc::scene::{default_scene, synthetic, Scene};
@@ -54,7 +54,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let frames = frames.max(1);
     super::render::check_writable(json)?;
     let plot_path = json.with_extension("png");
-    let table = SgLtcTable::embedded().map_err(fail)?;
+    let table = SgTable::embedded().map_err(fail)?;
     let gpu = Gpu::new_blocking().map_err(fail)?;
     let timing = if gpu.timestamps { "GPU timestamps" } else { "wall time of submit + wait" };
     println!(
@@ -238,7 +238,7 @@ fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(),
 
 /// On the default scene: the error of `best` against a converged reference, and how long
 /// a second, independent reference run takes to get as close (equal-error time).
-fn reference_equal_error(gpu: &Gpu, table: &SgLtcTable, w: u32, h: u32) -> Result<serde_json::Value, Failure> {
+fn reference_equal_error(gpu: &Gpu, table: &SgTable, w: u32, h: u32) -> Result<serde_json::Value, Failure> {
     const TRUTH_SPP: u32 = 8192;
     eprintln!("bench: reference at {w}x{h}, {TRUTH_SPP} spp for the ground truth ...");
     let mut r = Renderer::new(gpu, default_scene::load().map_err(fail)?, table, w, h).map_err(fail)?;

@@ -7,7 +7,7 @@ use sgltc::gpu::Gpu;
 use sgltc::math::method::{integrate, Method};
 use sgltc::math::polygon::Case;
 use sgltc::math::sg::lobe_total;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -25,7 +25,7 @@ pub fn run(count: usize, gpu_batch: usize, seed: u64, json: Option<&Path>, cpu_o
     if count == 0 || gpu_batch == 0 {
         return Err(Failure::Input("--count and --gpu-batch must be at least 1".into()));
     }
-    let table = SgLtcTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = if cpu_only {
         None
     } else {
@@ -93,7 +93,7 @@ pub fn run(count: usize, gpu_batch: usize, seed: u64, json: Option<&Path>, cpu_o
     Ok(())
 }
 
-fn cpu_eval(method: Method, cases: &[Case], table: &SgLtcTable) -> (Vec<f64>, Duration) {
+fn cpu_eval(method: Method, cases: &[Case], table: &SgTable) -> (Vec<f64>, Duration) {
     let mut best = Duration::MAX;
     let mut values = Vec::new();
     for _ in 0..3 {

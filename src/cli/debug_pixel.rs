@@ -5,7 +5,7 @@ use super::render::{load_scene, parse_size};
 use super::Failure;
 use sgltc::gpu::Gpu;
 use sgltc::math::method::Method;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use sgltc::render::chain;
 use sgltc::render::{Mode, Output, Renderer, Settings};
 use std::path::Path;
@@ -13,7 +13,7 @@ use std::path::Path;
 pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path>) -> Result<(), Failure> {
     let (w, h) = parse_size(size)?;
     let scene = load_scene(scene)?;
-    let table = SgLtcTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
     let mut r = Renderer::new(&gpu, scene, &table, w, h).map_err(|e| Failure::Input(e.to_string()))?;
     let run = |e: sgltc::render::RenderError| Failure::Runtime(e.to_string());

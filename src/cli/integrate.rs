@@ -7,7 +7,7 @@ use sgltc::gpu::batch::BatchIntegrator;
 use sgltc::gpu::Gpu;
 use sgltc::math::method::{integrate, Method};
 use sgltc::math::polygon::Case;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use std::io::Read;
 use std::path::Path;
 
@@ -21,7 +21,7 @@ pub fn run(method: &str, backend: &str, input: Option<&Path>) -> Result<(), Fail
     };
     let text = read_input(input)?;
     let cases = parse_cases(&text)?;
-    let table = SgLtcTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let values: Vec<f64> = if gpu {
         let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
         eprintln!("sgltc: adapter {}", gpu.describe());

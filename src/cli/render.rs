@@ -2,7 +2,7 @@
 
 use super::Failure;
 use sgltc::gpu::Gpu;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use sgltc::plot::write_png_atomic;
 use sgltc::render::output::write_atomic;
 use sgltc::render::{Mode, Output, Renderer, Settings};
@@ -84,7 +84,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         check_writable(p)?;
     }
     let scene = load_scene(args.scene)?;
-    let table = SgLtcTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
     eprintln!("sgltc: adapter {}", gpu.describe());
     let start = Instant::now();

@@ -2,10 +2,10 @@
 //! (`wgsl/batch.wgsl`): one compute invocation per case.
 
 use super::dispatch::{BatchKernel, BATCH_WORKGROUP};
-use super::{shader, table, Gpu, GpuError};
+use super::{sg_table, shader, Gpu, GpuError};
 use crate::math::method::Method;
 use crate::math::polygon::Case;
-use crate::math::table::SgLtcTable;
+use crate::math::sg_table::SgTable;
 use bytemuck::{Pod, Zeroable};
 use std::time::Duration;
 
@@ -51,7 +51,7 @@ fn entry_point(method: Method) -> &'static str {
 }
 
 impl BatchIntegrator {
-    pub fn new(gpu: &Gpu, sg_table: &SgLtcTable) -> Result<BatchIntegrator, GpuError> {
+    pub fn new(gpu: &Gpu, sg_table: &SgTable) -> Result<BatchIntegrator, GpuError> {
         let device = &gpu.device;
         let kernel = BatchKernel::new(device, "batch");
         let pipelines = |max_verts: usize| -> Result<Vec<(Method, wgpu::ComputePipeline)>, GpuError> {
@@ -60,7 +60,7 @@ impl BatchIntegrator {
                 .map_err(|e| GpuError::Device(e.to_string()))?;
             Ok(Method::ALL.iter().map(|&m| (m, kernel.pipeline(device, &module, entry_point(m)))).collect())
         };
-        let table = table::create_buffer(device, sg_table).map_err(GpuError::Unsupported)?;
+        let table = sg_table::create_buffer(device, sg_table).map_err(GpuError::Unsupported)?;
         let (triangles, polygons) = (pipelines(3)?, pipelines(MAX_POLY_VERTS)?);
         Ok(BatchIntegrator { kernel, triangles, polygons, table })
     }

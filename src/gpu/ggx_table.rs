@@ -4,12 +4,12 @@
 //! `(n1 / u, n2 / u, n1, 0)`, padded to the WGSL array's fixed length (32 KiB in all, within
 //! WebGPU's 64 KiB uniform binding).
 
-use crate::math::ggx_ltc::GgxLtcTable;
+use crate::math::ggx_table::GgxTable;
 
 /// Cells the uniform can hold (`GGX_TABLE_MAX_CELLS` in WGSL).
 pub const MAX_CELLS: usize = 1024;
 
-pub fn pack(table: &GgxLtcTable) -> Result<Vec<[f32; 4]>, String> {
+pub fn pack(table: &GgxTable) -> Result<Vec<[f32; 4]>, String> {
     let n = table.cells.len();
     if n > MAX_CELLS {
         return Err(format!("GGX LTC table has {n} cells; the GPU layout holds {MAX_CELLS}"));
@@ -24,7 +24,7 @@ pub fn pack(table: &GgxLtcTable) -> Result<Vec<[f32; 4]>, String> {
 }
 
 /// A uniform buffer holding the packed table.
-pub fn create_buffer(device: &wgpu::Device, table: &GgxLtcTable) -> Result<wgpu::Buffer, String> {
+pub fn create_buffer(device: &wgpu::Device, table: &GgxTable) -> Result<wgpu::Buffer, String> {
     use wgpu::util::DeviceExt;
     let rows = pack(table)?;
     Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -40,7 +40,7 @@ mod tests {
 
     #[test]
     fn packs_the_embedded_table() {
-        let t = GgxLtcTable::embedded().unwrap();
+        let t = GgxTable::embedded().unwrap();
         let rows = pack(&t).unwrap();
         assert_eq!(rows.len(), 1 + 2 * MAX_CELLS);
         assert_eq!(rows[0][1] as usize * rows[0][2] as usize, t.cells.len());

@@ -6,6 +6,6 @@ pub mod context;
 pub mod dispatch;
 pub mod ggx_table;
 pub mod shader;
-pub mod table;
+pub mod sg_table;
 
 pub use context::{Gpu, GpuError};

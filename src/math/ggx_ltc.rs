@@ -17,234 +17,31 @@
 //! mean F0), `brdf_schlick`), `∫_P f_spec F cos dω ≈ (F0 (n1 − n2) + F90 n2) · ∫_P D_M / u`.
 //! `u = ∫_{H+} D_M` is the mass of the fitted lobe above the receiver's horizon (the fit
 //! leaks a little below it, where `p` is zero); dividing by it makes the integral over the
-//! whole hemisphere exactly `n1 F` (energy exact for large reflectors).
-//!
-//! # Table format (`assets/ggx_ltc_table.json`)
-//!
-//! One JSON object: `format` = `"sgltc-ggx-ltc-table"`, `version` = 1, `alpha_min`,
-//! `alpha_count` (N_α), `view_count` (N_v), and `cells`, `N_α · N_v` objects in row-major
-//! order (cell `k = i · N_v + j`), cell `(i, j)` at
-//! - `α_i = (√α_min + (1 − √α_min) · i / (N_α − 1))²` (uniform in `√α`, "perceptual
-//!   roughness", from `alpha_min` to 1),
-//! - `v_j = j / N_v` with `v = √(1 − cos θ_o)` (so `cos θ_o = 1 − v_j²`, from normal
-//!   incidence to `v = (N_v − 1)/N_v`, θ_o ≈ 86.5° for N_v = 32),
-//!
-//! each with `alpha` and `cos_theta` (for readers, checked against the grid), `minv` =
-//! `[m00, m02, m20, m22]`: the LTC's inverse matrix in the frame where `o` lies in the
-//! xz-plane with `o.x ≥ 0`, `M⁻¹ = [[m00, 0, m02], [0, 1, 0], [m20, 0, m22]]` (scaled so
-//! that `m11 = 1`: a scale of `M⁻¹` changes nothing), `n1`, `n2`, `upper` (`u` above,
-//! checked against `minv` on load) and `l1`, the fit's estimate of `∫_{S²} |D_M − p| dω`.
-//!
-//! Lookup is bilinear in `(√α, v)` on `minv`, `n1/u` and `n2/u`, clamped to the grid at
-//! both ends (α < `alpha_min` uses the sharpest fit; grazing views beyond the last column
-//! use the last column).
-//!
-//! # Accuracy
-//!
-//! Half the fit's L1 error bounds the error of any polygon's integral (in units of `n1`),
-//! up to interpolation. It is below 0.04 for most of the grid (median L1 0.037), and grows
-//! towards grazing views of sharp lobes, where an LTC cannot follow the lobe's shape (max
-//! L1 0.48 at α ≈ 0.1, θ_o ≈ 86°): `sgltc-fit report` prints the figures, and the tests
-//! below compare with brute-force integration.
+//! whole hemisphere exactly `n1 F` (energy exact for large reflectors).//!
+//! The table and its format: [`super::ggx_table`]; the BRDF: [`super::brdf`].
 
+use super::brdf::f90;
+use super::ggx_table::{embedded_table, GgxTable};
 use super::ltc::clipped_integral;
-use super::polygon::{equator_crossing, local_polygon};
+use super::polygon::{clip_upper, local_polygon};
 /// Re-exported so that `sgltc-fit`, which has no `glam` dependency of its own, can name them.
 pub use glam::{DMat3, DVec3};
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::fmt;
-use std::sync::OnceLock;
 
-pub const FORMAT: &str = "sgltc-ggx-ltc-table";
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct GgxLtcTable {
-    pub format: String,
-    pub version: u32,
-    pub alpha_min: f64,
-    pub alpha_count: usize,
-    pub view_count: usize,
-    pub cells: Vec<Cell>,
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Cell {
-    pub alpha: f64,
-    pub cos_theta: f64,
-    /// `[m00, m02, m20, m22]` of `M⁻¹` (with `m11 = 1`).
-    pub minv: [f64; 4],
-    pub n1: f64,
-    pub n2: f64,
-    pub upper: f64,
-    pub l1: f64,
-}
-
-/// The table's values at one `(α, cos θ_o)`, interpolated.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Lookup {
-    /// `[m00, m02, m20, m22]` of `M⁻¹`.
-    pub minv: [f64; 4],
-    /// `n1 / u`: multiplies `∫_P D_M` to give `∫_P f_spec cos` with F = 1.
-    pub s1: f64,
-    /// `n2 / u`: the Schlick term's share.
-    pub s2: f64,
-    /// `n1`, the directional albedo with F = 1 (interpolated on its own).
-    pub n1: f64,
-}
-
-#[derive(Debug)]
-pub enum GgxTableError {
-    Parse(String),
-    Invalid(String),
-}
-
-impl fmt::Display for GgxTableError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            GgxTableError::Parse(e) => write!(f, "GGX LTC table is not valid JSON: {e}"),
-            GgxTableError::Invalid(e) => write!(
-                f,
-                "GGX LTC table is inconsistent: {e} (the fit tool writes it: cargo run --release -p sgltc-fit -- fit)"
-            ),
-        }
+/// `∫_P f_spec F cos dω` (RGB) with `table`: see [`polygon_integral`].
+pub fn polygon_integral_with(
+    table: &GgxTable,
+    poly_receiver_frame: &[DVec3],
+    o_local: DVec3,
+    alpha: f64,
+    f0: DVec3,
+) -> DVec3 {
+    if o_local.z <= 0.0 || poly_receiver_frame.len() < 3 {
+        return DVec3::ZERO;
     }
-}
-
-impl std::error::Error for GgxTableError {}
-
-/// The table compiled into the binary (the browser build has no file system).
-pub const EMBEDDED_JSON: &str = include_str!("../../assets/ggx_ltc_table.json");
-
-/// The embedded table, parsed once. Panics if it is invalid (`tests` check it is not).
-pub fn embedded_table() -> &'static GgxLtcTable {
-    static TABLE: OnceLock<GgxLtcTable> = OnceLock::new();
-    TABLE.get_or_init(|| GgxLtcTable::embedded().unwrap_or_else(|e| panic!("{e}")))
-}
-
-impl GgxLtcTable {
-    pub fn embedded() -> Result<GgxLtcTable, GgxTableError> {
-        Self::from_json(EMBEDDED_JSON)
-    }
-
-    pub fn from_json(text: &str) -> Result<GgxLtcTable, GgxTableError> {
-        let t: GgxLtcTable = serde_json::from_str(text).map_err(|e| GgxTableError::Parse(e.to_string()))?;
-        t.validate()?;
-        Ok(t)
-    }
-
-    pub fn to_json(&self) -> String {
-        let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
-        s.push('\n');
-        s
-    }
-
-    fn validate(&self) -> Result<(), GgxTableError> {
-        let bad = |m: String| Err(GgxTableError::Invalid(m));
-        if self.format != FORMAT || self.version != 1 {
-            return bad(format!("unknown format {:?} version {}", self.format, self.version));
-        }
-        if self.alpha_count < 2 || self.view_count < 2 || !(self.alpha_min > 0.0 && self.alpha_min < 1.0) {
-            return bad(format!(
-                "grid {} x {} from alpha {} (needs at least 2 x 2, 0 < alpha_min < 1)",
-                self.alpha_count, self.view_count, self.alpha_min
-            ));
-        }
-        if self.cells.len() != self.alpha_count * self.view_count {
-            return bad(format!("{} cells for a {} x {} grid", self.cells.len(), self.alpha_count, self.view_count));
-        }
-        for (k, c) in self.cells.iter().enumerate() {
-            let (i, j) = (k / self.view_count, k % self.view_count);
-            let m = c.minv;
-            let finite = m.iter().all(|x| x.is_finite())
-                && [c.alpha, c.cos_theta, c.n1, c.n2, c.upper, c.l1].iter().all(|x| x.is_finite());
-            let grid_ok = (c.alpha - self.alpha_at(i)).abs() <= 1e-12 && (c.cos_theta - self.cos_at(j)).abs() <= 1e-12;
-            let values_ok = c.n1 > 0.0 && c.n1 <= 1.0 + 1e-9 && c.n2 >= 0.0 && c.n2 <= c.n1 && c.l1 >= 0.0;
-            // det M⁻¹ > 0: the LTC keeps the winding, which the clamped-cosine integral needs.
-            let det_ok = m[0] * m[3] - m[1] * m[2] > 0.0;
-            if !(finite && grid_ok && values_ok && det_ok) {
-                return bad(format!("cell {k} (alpha {}, cos_theta {})", c.alpha, c.cos_theta));
-            }
-            let u = upper_mass(m);
-            if !(c.upper > 0.0 && (c.upper - u).abs() <= 1e-9) {
-                return bad(format!("cell {k}: upper {} but minv gives {u}", c.upper));
-            }
-        }
-        Ok(())
-    }
-
-    /// `√α_min`, the grid's first `√α`.
-    pub fn sqrt_alpha_min(&self) -> f64 {
-        self.alpha_min.sqrt()
-    }
-
-    /// `α_i`.
-    pub fn alpha_at(&self, i: usize) -> f64 {
-        alpha_grid(self.alpha_min, self.alpha_count, i)
-    }
-
-    /// `cos θ_o` of column `j`.
-    pub fn cos_at(&self, j: usize) -> f64 {
-        cos_grid(self.view_count, j)
-    }
-
-    pub fn cell(&self, i: usize, j: usize) -> &Cell {
-        &self.cells[i * self.view_count + j]
-    }
-
-    /// Row, column and interpolation weights for `(α, cos θ_o)`: the lookup
-    /// `wgsl/ggx_ltc.wgsl` shares.
-    pub fn locate(&self, alpha: f64, cos_o: f64) -> (usize, f64, usize, f64) {
-        let r0 = self.sqrt_alpha_min();
-        let last_a = (self.alpha_count - 1) as f64;
-        let x = ((alpha.max(0.0).sqrt() - r0) / (1.0 - r0) * last_a).clamp(0.0, last_a);
-        let last_v = (self.view_count - 1) as f64;
-        let y = ((1.0 - cos_o.clamp(0.0, 1.0)).sqrt() * self.view_count as f64).clamp(0.0, last_v);
-        let i = (x.floor() as usize).min(self.alpha_count - 2);
-        let j = (y.floor() as usize).min(self.view_count - 2);
-        (i, x - i as f64, j, y - j as f64)
-    }
-
-    /// The interpolated LTC and moments at `(α, cos θ_o)`.
-    pub fn lookup(&self, alpha: f64, cos_o: f64) -> Lookup {
-        let (i, fx, j, fy) = self.locate(alpha, cos_o);
-        let w = [(1.0 - fx) * (1.0 - fy), (1.0 - fx) * fy, fx * (1.0 - fy), fx * fy];
-        let cells = [self.cell(i, j), self.cell(i, j + 1), self.cell(i + 1, j), self.cell(i + 1, j + 1)];
-        let mut out = Lookup { minv: [0.0; 4], s1: 0.0, s2: 0.0, n1: 0.0 };
-        for (c, w) in cells.iter().zip(w) {
-            for k in 0..4 {
-                out.minv[k] += w * c.minv[k];
-            }
-            out.s1 += w * c.n1 / c.upper;
-            out.s2 += w * c.n2 / c.upper;
-            out.n1 += w * c.n1;
-        }
-        out
-    }
-
-    /// [`polygon_integral`] with this table.
-    pub fn polygon_integral(&self, poly_receiver_frame: &[DVec3], o_local: DVec3, alpha: f64, f0: DVec3) -> DVec3 {
-        if o_local.z <= 0.0 || poly_receiver_frame.len() < 3 {
-            return DVec3::ZERO;
-        }
-        let l = self.lookup(alpha, o_local.z / o_local.length());
-        let e = ltc_polygon_integral(poly_receiver_frame, o_local, l.minv);
-        let f90 = (50.0 * (f0.x + f0.y + f0.z) / 3.0).clamp(0.0, 1.0);
-        (f0 * (l.s1 - l.s2) + DVec3::splat(f90 * l.s2)) * e
-    }
-}
-
-/// `α_i` of a grid of `count` rows from `alpha_min` to 1, uniform in `√α`.
-pub fn alpha_grid(alpha_min: f64, count: usize, i: usize) -> f64 {
-    let r0 = alpha_min.sqrt();
-    let r = r0 + (1.0 - r0) * i as f64 / (count - 1) as f64;
-    r * r
-}
-
-/// `cos θ_o = 1 − v_j²` with `v_j = j / count`.
-pub fn cos_grid(count: usize, j: usize) -> f64 {
-    let v = j as f64 / count as f64;
-    1.0 - v * v
+    let l = table.lookup(alpha, o_local.z / o_local.length());
+    let e = ltc_polygon_integral(poly_receiver_frame, o_local, l.minv);
+    (f0 * (l.s1 - l.s2) + DVec3::splat(f90(f0) * l.s2)) * e
 }
 
 /// `∫_P f_spec F cos dω` (RGB) for the GGX BRDF of roughness `alpha` and Schlick F0 `f0`,
@@ -262,7 +59,7 @@ pub fn cos_grid(count: usize, j: usize) -> f64 {
 /// clipped again at `z = 0` (the LTC lobe's own horizon, which `M⁻¹` moves) and its clamped
 /// cosine integral taken (`ltc::clipped_integral(·, 1)`).
 pub fn polygon_integral(poly_receiver_frame: &[DVec3], o_local: DVec3, alpha: f64, f0: DVec3) -> DVec3 {
-    embedded_table().polygon_integral(poly_receiver_frame, o_local, alpha, f0)
+    polygon_integral_with(embedded_table(), poly_receiver_frame, o_local, alpha, f0)
 }
 
 /// `∫_P D_M dω` over the part of `P` above the receiver's horizon, for the LTC `minv` of
@@ -299,24 +96,6 @@ pub fn minv_matrix(minv: [f64; 4]) -> DMat3 {
     DMat3::from_cols(DVec3::new(minv[0], 0.0, minv[2]), DVec3::Y, DVec3::new(minv[1], 0.0, minv[3]))
 }
 
-/// Sutherland–Hodgman against `z ≥ 0`: `polygon_clip(p, true)` of `wgsl/polygon.wgsl`,
-/// vertex for vertex. (`polygon::split_at_equator` streams edges rather than vertices; the
-/// second transform needs the clipped polygon's vertices.)
-pub fn clip_upper(poly: &[DVec3]) -> Vec<DVec3> {
-    let n = poly.len();
-    let mut out = Vec::with_capacity(n + 2);
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        let (a_in, b_in) = (a.z >= 0.0, b.z >= 0.0);
-        if a_in != b_in {
-            out.push(equator_crossing(a, b));
-        }
-        if b_in {
-            out.push(b);
-        }
-    }
-    out
-}
 
 /// The normalised LTC density `D_M(ω)` for unit `ω` (zero where `M⁻¹ω` is below the
 /// horizon): `D_o(M⁻¹ω / |M⁻¹ω|) · det M⁻¹ / |M⁻¹ω|³`.
@@ -347,80 +126,16 @@ pub fn upper_mass(minv: [f64; 4]) -> f64 {
     }
     total
 }
-
-/// GGX NDF `D(h)` at `cos θ_h = n_h` (`brdf_ggx_d`).
-pub fn ggx_d(n_h: f64, alpha: f64) -> f64 {
-    let a2 = alpha * alpha;
-    let d = n_h * n_h * (a2 - 1.0) + 1.0;
-    a2 / (PI * d * d)
-}
-
-/// Smith G1 for GGX (`brdf_smith_g1`), with its clamp of `n·v` at 1e-4.
-pub fn smith_g1(n_v: f64, alpha: f64) -> f64 {
-    let c = n_v.max(1e-4);
-    let a2 = alpha * alpha;
-    2.0 * c / (c + (a2 + (1.0 - a2) * c * c).sqrt())
-}
-
-/// `f_spec(i, o) cos θ_i` with F = 1, for unit `i`, `o` in the receiver frame; zero below
-/// either horizon.
-pub fn spec_cos(i: DVec3, o: DVec3, alpha: f64) -> f64 {
-    if i.z <= 0.0 || o.z <= 0.0 {
-        return 0.0;
-    }
-    let h = (i + o).normalize();
-    ggx_d(h.z.max(0.0), alpha) * smith_g1(i.z, alpha) * smith_g1(o.z, alpha) / (4.0 * o.z)
-}
-
-/// Samples a half vector from the distribution of visible normals for view `o` (unit,
-/// `o.z > 0`), Heitz 2018 ("Sampling the GGX Distribution of Visible Normals", JCGT 7(4)),
-/// from `(u1, u2) ∈ [0, 1)²`. Its density is [`vndf_pdf`].
-pub fn sample_vndf(o: DVec3, alpha: f64, u1: f64, u2: f64) -> DVec3 {
-    let vh = DVec3::new(alpha * o.x, alpha * o.y, o.z).normalize();
-    let lensq = vh.x * vh.x + vh.y * vh.y;
-    let t1 = if lensq > 0.0 { DVec3::new(-vh.y, vh.x, 0.0) / lensq.sqrt() } else { DVec3::X };
-    let t2 = vh.cross(t1);
-    let r = u1.sqrt();
-    let phi = 2.0 * PI * u2;
-    let p1 = r * phi.cos();
-    let mut p2 = r * phi.sin();
-    let s = 0.5 * (1.0 + vh.z);
-    p2 = (1.0 - s) * (1.0 - p1 * p1).sqrt() + s * p2;
-    let nh = p1 * t1 + p2 * t2 + (1.0 - p1 * p1 - p2 * p2).max(0.0).sqrt() * vh;
-    DVec3::new(alpha * nh.x, alpha * nh.y, nh.z.max(0.0)).normalize()
-}
-
-/// Density (per solid angle of the reflected direction `i = reflect(o, h)`) of
-/// [`sample_vndf`]: `G1(o) D(h) / (4 cos θ_o)`, `h = normalize(i + o)` (zero if `h.z ≤ 0`).
-pub fn vndf_pdf(i: DVec3, o: DVec3, alpha: f64) -> f64 {
-    let h = i + o;
-    let len = h.length();
-    if h.z.is_nan() || h.z <= 0.0 {
-        return 0.0;
-    }
-    ggx_d(h.z / len, alpha) * smith_g1(o.z, alpha) / (4.0 * o.z)
-}
-
-/// `2 (o·h) h − o`.
-pub fn reflect(o: DVec3, h: DVec3) -> DVec3 {
-    2.0 * o.dot(h) * h - o
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
     use crate::accuracy::Rng;
+    use crate::math::brdf::{reflect, sample_vndf, schlick, smith_g1, spec_cos, vndf_pdf};
+    use crate::math::ggx_table::GgxTable;
 
     fn view(cos_o: f64, azimuth: f64) -> DVec3 {
         let s = (1.0 - cos_o * cos_o).sqrt();
         DVec3::new(s * azimuth.cos(), s * azimuth.sin(), cos_o)
-    }
-
-    fn schlick(f0: DVec3, c: f64) -> DVec3 {
-        let m = 1.0 - c.clamp(0.0, 1.0);
-        let f90 = (50.0 * (f0.x + f0.y + f0.z) / 3.0).clamp(0.0, 1.0);
-        f0 + (DVec3::splat(f90) - f0) * m.powi(5)
     }
 
     /// `∫_T f_spec F cos dω` over the spherical triangle `tri` (counter-clockwise, in the
@@ -455,16 +170,6 @@ mod tests {
             *vk = (centre + size * (1.0 + 0.5 * rng.uniform()) * (ang.cos() * t + ang.sin() * b)).normalize();
         }
         v
-    }
-
-    #[test]
-    fn embedded_table_is_valid() {
-        let t = GgxLtcTable::embedded().unwrap();
-        assert_eq!(t.cells.len(), t.alpha_count * t.view_count);
-        assert!(GgxLtcTable::from_json(&t.to_json()).unwrap() == t);
-        let mut broken = t.clone();
-        broken.cells[5].upper *= 1.01;
-        assert!(GgxLtcTable::from_json(&broken.to_json()).is_err());
     }
 
     #[test]
@@ -513,7 +218,7 @@ mod tests {
     }
 
     /// Compares with brute force; returns (error / n1, relative error, cell L1).
-    fn compare(t: &GgxLtcTable, tri: &[DVec3; 3], o: DVec3, alpha: f64, f0: DVec3) -> (f64, f64, f64) {
+    fn compare(t: &GgxTable, tri: &[DVec3; 3], o: DVec3, alpha: f64, f0: DVec3) -> (f64, f64, f64) {
         let ltc = polygon_integral(tri, o, alpha, f0);
         // Reversed winding gives the same.
         let rev = [tri[2], tri[1], tri[0]];
@@ -565,7 +270,7 @@ mod tests {
         );
     }
 
-    fn cell_l1_near(t: &GgxLtcTable, alpha: f64, cos_o: f64) -> f64 {
+    fn cell_l1_near(t: &GgxTable, alpha: f64, cos_o: f64) -> f64 {
         let (i, _, j, _) = t.locate(alpha, cos_o);
         [(i, j), (i, j + 1), (i + 1, j), (i + 1, j + 1)].iter().map(|&(a, b)| t.cell(a, b).l1).fold(0.0, f64::max)
     }
@@ -637,3 +342,4 @@ mod tests {
         assert_eq!(polygon_integral(&below, DVec3::Z, 0.3, DVec3::ONE), DVec3::ZERO);
     }
 }
+

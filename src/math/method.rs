@@ -2,7 +2,7 @@
 
 use super::polygon::Case;
 use super::sg::lobe_total;
-use super::table::{SgLtcTable, TAYLOR_TERMS};
+use super::sg_table::{SgTable, TAYLOR_TERMS};
 use super::{broad, exact, ltc};
 use std::f64::consts::PI;
 
@@ -45,7 +45,7 @@ impl Method {
 }
 
 /// Evaluates one case with `method`.
-pub fn integrate(method: Method, case: &Case, table: &SgLtcTable) -> f64 {
+pub fn integrate(method: Method, case: &Case, table: &SgTable) -> f64 {
     let poly = case.local_polygon();
     if poly.is_empty() {
         return 0.0;

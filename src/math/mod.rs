@@ -13,13 +13,15 @@
 //! - [`table`]: the fitted SG→LTC tables and their interpolated lookup;
 //! - [`method`]: the integrators users call (`exact`, `ltc`, `best`, ...).
 
+pub mod brdf;
 pub mod broad;
 pub mod exact;
 pub mod frame;
 pub mod ggx_ltc;
+pub mod ggx_table;
 pub mod jet;
 pub mod ltc;
 pub mod method;
 pub mod polygon;
 pub mod sg;
-pub mod table;
+pub mod sg_table;

@@ -191,6 +191,24 @@ pub fn split_at_equator(poly: &[DVec3], mut emit: impl FnMut(Piece)) {
     }
 }
 
+/// Sutherland–Hodgman against `z ≥ 0`: `polygon_clip(p, true)` of `wgsl/polygon.wgsl`,
+/// vertex for vertex. ([`split_at_equator`] streams edges rather than vertices; the receiver
+/// chain and the GGX LTC need the clipped polygon's vertices.)
+pub fn clip_upper(poly: &[DVec3]) -> Vec<DVec3> {
+    let n = poly.len();
+    let mut out = Vec::with_capacity(n + 2);
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let (a_in, b_in) = (a.z >= 0.0, b.z >= 0.0);
+        if a_in != b_in {
+            out.push(equator_crossing(a, b));
+        }
+        if b_in {
+            out.push(b);
+        }
+    }
+    out
+}
 /// The point where segment `a → b` crosses `z = 0` (`a.z` and `b.z` of opposite signs).
 pub fn equator_crossing(a: DVec3, b: DVec3) -> DVec3 {
     let t = a.z / (a.z - b.z);

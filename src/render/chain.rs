@@ -2,11 +2,13 @@
 //! one receiver point: for tests of the shader and for looking into single pixels.
 
 use super::gpu_scene::GpuReflector;
+use crate::math::brdf::{schlick, smith_g2};
 use crate::math::frame;
+use crate::math::polygon::clip_upper;
 use crate::math::method::{integrate, Method};
 use crate::math::polygon::Case;
 use crate::math::sg::Sg;
-use crate::math::table::SgLtcTable;
+use crate::math::sg_table::SgTable;
 use glam::{DVec3, Vec3};
 use std::f64::consts::PI;
 
@@ -42,19 +44,6 @@ pub struct Receiver {
     pub alpha: f64,
 }
 
-/// `brdf_schlick` of `wgsl/brdf.wgsl`: F90 = saturate(50 · mean(F0)).
-fn schlick(f0: DVec3, c: f64) -> DVec3 {
-    let m = 1.0 - c.clamp(0.0, 1.0);
-    let f90 = (50.0 * (f0.x + f0.y + f0.z) / 3.0).clamp(0.0, 1.0);
-    f0 + (DVec3::splat(f90) - f0) * m.powi(5)
-}
-
-fn smith_g1(c: f64, alpha: f64) -> f64 {
-    let c = c.max(1e-4);
-    let a2 = alpha * alpha;
-    2.0 * c / (c + (a2 + (1.0 - a2) * c * c).sqrt())
-}
-
 /// One SG integral of the chain: the case, and the RGB factor it is multiplied by.
 pub struct Term {
     pub case: Case,
@@ -70,7 +59,7 @@ pub fn indirect(
     radiance: &[Radiance],
     lights: usize,
     method: Method,
-    table: &SgLtcTable,
+    table: &SgTable,
 ) -> (DVec3, Vec<Term>) {
     let n_o = r.n.dot(r.o).max(1e-4);
     let glossy = r.f0.max_element() > 0.0;
@@ -78,7 +67,7 @@ pub fn indirect(
     let spec_lobe = Sg::ggx_ndf(DVec3::Z, r.alpha).warp_ndf(o_local);
     let n_l = spec_lobe.axis.z.max(1e-4);
     let h = (spec_lobe.axis + o_local).normalize();
-    let spec_h = schlick(r.f0, h.dot(o_local)) * (smith_g1(n_l, r.alpha) * smith_g1(n_o, r.alpha) / (4.0 * n_o));
+    let spec_h = schlick(r.f0, h.dot(o_local)) * (smith_g2(n_l, n_o, r.alpha) / (4.0 * n_o));
     let cos_lobe = Sg::clamped_cosine(DVec3::Z);
     let mut sum = DVec3::ZERO;
     let mut terms = Vec::new();
@@ -122,21 +111,6 @@ pub fn indirect(
     (sum, terms)
 }
 
-/// Sutherland–Hodgman against `z ≥ 0`, as `polygon_clip` in `wgsl/polygon.wgsl`.
-pub fn clip_upper(p: &[DVec3]) -> Vec<DVec3> {
-    let mut out = Vec::new();
-    for i in 0..p.len() {
-        let (a, b) = (p[i], p[(i + 1) % p.len()]);
-        if (a.z >= 0.0) != (b.z >= 0.0) {
-            out.push(crate::math::polygon::equator_crossing(a, b));
-        }
-        if b.z >= 0.0 {
-            out.push(b);
-        }
-    }
-    out
-}
-
 /// `Vec3` to `DVec3`.
 pub fn d(v: Vec3) -> DVec3 {
     v.as_dvec3()
@@ -150,7 +124,7 @@ pub fn pixel(
     px: u32,
     py: u32,
     method: Method,
-    table: &SgLtcTable,
+    table: &SgTable,
 ) -> Result<Option<(DVec3, Vec<Term>)>, super::RenderError> {
     let Some((p, m, n)) = renderer.read_gbuffer_pixel(gpu, px, py)? else { return Ok(None) };
     let radiance = renderer.read_radiance(gpu)?;

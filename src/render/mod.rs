@@ -23,7 +23,7 @@ mod pipelines;
 pub mod targets;
 
 use crate::gpu::Gpu;
-use crate::math::table::SgLtcTable;
+use crate::math::sg_table::SgTable;
 use crate::scene::{Camera, Material, PointLight, Scene};
 use bytemuck::{Pod, Zeroable};
 use gpu_scene::{GpuScene, UploadCounts, MAX_LIGHTS};
@@ -216,7 +216,7 @@ pub struct Renderer {
 pub const MAX_SIZE: u32 = 8192;
 
 impl Renderer {
-    pub fn new(gpu: &Gpu, scene: Scene, table: &SgLtcTable, width: u32, height: u32) -> Result<Renderer, RenderError> {
+    pub fn new(gpu: &Gpu, scene: Scene, table: &SgTable, width: u32, height: u32) -> Result<Renderer, RenderError> {
         check_size(gpu, width, height)?;
         let device = &gpu.device;
         let gpu_scene = GpuScene::new(device, &scene).map_err(RenderError)?;
@@ -231,8 +231,8 @@ impl Renderer {
                 mapped_at_creation: false,
             })
         };
-        let table = crate::gpu::table::create_buffer(device, table).map_err(RenderError)?;
-        let ggx = crate::math::ggx_ltc::GgxLtcTable::embedded().map_err(|e| RenderError(e.to_string()))?;
+        let table = crate::gpu::sg_table::create_buffer(device, table).map_err(RenderError)?;
+        let ggx = crate::math::ggx_table::GgxTable::embedded().map_err(|e| RenderError(e.to_string()))?;
         let ggx_table = crate::gpu::ggx_table::create_buffer(device, &ggx).map_err(RenderError)?;
         let pipelines = Pipelines::new(device).map_err(RenderError)?;
         let mut r = Renderer {

@@ -4,7 +4,7 @@
 
 use glam::Vec3;
 use sgltc::gpu::Gpu;
-use sgltc::math::table::SgLtcTable;
+use sgltc::math::sg_table::SgTable;
 use sgltc::render::{Mode, Output, Renderer, Settings};
 use sgltc::scene::{Camera, Material, Mesh, PointLight, Scene};
 
@@ -31,7 +31,7 @@ pub fn gpu() -> Gpu {
 }
 
 pub fn renderer(gpu: &Gpu, scene: Scene, w: u32, h: u32) -> Renderer {
-    Renderer::new(gpu, scene, &SgLtcTable::embedded().unwrap(), w, h).unwrap_or_else(|e| panic!("{e}"))
+    Renderer::new(gpu, scene, &SgTable::embedded().unwrap(), w, h).unwrap_or_else(|e| panic!("{e}"))
 }
 
 pub fn settings(mode: Mode, output: Output) -> Settings {

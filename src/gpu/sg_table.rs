@@ -1,12 +1,12 @@
 //! Packs the SG→LTC table into the uniform buffer layout of `wgsl/sg_table.wgsl`.
 
-use crate::math::table::SgLtcTable;
+use crate::math::sg_table::SgTable;
 
 /// Entries the uniform can hold (`SG_TABLE_MAX_ENTRIES` in WGSL).
 pub const MAX_ENTRIES: usize = 192;
 
 /// `header` then three `vec4` rows per entry, padded to the WGSL array's fixed length.
-pub fn pack(table: &SgLtcTable) -> Result<Vec<[f32; 4]>, String> {
+pub fn pack(table: &SgTable) -> Result<Vec<[f32; 4]>, String> {
     let n = table.entries.len();
     if n > MAX_ENTRIES {
         return Err(format!("SG→LTC table has {n} entries; the GPU layout holds {MAX_ENTRIES}"));
@@ -28,7 +28,7 @@ pub fn pack(table: &SgLtcTable) -> Result<Vec<[f32; 4]>, String> {
 }
 
 /// A uniform buffer holding the packed table.
-pub fn create_buffer(device: &wgpu::Device, table: &SgLtcTable) -> Result<wgpu::Buffer, String> {
+pub fn create_buffer(device: &wgpu::Device, table: &SgTable) -> Result<wgpu::Buffer, String> {
     use wgpu::util::DeviceExt;
     let rows = pack(table)?;
     Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {

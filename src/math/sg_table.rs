@@ -1,4 +1,4 @@
-//! The fitted SG→LTC tables (`assets/sg_ltc_table.json`, written by `sgltc-fit`) and their
+//! The fitted SG→LTC tables (`assets/sg_table.json`, written by `sgltc-fit`) and their
 //! lookup, interpolated linearly in `log2 λ`.
 //!
 //! Format (JSON, one object): `format` = `"sgltc-sg-ltc-table"`, `version` = 1,
@@ -23,7 +23,7 @@ pub const TAYLOR_TERMS: usize = 5;
 pub const FORMAT: &str = "sgltc-sg-ltc-table";
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SgLtcTable {
+pub struct SgTable {
     pub format: String,
     pub version: u32,
     pub log2_lambda_min: f64,
@@ -61,32 +61,32 @@ impl TaylorParams {
 }
 
 #[derive(Debug)]
-pub enum TableError {
+pub enum SgTableError {
     Parse(String),
     Invalid(String),
 }
 
-impl fmt::Display for TableError {
+impl fmt::Display for SgTableError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TableError::Parse(e) => write!(f, "SG→LTC table is not valid JSON: {e}"),
-            TableError::Invalid(e) => write!(f, "SG→LTC table is inconsistent: {e}"),
+            SgTableError::Parse(e) => write!(f, "SG→LTC table is not valid JSON: {e}"),
+            SgTableError::Invalid(e) => write!(f, "SG→LTC table is inconsistent: {e}"),
         }
     }
 }
 
-impl std::error::Error for TableError {}
+impl std::error::Error for SgTableError {}
 
 /// The table compiled into the binary (the browser build has no file system).
-pub const EMBEDDED_JSON: &str = include_str!("../../assets/sg_ltc_table.json");
+pub const EMBEDDED_JSON: &str = include_str!("../../assets/sg_table.json");
 
-impl SgLtcTable {
-    pub fn embedded() -> Result<SgLtcTable, TableError> {
+impl SgTable {
+    pub fn embedded() -> Result<SgTable, SgTableError> {
         Self::from_json(EMBEDDED_JSON)
     }
 
-    pub fn from_json(text: &str) -> Result<SgLtcTable, TableError> {
-        let t: SgLtcTable = serde_json::from_str(text).map_err(|e| TableError::Parse(e.to_string()))?;
+    pub fn from_json(text: &str) -> Result<SgTable, SgTableError> {
+        let t: SgTable = serde_json::from_str(text).map_err(|e| SgTableError::Parse(e.to_string()))?;
         t.validate()?;
         Ok(t)
     }
@@ -97,12 +97,12 @@ impl SgLtcTable {
         s
     }
 
-    fn validate(&self) -> Result<(), TableError> {
+    fn validate(&self) -> Result<(), SgTableError> {
         if self.format != FORMAT || self.version != 1 {
-            return Err(TableError::Invalid(format!("unknown format {:?} version {}", self.format, self.version)));
+            return Err(SgTableError::Invalid(format!("unknown format {:?} version {}", self.format, self.version)));
         }
         if self.entries.len() < 2 || self.samples_per_octave == 0 {
-            return Err(TableError::Invalid(format!(
+            return Err(SgTableError::Invalid(format!(
                 "needs at least 2 entries (has {}); the fit tool writes it: cargo run --release -p sgltc-fit -- fit",
                 self.entries.len()
             )));
@@ -115,7 +115,7 @@ impl SgLtcTable {
                 && e.solid_w.is_finite()
                 && e.moment_w.is_finite();
             if !finite || e.paper_a <= 0.0 || e.taylor_u0 <= 0.0 || (e.lambda / expect - 1.0).abs() > 1e-12 {
-                return Err(TableError::Invalid(format!("entry {i} (lambda {})", e.lambda)));
+                return Err(SgTableError::Invalid(format!("entry {i} (lambda {})", e.lambda)));
             }
         }
         Ok(())
