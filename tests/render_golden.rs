@@ -27,8 +27,8 @@ fn default_scene_matches_golden_images() {
         for output in Output::ALL {
             let mut settings = common::settings(mode, output);
             settings.exposure = if output == Output::Indirect { 4.0 } else { 1.0 };
-            r.render_converged(&gpu, &settings, REFERENCE_SPP).unwrap();
-            let actual = image::DynamicImage::ImageRgba8(r.read_ldr(&gpu).unwrap()).to_rgb8();
+            r.render_converged(&settings, REFERENCE_SPP).unwrap();
+            let actual = image::DynamicImage::ImageRgba8(r.read_ldr().unwrap()).to_rgb8();
             let name = format!("{}_{}.png", mode.name(), output.name());
             let path = Path::new("tests/golden").join(&name);
             if update {

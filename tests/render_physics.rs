@@ -19,7 +19,7 @@ fn black_reflectors_add_nothing_and_doubling_the_light_doubles_radiance() {
         l.intensity *= 2.0;
     }
     let uploads = r.uploads();
-    r.set_lights(&gpu, lights).unwrap();
+    r.set_lights(lights).unwrap();
     assert_eq!(r.uploads().geometry, uploads.geometry, "a light change must not re-upload geometry");
     assert_eq!(r.uploads().reflectors, uploads.reflectors, "nor the reflector triangles");
     assert_eq!(r.uploads().lights, uploads.lights + 1);
@@ -44,7 +44,7 @@ fn black_reflectors_add_nothing_and_doubling_the_light_doubles_radiance() {
             mat.f0 = glam::Vec3::ZERO;
         }
     }
-    r.set_materials(&gpu, materials).unwrap();
+    r.set_materials(materials).unwrap();
     for m in Mode::ALL {
         let ind = common::hdr(&gpu, &mut r, m, Output::Indirect, SPP);
         assert!(ind.iter().all(|p| p.iter().all(|&c| c == 0.0)), "{}: black reflectors still add light", m.name());

@@ -1,17 +1,9 @@
-// #import frame
 // #import polygon
-// #import ltc
-// #import broad
-// #import sg_table
-// #import exact
 // #import sg_integrals
 //
 // Batch evaluation of SG-over-polygon integrals: one invocation per case, one entry point
-// per method. Used by `sgltc integrate --backend gpu`, `bench-accuracy` and the tests.
-
-const MAX_POLY_VERTS: u32 = 16u;
-const SG_TABLE_GROUP: u32 = 0u;
-const SG_TABLE_BINDING: u32 = 0u;
+// per method. Used by `sgltc integrate --backend gpu`, `bench-accuracy` and the tests
+// (src/gpu/batch.rs). The same four bindings as ggx_batch.wgsl (src/gpu/dispatch.rs).
 
 struct BatchCase {
     // axis (unit) and λ
@@ -29,10 +21,10 @@ struct BatchParams {
     pad2: u32,
 }
 
-@group(0) @binding(1) var<uniform> params: BatchParams;
-@group(0) @binding(2) var<storage, read> cases: array<BatchCase>;
-@group(0) @binding(3) var<storage, read> vertices: array<vec4f>;
-@group(0) @binding(4) var<storage, read_write> results: array<f32>;
+@group(3) @binding(0) var<uniform> params: BatchParams;
+@group(3) @binding(1) var<storage, read> cases: array<BatchCase>;
+@group(3) @binding(2) var<storage, read> vertices: array<vec4f>;
+@group(3) @binding(3) var<storage, read_write> results: array<f32>;
 
 fn batch_polygon(c: BatchCase) -> Polygon {
     var p: Polygon;

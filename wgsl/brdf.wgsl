@@ -1,12 +1,16 @@
+// #import consts
+//
 // Surface reflection: Lambert plus GGX with separable Smith masking and Schlick Fresnel.
-// The true BRDFs, used by direct lighting and by the Monte Carlo reference.
+// The true BRDFs, used by direct lighting and by the Monte Carlo reference. Mirrors
+// src/math/brdf.rs, function for function.
 
-const BRDF_PI: f32 = 3.141592653589793;
+// F90 = saturate(BRDF_F90_PER_F0 · mean(F0)) (src/math/brdf.rs `F90_PER_F0`).
+const BRDF_F90_PER_F0: f32 = 50.0;
 
 fn brdf_ggx_d(n_h: f32, alpha: f32) -> f32 {
     let a2 = alpha * alpha;
     let d = n_h * n_h * (a2 - 1.0) + 1.0;
-    return a2 / (BRDF_PI * d * d);
+    return a2 / (PI * d * d);
 }
 
 // Smith G1 for GGX: 2 n·v / (n·v + sqrt(α² + (1 - α²)(n·v)²)).
@@ -20,13 +24,17 @@ fn brdf_smith_g2(n_l: f32, n_v: f32, alpha: f32) -> f32 {
     return brdf_smith_g1(n_l, alpha) * brdf_smith_g1(n_v, alpha);
 }
 
-// Schlick's Fresnel with the grazing value F90 = saturate(50 · mean(F0)) (as in Unreal
-// Engine 4): F0 = 0 (MTL `Ks 0 0 0`) means no specular reflection at all, even at grazing.
+// Schlick's grazing reflectance, as in Unreal Engine 4: F0 = 0 (MTL `Ks 0 0 0`) means no
+// specular reflection at all, even at grazing angles.
+fn brdf_f90(f0: vec3f) -> f32 {
+    return clamp(BRDF_F90_PER_F0 * (f0.r + f0.g + f0.b) / 3.0, 0.0, 1.0);
+}
+
+// Schlick's Fresnel F0 + (F90 - F0)(1 - cos θ_d)^5.
 fn brdf_schlick(f0: vec3f, cos_d: f32) -> vec3f {
     let m = 1.0 - clamp(cos_d, 0.0, 1.0);
     let m2 = m * m;
-    let f90 = clamp(50.0 * (f0.r + f0.g + f0.b) / 3.0, 0.0, 1.0);
-    return f0 + (vec3f(f90) - f0) * (m2 * m2 * m);
+    return f0 + (vec3f(brdf_f90(f0)) - f0) * (m2 * m2 * m);
 }
 
 // f(l, v) · (n·l) for unit n, l, v: Lambert + GGX; zero below either horizon.
@@ -38,5 +46,5 @@ fn brdf_eval_cos(n: vec3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: 
     }
     let h = normalize(l + v);
     let spec = brdf_ggx_d(max(dot(n, h), 0.0), alpha) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
-    return albedo * (n_l / BRDF_PI) + brdf_schlick(f0, dot(h, v)) * spec;
+    return albedo * (n_l / PI) + brdf_schlick(f0, dot(h, v)) * spec;
 }

@@ -1,3 +1,5 @@
+// #import polygon
+//
 // Solid angle and first moment of a polygon in the lobe frame (src/math/broad.rs).
 
 fn broad_solid_angle(p: ptr<function, Polygon>) -> f32 {

@@ -1,4 +1,7 @@
-// #import scene_types
+// #import bindings/scene
+// #import bindings/derived
+// #import brdf
+// #import consts
 //
 // Per-tile culling of reflector triangles (one invocation per 16×16-pixel tile, so that
 // each list comes out in triangle order and frames are reproducible). For every triangle
@@ -6,19 +9,14 @@
 // its largest solid angle from the tile's box × the tile's largest receiver BRDF·cos — is
 // binned by log2 B; the smallest bins whose bounds sum to at most ε · Σ B are dropped (and
 // more if the list would overflow), and the rest are listed for the receiver pass
-// (ir_indirect_culled in wgsl/interreflection.wgsl). Triangles with the whole tile behind
+// (receiver.wgsl). Triangles with the whole tile behind
 // their plane are dropped outright; triangles touching the tile are always kept.
 // On lavapipe, whose invocations stop looping after 65535 iterations in all, this pass
 // handles up to about 32000 reflector triangles.
 
-@group(0) @binding(1) var<uniform> frame: Frame;
-@group(0) @binding(3) var<storage, read> materials: array<Material>;
-@group(0) @binding(4) var<storage, read> reflectors: array<Reflector>;
-@group(0) @binding(5) var<storage, read> radiance: array<ReflectorRadiance>;
-@group(0) @binding(6) var gbuffer_position: texture_2d<f32>;
-@group(0) @binding(7) var gbuffer_normal: texture_2d<f32>;
-@group(0) @binding(12) var<storage, read_write> tile_counts: array<u32>;
-@group(0) @binding(13) var<storage, read_write> tile_lists: array<u32>;
+// Per tile: how many entries its list holds, and the lists, `frame.tile_capacity` apiece.
+@group(3) @binding(0) var<storage, read_write> tile_counts: array<u32>;
+@group(3) @binding(1) var<storage, read_write> tile_lists: array<u32>;
 
 const CULL_BINS: u32 = 128u;
 const CULL_KEEP: f32 = 3.0e38; // "always keep"
@@ -47,14 +45,13 @@ fn cull_tile_box(tile: vec2u) -> TileBox {
             hi = max(hi, g.xyz);
             let m = materials[u32(g.w)];
             let n = normalize(textureLoad(gbuffer_normal, vec2i(i32(x), i32(y)), 0).xyz);
-            let n_o = max(dot(n, normalize(frame.camera.xyz - g.xyz)), 0.05);
+            let n_o = max(dot(n, normalize(frame.eye - g.xyz)), 0.05);
             let a = m.albedo_roughness.w;
             let f = max(max(m.f0.r, m.f0.g), m.f0.b);
             // Lambert ≤ albedo/π; GGX·cos = D F G / (4 n·o) ≤ (1/(πα²)) · F90 / (4 n·o).
-            let f90 = clamp(50.0 * (m.f0.r + m.f0.g + m.f0.b) / 3.0, 0.0, 1.0);
-            let spec = select(0.0, max(f, f90) / (3.14159265 * a * a * 4.0 * n_o), f > 0.0);
+            let spec = select(0.0, max(f, brdf_f90(m.f0.rgb)) / (PI * a * a * 4.0 * n_o), f > 0.0);
             let kd = max(max(m.albedo_roughness.r, m.albedo_roughness.g), m.albedo_roughness.b);
-            brdf = max(brdf, kd / 3.14159265 + spec);
+            brdf = max(brdf, kd / PI + spec);
         }
     }
     return TileBox(0.5 * (lo + hi), 0.5 * (hi - lo), brdf, brdf == 0.0 && lo.x > hi.x);
@@ -79,7 +76,7 @@ fn cull_bound(t: u32, b: TileBox) -> f32 {
     let rad = radiance[t];
     let peak = rad.diffuse.rgb + rad.lobes[0].amplitude.rgb + rad.lobes[1].amplitude.rgb + rad.lobes[2].amplitude.rgb
         + rad.lobes[3].amplitude.rgb;
-    let omega = min(6.2831853, tri.normal_area.w / (d * d));
+    let omega = min(2.0 * PI, tri.normal_area.w / (d * d));
     return max(peak.r, max(peak.g, peak.b)) * omega * b.brdf;
 }
 
@@ -89,19 +86,19 @@ fn cull_bin(bound: f32) -> u32 {
 
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3u) {
-    let tiles_x = u32(frame.cull.z);
+    let tiles_x = frame.tiles_across;
     let tiles_y = (u32(frame.size.y) + CULL_TILE - 1u) / CULL_TILE;
     let tile = id.x;
     if (tile >= tiles_x * tiles_y) {
         return;
     }
-    let capacity = u32(frame.cull.w);
+    let capacity = frame.tile_capacity;
     let b = cull_tile_box(vec2u(tile % tiles_x, tile / tiles_x));
     if (b.empty) {
         tile_counts[tile] = 0u;
         return;
     }
-    let n = frame.counts.y;
+    let n = frame.reflector_count;
     var sums: array<f32, CULL_BINS>;
     var counts: array<u32, CULL_BINS>;
     var always = 0u;
@@ -128,7 +125,7 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         if (first >= CULL_BINS) {
             break;
         }
-        let within_budget = dropped + sums[first] <= frame.cull.y * total;
+        let within_budget = dropped + sums[first] <= frame.cull_epsilon * total;
         if (!within_budget && kept <= capacity) {
             break;
         }

@@ -4,11 +4,11 @@
 // as `sgltc compare` maps it), divided by the scale and looked up in a 256-entry colour map
 // whose entries are already sRGB-encoded (the display texture holds encoded values).
 
-@group(0) @binding(0) var image_a: texture_2d<f32>;
-@group(0) @binding(1) var image_b: texture_2d<f32>;
-@group(0) @binding(2) var lut: texture_2d<f32>;
+@group(3) @binding(0) var image_a: texture_2d<f32>;
+@group(3) @binding(1) var image_b: texture_2d<f32>;
+@group(3) @binding(2) var lut: texture_2d<f32>;
 // x: 1 / scale
-@group(0) @binding(3) var<uniform> params: vec4f;
+@group(3) @binding(3) var<uniform> params: vec4f;
 
 @fragment
 fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {

@@ -1,3 +1,5 @@
+// #import polygon
+//
 // The SG integral over a spherical polygon by its boundary integrals (src/math/exact.rs):
 // the upper clipped polygon against F(z)/ρ², the lower against G(z)/ρ², each edge a great
 // arc parametrised from the point of its circle nearest the lobe axis, so that

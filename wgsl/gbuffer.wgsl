@@ -1,9 +1,7 @@
-// #import scene_types
+// #import bindings/scene
 //
 // Rasterises every mesh (every mesh is a receiver) into the G-buffer: world position and
 // material index, and the shading normal.
-
-@group(0) @binding(0) var<uniform> frame: Frame;
 
 struct VertexIn {
     @location(0) position: vec3f,

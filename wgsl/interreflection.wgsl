@@ -1,6 +1,16 @@
-// One-bounce interreflection at a receiver point: the SG chain of DESIGN.md §2, summed over
-// the reflector triangles. Uses the entry's `frame`, `reflectors` and `radiance`, and its
-// `const SG_METHOD: u32` (0 = ltc, the paper; 1 = taylor; 2 = exact).
+// #import bindings/scene
+// #import bindings/derived
+// #import frame
+// #import polygon
+// #import ltc
+// #import sg
+// #import sg_integrals
+// #import ggx_ltc
+// #import consts
+//
+// One-bounce interreflection at a receiver point from one reflector triangle: the SG chain
+// of docs/method.md §2 (the receiver pass, receiver.wgsl, sums it over the triangles).
+// Mirrored in f64 by src/render/mirror/chain.rs.
 //
 // Per triangle T, the polygon T subtends is clipped to the receiver's hemisphere, then:
 // - T's diffuse radiance L_d is a uniform polygonal light: for the diffuse receiver, the
@@ -11,16 +21,23 @@
 //   factor F G / (4 n·o) is taken at the lobe's axis. Each product is one SG, integrated
 //   over T by the chosen method.
 
+// How the chain's SG integrals are computed (src/render/settings.rs `Mode`); each pipeline
+// specialises SG_METHOD.
+const SG_METHOD_LTC: u32 = 0u;    // the paper: one LTC per λ
+const SG_METHOD_TAYLOR: u32 = 1u; // sgltc's `taylor` (`best`)
+const SG_METHOD_EXACT: u32 = 2u;  // exact boundary integrals
+const SG_METHOD: u32 = SG_METHOD_TAYLOR;
+
 fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
     if (lobe.amplitude <= 0.0) {
         return 0.0;
     }
     var i: f32;
     switch (SG_METHOD) {
-        case 0u: {
+        case SG_METHOD_LTC: {
             i = sg_integral_ltc(lobe.sharpness, lobe.axis, poly);
         }
-        case 1u: {
+        case SG_METHOD_TAYLOR: {
             i = sg_integral_taylor(lobe.sharpness, lobe.axis, poly);
         }
         default: {
@@ -85,45 +102,17 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         c += rad.diffuse.rgb * ggx_ltc_integral(&q, r.o_local, r.alpha, r.f0);
     }
     // Glossy part of T: light arriving along ω left T along -ω.
-    for (var l = 0u; l < frame.counts.x; l++) {
+    for (var l = 0u; l < frame.light_count; l++) {
         let lobe = rad.lobes[l];
         let amp = lobe.amplitude.rgb;
         if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
             continue;
         }
         let incoming = Sg(-frame_to_local(lobe.axis_sharpness.xyz, n), lobe.axis_sharpness.w, 1.0);
-        c += amp * r.albedo * (ir_sg_integral(sg_product(incoming, r.cos_lobe), &q) / BRDF_PI);
+        c += amp * r.albedo * (ir_sg_integral(sg_product(incoming, r.cos_lobe), &q) / PI);
         if (r.glossy) {
             c += amp * r.spec_h * ir_sg_integral(sg_product(incoming, r.spec_lobe), &q);
         }
     }
     return c;
-}
-
-// Indirect radiance toward `o` at x (normal n) from reflector triangles [first, last).
-fn ir_indirect(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, first: u32, last: u32) -> vec3f {
-    let r = ir_receiver(x, n, o, albedo, f0, alpha);
-    var sum = vec3f(0.0);
-    for (var t = first; t < min(last, frame.counts.y); t++) {
-        sum += ir_triangle(r, t);
-    }
-    return sum;
-}
-
-// The same over entries [first, last) of the list wgsl/cull.wgsl kept for the pixel's tile
-// (the entry declares `tile_counts` and `tile_lists`; frame.cull = (on, ε, tiles per row,
-// list capacity)).
-fn ir_indirect_culled(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, pixel: vec2u, first: u32, last: u32) -> vec3f {
-    let tile = (pixel.y / CULL_TILE) * u32(frame.cull.z) + pixel.x / CULL_TILE;
-    let capacity = u32(frame.cull.w);
-    let count = min(min(tile_counts[tile], capacity), last);
-    if (first >= count) {
-        return vec3f(0.0);
-    }
-    let r = ir_receiver(x, n, o, albedo, f0, alpha);
-    var sum = vec3f(0.0);
-    for (var i = first; i < count; i++) {
-        sum += ir_triangle(r, tile_lists[tile * capacity + i]);
-    }
-    return sum;
 }

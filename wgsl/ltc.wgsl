@@ -1,9 +1,10 @@
+// #import consts
+// #import polygon
+//
 // Clamped-cosine integrals under M = diag(a, a, 1), u = 1/a², and their Taylor series in u.
 // Mirrors src/math/ltc.rs, where the formulas are derived. For an edge a -> b with
 // c = a x b, h² = c.x² + c.y²:  S(u) = h² u + c.z² u²,  X(u) = (a.x b.x + a.y b.y) u + a.z b.z,
 // and the edge term is atan2(√S, X) c.z u / √S.
-
-const LTC_INV_TWO_PI: f32 = 0.15915494309189535;
 
 fn ltc_edge(a: vec3f, b: vec3f, u: f32) -> f32 {
     let c = cross(a, b);
@@ -23,7 +24,7 @@ fn ltc_integral(p: ptr<function, Polygon>, u: f32) -> f32 {
     for (var i = 0u; i < n; i++) {
         sum += ltc_edge((*p).v[i], (*p).v[(i + 1u) % n], u);
     }
-    return sum * LTC_INV_TWO_PI;
+    return sum * INV_TWO_PI;
 }
 
 // Five Taylor coefficients: t^0..t^3 in `lo`, t^4 in `hi`. Held in registers, not arrays,
@@ -97,5 +98,5 @@ fn ltc_series(p: ptr<function, Polygon>, u0: f32) -> Series5 {
         sum.lo += e.lo;
         sum.hi += e.hi;
     }
-    return Series5(sum.lo * LTC_INV_TWO_PI, sum.hi * LTC_INV_TWO_PI);
+    return Series5(sum.lo * INV_TWO_PI, sum.hi * INV_TWO_PI);
 }

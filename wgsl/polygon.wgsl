@@ -1,6 +1,12 @@
+// #import frame
+//
 // Polygons in the lobe frame: orientation, and clipping at the lobe's equator z = 0.
-// Mirrors src/math/polygon.rs. The entry module declares `const MAX_POLY_VERTS: u32`.
+// Mirrors src/math/polygon.rs.
 
+// Vertices of an input polygon: 16 for the general batch entry (`MAX_POLY_VERTS` in
+// src/gpu/batch.rs); pipelines that only see triangles specialise it to 3 (src/gpu/shader.rs
+// `Specialisation`), which keeps the polygon arrays in registers.
+const MAX_POLY_VERTS: u32 = 16u;
 const MAX_CLIP_VERTS: u32 = 2u * MAX_POLY_VERTS;
 
 struct Polygon {

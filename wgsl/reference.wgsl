@@ -1,8 +1,11 @@
+// #import bindings/scene
+// #import brdf
+// #import shadow
+//
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
 // points y on the reflector triangles, each lit directly (with its shadow) and reflecting
 // toward x. Same visibility assumptions as the SG chain: none
-// between reflector and receiver. Uses the entry's `frame`, `lights`, `materials`,
-// `reflectors` and `reflector_cdf` (cumulative areas).
+// between reflector and receiver.
 
 // PCG hash (Jarzynski & Olano 2020).
 fn ref_hash(v: u32) -> u32 {
@@ -18,7 +21,7 @@ fn ref_uniform(seed: ptr<function, u32>) -> f32 {
 
 fn ref_pick_triangle(u: f32) -> u32 {
     var lo = 0u;
-    var hi = frame.counts.y - 1u;
+    var hi = frame.reflector_count - 1u;
     while (lo < hi) {
         let mid = (lo + hi) / 2u;
         if (reflector_cdf[mid] < u) {
@@ -52,7 +55,7 @@ fn ref_sample_spherical_triangle(a: vec3f, b: vec3f, c: vec3f, area: f32, u1: f3
 // its direct lighting through its true BRDF.
 fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material) -> vec3f {
     var ly = vec3f(0.0);
-    for (var i = 0u; i < frame.counts.x; i++) {
+    for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
         let dl = lp - y;
         let dl2 = dot(dl, dl);
@@ -60,7 +63,7 @@ fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material) -> vec3f {
         if (dot(nt, l) <= 0.0) {
             continue;
         }
-        let vis = shadow_visibility(i, lp, y, nt, frame.params.y);
+        let vis = shadow_visibility(i, lp, y, nt, frame.shadow_bias);
         ly += vis * lights[i].intensity.rgb / dl2 * brdf_eval_cos(nt, l, -w, m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w);
     }
     return ly;
@@ -80,7 +83,7 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32
     let u2 = ref_uniform(seed);
     let m = materials[u32(tri.v0.w)];
     // 1 / P(triangle).
-    let inv_pick = frame.params.w / tri.normal_area.w;
+    let inv_pick = frame.reflector_area / tri.normal_area.w;
     let a = normalize(tri.v0.xyz - x);
     let b = normalize(tri.v1.xyz - x);
     let c = normalize(tri.v2.xyz - x);

@@ -1,13 +1,29 @@
-// Scene data as the GPU sees it (laid out by src/render/gpu_scene.rs).
+// Scene data as the GPU sees it. Each struct has a Rust twin of the same layout
+// (src/render/gpu_scene.rs, src/render/frame.rs); tests/gpu_layout.rs compares naga's layout
+// of every struct with the Rust one, member by member.
 
+// Point lights the renderer takes (src/render/gpu_scene.rs `MAX_LIGHTS`).
 const MAX_LIGHTS: u32 = 4u;
+// Cube-map faces of all shadow maps.
+const SHADOW_LAYERS: u32 = 6u * MAX_LIGHTS;
+// Side of a culling tile in pixels (src/render/passes/cull.rs `CULL_TILE`).
+const CULL_TILE: u32 = 16u;
+
+// `Frame::output` (src/render/settings.rs `Output`).
+const OUTPUT_FULL: u32 = 0u;
+const OUTPUT_DIRECT: u32 = 1u;
+const OUTPUT_INDIRECT: u32 = 2u;
+
+// `Frame::indirect_source`: what the compose pass shows as interreflection.
+const INDIRECT_SUM: u32 = 0u;       // the receiver passes' sum (the SG chain)
+const INDIRECT_REFERENCE: u32 = 1u; // the Monte Carlo reference's running mean
 
 struct Material {
     albedo_roughness: vec4f, // Kd, GGX α
     f0: vec4f,               // Ks
 }
 
-// A (subdivided) reflector triangle; v0.w is its material index.
+// A (subdivided) reflector triangle; v0.w is its material index, v1.w its area.
 struct Reflector {
     v0: vec4f,
     v1: vec4f,
@@ -32,15 +48,31 @@ struct Light {
     intensity: vec4f, // radiant intensity per channel (W/sr)
 }
 
+// What every pass of one frame shares (src/render/frame.rs `FrameUniform`).
 struct Frame {
     view_proj: mat4x4f,
-    inv_view_proj: mat4x4f,
-    camera: vec4f,
-    size: vec4f,   // width, height, 1/width, 1/height
-    counts: vec4u, // lights, reflectors, output (0 full, 1 direct, 2 indirect), reference seed
-    params: vec4f, // exposure, shadow bias, reference samples per frame, reflector area
-    cull: vec4f,   // culling on (1) or off (0), ε, tiles per row, list capacity per tile
+    eye: vec3f,
+    light_count: u32,
+    // Image width and height in pixels.
+    size: vec2f,
+    reflector_count: u32,
+    // OUTPUT_FULL, OUTPUT_DIRECT or OUTPUT_INDIRECT.
+    output: u32,
+    // Seeds the reference's random numbers (frame index and the user's seed).
+    reference_seed: u32,
+    // Reference samples per pixel each reference pass adds.
+    reference_samples: u32,
+    // Shadow-map lift along the normal, in scene units.
+    shadow_bias: f32,
+    // Total area of the reflector triangles (the reference picks them by area).
+    reflector_area: f32,
+    // 1 when the receiver passes read the culling pass's tile lists.
+    culling: u32,
+    // The culling budget ε.
+    cull_epsilon: f32,
+    tiles_across: u32,
+    // Entries per tile list.
+    tile_capacity: u32,
+    // INDIRECT_SUM or INDIRECT_REFERENCE.
+    indirect_source: u32,
 }
-
-// Side of a culling tile in pixels.
-const CULL_TILE: u32 = 16u;

@@ -1,5 +1,7 @@
+// #import consts
+//
 // Spherical Gaussians G(v; μ, λ, c) = c exp(λ(μ·v - 1)) with a scalar amplitude (colour is
-// carried beside them). Mirrors src/math/sg.rs (DESIGN.md §2).
+// carried beside them). Mirrors src/math/sg.rs (docs/method.md §1).
 
 struct Sg {
     axis: vec3f,
@@ -25,7 +27,7 @@ fn sg_clamped_cosine(n: vec3f) -> Sg {
 // GGX D(h) ≈ SG(h; n, 2/α², 1/(πα²))
 fn sg_ggx_ndf(n: vec3f, alpha: f32) -> Sg {
     let a2 = alpha * alpha;
-    return Sg(n, 2.0 / a2, 1.0 / (3.141592653589793 * a2));
+    return Sg(n, 2.0 / a2, 1.0 / (PI * a2));
 }
 
 // The NDF lobe warped to reflected directions for direction d (away from the surface):

@@ -1,7 +1,12 @@
+// #import consts
+// #import polygon
+// #import ltc
+// #import broad
+// #import exact
+// #import sg_table
+//
 // I = ∫_P exp(λ(μ·ω - 1)) dω by each method (src/math/method.rs). `world` holds the
 // polygon's points relative to the shading point; `axis` is unit length.
-
-const SG_PI: f32 = 3.141592653589793;
 
 // 2π/λ (1 - e^{-2λ}): the SG's sphere integral, the methods' normalisation.
 fn sg_lobe_total(lambda: f32) -> f32 {
@@ -10,7 +15,7 @@ fn sg_lobe_total(lambda: f32) -> f32 {
     if (x < 1e-3) {
         one_minus_exp = x * (1.0 - 0.5 * x);
     }
-    return 2.0 * SG_PI * one_minus_exp / lambda;
+    return 2.0 * PI * one_minus_exp / lambda;
 }
 
 // The paper: one LTC diag(a, a, 1) with a from the table.
@@ -35,7 +40,7 @@ fn sg_integral_taylor(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -
     let e = ltc_series(&up, p.u0);
     var v = dot(p.w.lo, e.lo) + p.w.hi * e.hi;
     if (p.solid_w != 0.0 || p.moment_w != 0.0) {
-        v += p.solid_w * broad_solid_angle(&local) / (4.0 * SG_PI) + p.moment_w * broad_first_moment(&local) / SG_PI;
+        v += p.solid_w * broad_solid_angle(&local) / (4.0 * PI) + p.moment_w * broad_first_moment(&local) / PI;
     }
     return sg_lobe_total(lambda) * v;
 }

@@ -1,21 +1,8 @@
-// The SG -> LTC lookup: the fitted table (assets/sg_table.json) interpolated linearly
-// in log2 λ. Mirrors src/math/table.rs; packed by src/gpu/table.rs. The entry module
-// declares `const SG_TABLE_GROUP: u32` and `const SG_TABLE_BINDING: u32`.
+// #import bindings/tables
+// #import ltc
 //
-// Row layout per entry i (three vec4 rows):
-//   rows[3i]     = (a √λ, u0 / λ, solid_w, moment_w)
-//   rows[3i + 1] = (w0, w1, w2, w3)
-//   rows[3i + 2] = (w4, 0, 0, 0)
-// header = (log2_lambda_min, samples_per_octave, entry count, 0).
-
-const SG_TABLE_MAX_ENTRIES: u32 = 192u;
-
-struct SgTable {
-    header: vec4f,
-    rows: array<vec4f, 576>,
-}
-
-@group(SG_TABLE_GROUP) @binding(SG_TABLE_BINDING) var<uniform> sg_table: SgTable;
+// The SG -> LTC lookup: the fitted table interpolated linearly in log2 λ. Mirrors
+// src/math/sg_table.rs; packed by src/gpu/sg_table.rs (layout in bindings/tables.wgsl).
 
 struct TableLocation {
     i: u32,

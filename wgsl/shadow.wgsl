@@ -1,6 +1,7 @@
-// Point-light shadows from cube maps stored as six layers per light of a depth array.
-// The entry module declares `shadow_maps`, `shadow_sampler` and `shadow_matrices`
-// (array<mat4x4f, 6 * MAX_LIGHTS>, from src/render/shadow.rs).
+// #import bindings/scene
+//
+// Point-light shadows from cube maps stored as six layers per light of a depth array
+// (rendered by shadow_depth.wgsl, src/render/passes/shadow.rs).
 
 // Which cube face sees `d` (light to point): +x, -x, +y, -y, +z, -z.
 fn shadow_face(d: vec3f) -> u32 {

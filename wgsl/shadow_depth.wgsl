@@ -4,7 +4,8 @@ struct FaceMatrix {
     view_proj: mat4x4f,
 }
 
-@group(0) @binding(0) var<uniform> face: FaceMatrix;
+// At a dynamic offset per face (src/render/passes/shadow.rs).
+@group(3) @binding(0) var<uniform> face: FaceMatrix;
 
 @vertex
 fn vs(@location(0) position: vec3f) -> @builtin(position) vec4f {

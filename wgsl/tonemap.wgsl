@@ -3,8 +3,9 @@
 // Display transform: exposure, the ACES filmic fit of Narkowicz (2015), sRGB encoding.
 // The HDR input stays linear; this only makes the PNG and the on-screen image.
 
-@group(0) @binding(0) var hdr: texture_2d<f32>;
-@group(0) @binding(1) var<uniform> exposure: vec4f;
+@group(3) @binding(0) var hdr: texture_2d<f32>;
+// x: the exposure
+@group(3) @binding(1) var<uniform> exposure: vec4f;
 
 fn aces(x: vec3f) -> vec3f {
     return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), vec3f(0.0), vec3f(1.0));

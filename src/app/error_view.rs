@@ -2,8 +2,11 @@
 //! a pass that colour-maps `|a − b|` into a display texture. No readback, so the browser
 //! (which cannot block on the GPU) shows it the same way as the native viewer.
 
+use crate::gpu::bind::{SetGroups, SetLayouts, Shader};
+use crate::gpu::shader::ShaderSpec;
 use crate::gpu::Gpu;
 use crate::plot::{colormap, Colormap};
+use crate::render::passes::{fullscreen_pass, fullscreen_pipeline};
 use crate::render::targets::{HDR_FORMAT, LDR_FORMAT};
 use crate::render::Renderer;
 
@@ -25,8 +28,12 @@ pub struct ErrorView {
     pub out_view: wgpu::TextureView,
     params: wgpu::Buffer,
     bind: wgpu::BindGroup,
+    shader: Shader,
     pipeline: wgpu::RenderPipeline,
 }
+
+/// The error view's shader.
+pub const SHADER: ShaderSpec = ShaderSpec::new("error_view");
 
 impl ErrorView {
     pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<ErrorView, String> {
@@ -61,75 +68,28 @@ impl ErrorView {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let tex_entry = |binding, filterable| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Float { filterable },
-                view_dimension: wgpu::TextureViewDimension::D2,
-                multisampled: false,
-            },
-            count: None,
-        };
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("error_view"),
-            entries: &[
-                tex_entry(0, false),
-                tex_entry(1, false),
-                tex_entry(2, true),
-                wgpu::BindGroupLayoutEntry {
-                    binding: 3,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-            ],
-        });
+        let sets = SetLayouts::new(device).map_err(|e| e.to_string())?;
+        let shader = Shader::new(device, &SHADER, &sets, &[]).map_err(|e| e.to_string())?;
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let (va, vb, vl) = (view(&a), view(&b), view(&lut));
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("error_view"),
-            layout: &layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&va) },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&vb) },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&vl) },
-                wgpu::BindGroupEntry { binding: 3, resource: params.as_entire_binding() },
-            ],
-        });
-        let module = crate::gpu::shader::create_module(device, "error_view", &[]).map_err(|e| e.to_string())?;
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("error_view"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("error_view"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs"),
-                compilation_options: Default::default(),
-                targets: &[Some(LDR_FORMAT.into())],
-            }),
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        use wgpu::BindingResource as R;
+        let bind = shader
+            .own()
+            .and_then(|own| {
+                own.bind(
+                    device,
+                    &[
+                        ("image_a", R::TextureView(&va)),
+                        ("image_b", R::TextureView(&vb)),
+                        ("lut", R::TextureView(&vl)),
+                        ("params", params.as_entire_binding()),
+                    ],
+                )
+            })
+            .map_err(|e| e.to_string())?;
+        let pipeline = fullscreen_pipeline(device, &shader, LDR_FORMAT.into());
         let out_view = view(&out);
-        Ok(ErrorView { width, height, a, b, out, out_view, params, bind, pipeline })
+        Ok(ErrorView { width, height, a, b, out, out_view, params, bind, shader, pipeline })
     }
 
     /// Copies the renderer's last HDR image into `slot`.
@@ -151,21 +111,9 @@ impl ErrorView {
         let mut encoder =
             gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("error_view") });
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("error_view"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &self.out_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                ..Default::default()
-            });
+            let mut pass = fullscreen_pass(&mut encoder, "error_view", &self.out_view, None);
             pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &self.bind, &[]);
+            self.shader.bind(&mut pass, &SetGroups::default(), Some(&self.bind), &[]);
             pass.draw(0..3, 0..1);
         }
         gpu.queue.submit([encoder.finish()]);
@@ -182,9 +130,9 @@ impl ErrorView {
     /// blocking on the GPU is allowed.
     #[cfg(not(target_arch = "wasm32"))]
     pub fn rmse(&self, gpu: &Gpu) -> Result<(f64, f64), String> {
-        use crate::render::output::read_hdr;
-        let a = read_hdr(gpu, &self.a, self.width, self.height).map_err(|e| e.to_string())?;
-        let b = read_hdr(gpu, &self.b, self.width, self.height).map_err(|e| e.to_string())?;
+        use crate::render::readback::read_hdr_texture;
+        let a = read_hdr_texture(&gpu.device, &gpu.queue, &self.a).map_err(|e| e.to_string())?;
+        let b = read_hdr_texture(&gpu.device, &gpu.queue, &self.b).map_err(|e| e.to_string())?;
         Ok(crate::render::output::rmse(&a.rgb, &b.rgb))
     }
 

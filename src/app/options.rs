@@ -39,6 +39,7 @@ impl ViewOutput {
 
 /// A change applied every frame, so that every frame renders anew (frame-time measurements).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Animate {
     None,
     /// The camera turns: G-buffer and receiver pass each frame.

@@ -11,7 +11,7 @@ use super::error_view::{ErrorView, Slot};
 use super::options::ViewOutput;
 use crate::gpu::Gpu;
 use crate::math::sg_table::SgTable;
-use crate::render::{gpu_scene::UploadCounts, Mode, Output, Renderer, Settings};
+use crate::render::{gpu_scene::UploadCounts, Mode, Output, Renderer, RendererOptions, Settings};
 use crate::scene::Scene;
 use std::sync::{Arc, Mutex};
 
@@ -96,7 +96,8 @@ impl Viewport {
         let gpu =
             Gpu::from_device(render_state.adapter.clone(), render_state.device.clone(), render_state.queue.clone());
         let table = SgTable::embedded().map_err(|e| e.to_string())?;
-        let renderer = Renderer::new(&gpu, scene, &table, width, height).map_err(|e| e.to_string())?;
+        let options = RendererOptions { sg_table: Some(table.clone()), ..RendererOptions::new(scene, width, height) };
+        let renderer = Renderer::new(&gpu.device, &gpu.queue, options).map_err(|e| e.to_string())?;
         let texture = render_state.renderer.write().register_native_texture(
             &gpu.device,
             renderer.display_view(),
@@ -160,7 +161,8 @@ impl Viewport {
     /// needs them).
     pub fn set_scene(&mut self, scene: Scene) -> Result<(), String> {
         let (w, h) = self.size();
-        self.renderer = Renderer::new(&self.gpu, scene, &self.table, w, h).map_err(|e| e.to_string())?;
+        let options = RendererOptions { sg_table: Some(self.table.clone()), ..RendererOptions::new(scene, w, h) };
+        self.renderer = Renderer::new(&self.gpu.device, &self.gpu.queue, options).map_err(|e| e.to_string())?;
         self.targets_generation += 1;
         self.generation += 1;
         self.light_key = None;
@@ -230,21 +232,21 @@ impl Viewport {
     fn apply(&mut self, c: &Controls) -> Result<(), String> {
         let e = |e: crate::render::RenderError| e.to_string();
         if (c.width, c.height) != self.size() {
-            self.renderer.resize(&self.gpu, c.width, c.height).map_err(e)?;
+            self.renderer.resize(c.width, c.height).map_err(e)?;
             self.error = None;
             self.targets_generation += 1;
             self.generation += 1;
         }
         if c.lights != self.renderer.scene().lights {
-            self.renderer.set_lights(&self.gpu, c.lights.clone()).map_err(e)?;
+            self.renderer.set_lights(c.lights.clone()).map_err(e)?;
             self.generation += 1;
         }
         if c.materials != self.renderer.scene().materials {
-            self.renderer.set_materials(&self.gpu, c.materials.clone()).map_err(e)?;
+            self.renderer.set_materials(c.materials.clone()).map_err(e)?;
             self.generation += 1;
         }
         if c.reflector_edge != self.renderer.scene().reflector_edge {
-            self.renderer.set_reflector_edge(&self.gpu, c.reflector_edge).map_err(e)?;
+            self.renderer.set_reflector_edge(c.reflector_edge).map_err(e)?;
             self.generation += 1;
         }
         let camera = c.orbit.camera();
@@ -283,7 +285,7 @@ impl Viewport {
             self.error_key = None;
             self.toned_exposure = c.exposure;
         } else if self.toned_exposure != c.exposure {
-            self.renderer.retonemap(&self.gpu, c.exposure).map_err(|e| e.to_string())?;
+            self.renderer.retonemap(c.exposure).map_err(|e| e.to_string())?;
             self.toned_exposure = c.exposure;
         }
         self.shown = Shown::Display;
@@ -362,7 +364,7 @@ impl Viewport {
     /// One renderer frame: natively timed and waited for; in the browser only submitted.
     #[cfg(not(target_arch = "wasm32"))]
     fn frame(&mut self, settings: &Settings, stats: &mut FrameStats) -> Result<(), String> {
-        let t = self.renderer.render_timed(&self.gpu, settings).map_err(|e| e.to_string())?;
+        let t = self.renderer.render_timed(settings).map_err(|e| e.to_string())?;
         stats.renders += 1;
         stats.wall += t.wall.as_secs_f64();
         if let Some(g) = t.gpu {
@@ -373,7 +375,7 @@ impl Viewport {
 
     #[cfg(target_arch = "wasm32")]
     fn frame(&mut self, settings: &Settings, stats: &mut FrameStats) -> Result<(), String> {
-        self.renderer.render(&self.gpu, settings).map_err(|e| e.to_string())?;
+        self.renderer.render(settings).map_err(|e| e.to_string())?;
         stats.renders += 1;
         Ok(())
     }

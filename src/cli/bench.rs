@@ -9,9 +9,8 @@
 use super::render::parse_size;
 use super::Failure;
 use sgltc::gpu::Gpu;
-use sgltc::math::sg_table::SgTable;
 use sgltc::plot::{write_png_atomic, LinePlot, Series};
-use sgltc::render::{Mode, Output, Renderer, Settings};
+use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
 use sgltc::scene::{default_scene, synthetic, Scene};
 use std::path::Path;
 use std::time::Duration;
@@ -54,7 +53,6 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let frames = frames.max(1);
     super::render::check_writable(json)?;
     let plot_path = json.with_extension("png");
-    let table = SgTable::embedded().map_err(fail)?;
     let gpu = Gpu::new_blocking().map_err(fail)?;
     let timing = if gpu.timestamps { "GPU timestamps" } else { "wall time of submit + wait" };
     println!(
@@ -73,13 +71,13 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         }
         for (name, scene) in scenes {
             eprintln!("bench: {name} at {w}x{h} ...");
-            let mut r = Renderer::new(&gpu, scene, &table, w, h).map_err(fail)?;
+            let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h)).map_err(fail)?;
             rows.extend(bench_scene(&gpu, &mut r, &name, frames, &modes, cull)?);
         }
     }
     print_rows(&rows);
     let reference =
-        if reference { reference_equal_error(&gpu, &table, w.min(256), h.min(256))? } else { serde_json::Value::Null };
+        if reference { reference_equal_error(&gpu, w.min(256), h.min(256))? } else { serde_json::Value::Null };
     plot(&rows, &modes, w, h, &plot_path)?;
     let doc = serde_json::json!({
         "adapter": gpu.describe(),
@@ -104,11 +102,11 @@ fn settings(mode: Mode, cull: Option<f32>) -> Settings {
 }
 
 /// Median frame time of `frames` frames (culling redone every frame, as when the view moves).
-fn median_ms(gpu: &Gpu, r: &mut Renderer, s: &Settings, frames: usize) -> Result<f64, Failure> {
+fn median_ms(r: &mut Renderer, s: &Settings, frames: usize) -> Result<f64, Failure> {
     let mut t = Vec::new();
     for _ in 0..frames {
         r.invalidate_culling();
-        let ft = r.render_timed(gpu, s).map_err(fail)?;
+        let ft = r.render_timed(s).map_err(fail)?;
         t.push(ft.gpu.unwrap_or(ft.wall));
     }
     t.sort();
@@ -125,9 +123,9 @@ fn timed_indirect(
     cull: Option<f32>,
     frames: usize,
 ) -> Result<(f64, sgltc::render::output::HdrImage), Failure> {
-    let ms = median_ms(gpu, r, &Settings { output: Output::Indirect, ..settings(mode, cull) }, frames)?;
+    let ms = median_ms(r, &Settings { output: Output::Indirect, ..settings(mode, cull) }, frames)?;
     gpu.wait().map_err(fail)?;
-    Ok((ms, r.read_hdr(gpu).map_err(fail)?))
+    Ok((ms, r.read_hdr().map_err(fail)?))
 }
 
 fn bench_scene(
@@ -141,13 +139,13 @@ fn bench_scene(
     let n = r.reflector_count();
     let (w, h) = r.size();
     // Shadows, radiance and G-buffer once, outside the timings.
-    r.render(gpu, &settings(Mode::Ltc, None)).map_err(fail)?;
+    r.render(&settings(Mode::Ltc, None)).map_err(fail)?;
     gpu.wait().map_err(fail)?;
     let mut rows = Vec::new();
     for &mode in modes {
         let (unculled_ms, full) = timed_indirect(gpu, r, mode, None, frames)?;
         let (culled_ms, culled) = timed_indirect(gpu, r, mode, Some(eps), frames)?;
-        let kept: f64 = r.read_tile_counts(gpu).map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
+        let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let error = super::compare::rmse(&culled, &full).1;
         eprintln!("bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {error:.2e})", mode.name());
         let all = (w * h) as f64 * n as f64;
@@ -238,27 +236,27 @@ fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(),
 
 /// On the default scene: the error of `best` against a converged reference, and how long
 /// a second, independent reference run takes to get as close (equal-error time).
-fn reference_equal_error(gpu: &Gpu, table: &SgTable, w: u32, h: u32) -> Result<serde_json::Value, Failure> {
+fn reference_equal_error(gpu: &Gpu, w: u32, h: u32) -> Result<serde_json::Value, Failure> {
     const TRUTH_SPP: u32 = 8192;
     eprintln!("bench: reference at {w}x{h}, {TRUTH_SPP} spp for the ground truth ...");
-    let mut r = Renderer::new(gpu, default_scene::load().map_err(fail)?, table, w, h).map_err(fail)?;
+    let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(default_scene::load().map_err(fail)?, w, h)).map_err(fail)?;
     let base = Settings { output: Output::Indirect, reference_samples_per_frame: 64, ..Default::default() };
-    r.render_converged(gpu, &Settings { mode: Mode::Reference, reference_seed: 1, ..base }, TRUTH_SPP).map_err(fail)?;
-    let truth = r.read_hdr(gpu).map_err(fail)?;
-    let best_ms = median_ms(gpu, &mut r, &Settings { mode: Mode::Taylor, output: Output::Full, ..base }, 3)?;
-    r.render(gpu, &Settings { mode: Mode::Taylor, ..base }).map_err(fail)?;
+    r.render_converged(&Settings { mode: Mode::Reference, reference_seed: 1, ..base }, TRUTH_SPP).map_err(fail)?;
+    let truth = r.read_hdr().map_err(fail)?;
+    let best_ms = median_ms(&mut r, &Settings { mode: Mode::Taylor, output: Output::Full, ..base }, 3)?;
+    r.render(&Settings { mode: Mode::Taylor, ..base }).map_err(fail)?;
     gpu.wait().map_err(fail)?;
-    let best_error = super::compare::rmse(&r.read_hdr(gpu).map_err(fail)?, &truth).1;
+    let best_error = super::compare::rmse(&r.read_hdr().map_err(fail)?, &truth).1;
     let reference = Settings { mode: Mode::Reference, reference_seed: 2, reference_samples_per_frame: 4, ..base };
     let mut elapsed = Duration::ZERO;
     let mut checkpoints = Vec::new();
     let mut next = 4;
     loop {
-        let ft = r.render_timed(gpu, &reference).map_err(fail)?;
+        let ft = r.render_timed(&reference).map_err(fail)?;
         elapsed += ft.gpu.unwrap_or(ft.wall);
         let spp = r.reference_samples();
         if spp >= next {
-            let e = super::compare::rmse(&r.read_hdr(gpu).map_err(fail)?, &truth).1;
+            let e = super::compare::rmse(&r.read_hdr().map_err(fail)?, &truth).1;
             checkpoints.push(serde_json::json!({"spp": spp, "ms": elapsed.as_secs_f64() * 1e3, "relative_rmse": e}));
             eprintln!(
                 "bench: reference {spp} spp, {:.0} ms, relative RMSE {e:.4} (best: {best_error:.4})",

@@ -13,7 +13,7 @@ pub fn rmse(a: &HdrImage, b: &HdrImage) -> (f64, f64) {
 
 fn load(path: &Path) -> Result<HdrImage, Failure> {
     let bytes = std::fs::read(path).map_err(|e| Failure::Input(format!("cannot read {}: {e}", path.display())))?;
-    HdrImage::from_pfm(&bytes, &path.display().to_string()).map_err(Failure::Input)
+    HdrImage::from_pfm(&bytes, &path.display().to_string()).map_err(|e| Failure::Input(e.to_string()))
 }
 
 pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Failure> {

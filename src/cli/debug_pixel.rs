@@ -1,13 +1,13 @@
 //! `sgltc debug-pixel`: one pixel's interreflection, from the shader and from the f64 mirror
-//! of its chain (`render::chain`), with every SG integral written out as `integrate` input.
+//! of its chain (`render::mirror`), with every SG integral written out as `integrate` input.
 
 use super::render::{load_scene, parse_size};
 use super::Failure;
 use sgltc::gpu::Gpu;
 use sgltc::math::method::Method;
 use sgltc::math::sg_table::SgTable;
-use sgltc::render::chain;
-use sgltc::render::{Mode, Output, Renderer, Settings};
+use sgltc::render::mirror::chain;
+use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
 use std::path::Path;
 
 pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path>) -> Result<(), Failure> {
@@ -15,15 +15,16 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     let scene = load_scene(scene)?;
     let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
-    let mut r = Renderer::new(&gpu, scene, &table, w, h).map_err(|e| Failure::Input(e.to_string()))?;
+    let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h))
+        .map_err(|e| Failure::Input(e.to_string()))?;
     let run = |e: sgltc::render::RenderError| Failure::Runtime(e.to_string());
     let mut shader = Vec::new();
     for mode in [Mode::Ltc, Mode::Taylor, Mode::Exact] {
-        r.render_converged(&gpu, &Settings { mode, output: Output::Indirect, ..Default::default() }, 1).map_err(run)?;
-        let hdr = r.read_hdr(&gpu).map_err(run)?;
+        r.render_converged(&Settings { mode, output: Output::Indirect, ..Default::default() }, 1).map_err(run)?;
+        let hdr = r.read_hdr().map_err(run)?;
         shader.push((mode, hdr.rgb[(y * w + x) as usize]));
     }
-    let Some((p, _, n)) = r.read_gbuffer_pixel(&gpu, x, y).map_err(run)? else {
+    let Some((p, _, n)) = r.read_gbuffer_pixel(x, y).map_err(run)? else {
         println!("pixel ({x}, {y}) shows the background");
         return Ok(());
     };
@@ -33,7 +34,7 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     }
     let mut terms = Vec::new();
     for method in [Method::Ltc, Method::Taylor, Method::Exact] {
-        if let Some((v, t)) = chain::pixel(&gpu, &r, x, y, method, &table).map_err(run)? {
+        if let Some((v, t)) = chain::pixel(&r, x, y, method, &table).map_err(run)? {
             println!("mirror {:>6}: {:?}", method.name(), v.to_array());
             terms = t;
         }

@@ -1,7 +1,7 @@
 //! `sgltc integrate`: JSON cases in, one integral per case out.
 
 use super::json::{self, Value};
-use super::Failure;
+use super::{Backend, Failure};
 use glam::DVec3;
 use sgltc::gpu::batch::BatchIntegrator;
 use sgltc::gpu::Gpu;
@@ -11,14 +11,8 @@ use sgltc::math::sg_table::SgTable;
 use std::io::Read;
 use std::path::Path;
 
-pub fn run(method: &str, backend: &str, input: Option<&Path>) -> Result<(), Failure> {
-    let method = Method::parse(method)
-        .ok_or_else(|| Failure::Input(format!("unknown method {method:?} (expected exact, ltc, taylor or best)")))?;
-    let gpu = match backend {
-        "cpu" => false,
-        "gpu" => true,
-        other => return Err(Failure::Input(format!("unknown backend {other:?} (expected cpu or gpu)"))),
-    };
+pub fn run(method: Method, backend: Backend, input: Option<&Path>) -> Result<(), Failure> {
+    let gpu = backend == Backend::Gpu;
     let text = read_input(input)?;
     let cases = parse_cases(&text)?;
     let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;

@@ -11,9 +11,21 @@ mod render;
 mod scene_files;
 mod view;
 
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
+use sgltc::app::options::{Animate, ViewOutput};
+use sgltc::math::method::Method;
+use sgltc::render::{Mode, Output};
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+/// Where `integrate` evaluates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Backend {
+    /// The f64 Rust integrators.
+    Cpu,
+    /// The WGSL integrators, in a batch on the adapter wgpu finds.
+    Gpu,
+}
 
 #[derive(Parser)]
 #[command(name = "sgltc", version, about = "Glossy one-bounce interreflection with spherical Gaussians and LTCs")]
@@ -27,11 +39,11 @@ enum Command {
     /// Integrate SGs over polygons: JSON cases in (file or stdin), a JSON array of numbers out.
     Integrate {
         /// exact, ltc (the paper), taylor, or best (= taylor)
-        #[arg(long, default_value = "best")]
-        method: String,
+        #[arg(long, value_enum, default_value_t = Method::Taylor)]
+        method: Method,
         /// cpu (f64 Rust) or gpu (the WGSL integrators)
-        #[arg(long, default_value = "cpu")]
-        backend: String,
+        #[arg(long, value_enum, default_value_t = Backend::Cpu)]
+        backend: Backend,
         /// Input file; standard input when absent
         #[arg(long)]
         input: Option<PathBuf>,
@@ -59,11 +71,11 @@ enum Command {
         #[arg(long)]
         scene: Option<PathBuf>,
         /// ltc (the paper), taylor or best, exact, reference (Monte Carlo)
-        #[arg(long, default_value = "best")]
-        mode: String,
+        #[arg(long, value_enum, default_value_t = Mode::Taylor)]
+        mode: Mode,
         /// full, direct or indirect
-        #[arg(long, default_value = "full")]
-        output: String,
+        #[arg(long, value_enum, default_value_t = Output::Full)]
+        output: Output,
         #[arg(long, default_value = "320x240")]
         size: String,
         /// Samples per pixel of the reference
@@ -107,9 +119,9 @@ enum Command {
         /// Largest synthetic scene (reflector triangles)
         #[arg(long, default_value_t = 16384)]
         max_triangles: u32,
-        /// Modes to measure, comma-separated
-        #[arg(long, default_value = "ltc,taylor,exact")]
-        modes: String,
+        /// Modes to measure, comma-separated (ltc, taylor or best, exact)
+        #[arg(long, value_enum, value_delimiter = ',', default_value = "ltc,taylor,exact")]
+        modes: Vec<Mode>,
         /// Culling budget ε of the culled measurements
         #[arg(long, default_value_t = bench::CULL_EPSILON)]
         cull: f32,
@@ -126,14 +138,14 @@ enum Command {
         #[arg(long, default_value = "320x240")]
         size: String,
         /// ltc (the paper), taylor or best, exact, reference (progressive Monte Carlo)
-        #[arg(long, default_value = "best")]
-        mode: String,
+        #[arg(long, value_enum, default_value_t = Mode::Taylor)]
+        mode: Mode,
         /// full, direct, indirect, or error (|mode − reference| of the indirect light)
-        #[arg(long, default_value = "full")]
-        output: String,
+        #[arg(long, value_parser = view_output, default_value = "full")]
+        output: ViewOutput,
         /// The second mode of the error output
-        #[arg(long, default_value = "exact")]
-        reference: String,
+        #[arg(long, value_enum, default_value_t = Mode::Exact)]
+        reference: Mode,
         #[arg(long, default_value_t = 1.0)]
         exposure: f32,
         /// Run this many frames with an image on screen, then exit
@@ -146,8 +158,8 @@ enum Command {
         #[arg(long)]
         window_shot: Option<PathBuf>,
         /// Change something every frame, to time frames: none, orbit (camera), light or exposure
-        #[arg(long, default_value = "none")]
-        animate: String,
+        #[arg(long, value_enum, default_value_t = Animate::None)]
+        animate: Animate,
         /// Per-tile culling of reflector triangles with budget ε (as for render); off by default
         #[arg(long)]
         cull: Option<f32>,
@@ -176,6 +188,11 @@ enum Command {
     },
 }
 
+/// `--output` of `view`: a light output or `error`.
+fn view_output(s: &str) -> Result<ViewOutput, String> {
+    ViewOutput::parse(s).ok_or_else(|| format!("invalid value {s:?} (possible values: full, direct, indirect, error)"))
+}
+
 /// A failure, with the exit code it maps to: 2 for bad input, 1 for everything else.
 pub enum Failure {
     Input(String),
@@ -185,15 +202,15 @@ pub enum Failure {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Integrate { method, backend, input } => integrate::run(&method, &backend, input.as_deref()),
+        Command::Integrate { method, backend, input } => integrate::run(method, backend, input.as_deref()),
         Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
             bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
         }
         Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull } => {
             render::run(render::RenderArgs {
                 scene: scene.as_deref(),
-                mode: &mode,
-                output: &output,
+                mode,
+                output,
                 size: &size,
                 spp,
                 exposure,
@@ -219,28 +236,21 @@ pub fn main() -> ExitCode {
         } => view::run(view::ViewArgs {
             scene: scene.as_deref(),
             size: &size,
-            mode: &mode,
-            output: &output,
-            reference: &reference,
+            mode,
+            output,
+            reference,
             exposure,
             frames,
             screenshot: screenshot.as_deref(),
             window_shot: window_shot.as_deref(),
-            animate: &animate,
+            animate,
             cull,
         }),
         Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference } => {
-            let modes = modes
-                .split(',')
-                .map(|m| match sgltc::render::Mode::parse(m.trim()) {
-                    Some(sgltc::render::Mode::Reference) | None => {
-                        Err(Failure::Input(format!("--modes takes ltc, taylor, best, exact (got {m:?})")))
-                    }
-                    Some(mode) => Ok(mode),
-                })
-                .collect::<Result<Vec<_>, _>>();
-            match modes {
-                Ok(modes) => bench::run(bench::BenchArgs {
+            if modes.contains(&Mode::Reference) {
+                Err(Failure::Input("--modes takes ltc, taylor, best, exact (the reference is measured apart)".into()))
+            } else {
+                bench::run(bench::BenchArgs {
                     json: &json,
                     frames,
                     size: &size,
@@ -248,8 +258,7 @@ pub fn main() -> ExitCode {
                     modes,
                     cull,
                     reference: !no_reference,
-                }),
-                Err(e) => Err(e),
+                })
             }
         }
         Command::Compare { a, b, out, scale } => compare::run(&a, &b, &out, scale),

@@ -2,18 +2,17 @@
 
 use super::Failure;
 use sgltc::gpu::Gpu;
-use sgltc::math::sg_table::SgTable;
 use sgltc::plot::write_png_atomic;
 use sgltc::render::output::write_atomic;
-use sgltc::render::{Mode, Output, Renderer, Settings};
+use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
 use sgltc::scene::{default_scene, file, Scene};
 use std::path::Path;
 use std::time::Instant;
 
 pub struct RenderArgs<'a> {
     pub scene: Option<&'a Path>,
-    pub mode: &'a str,
-    pub output: &'a str,
+    pub mode: Mode,
+    pub output: Output,
     pub size: &'a str,
     pub spp: u32,
     pub exposure: f32,
@@ -66,10 +65,7 @@ pub fn check_writable(path: &Path) -> Result<(), Failure> {
 }
 
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
-    let mode = Mode::parse(args.mode)
-        .ok_or_else(|| Failure::Input(format!("unknown mode {:?} (ltc, taylor, best, exact, reference)", args.mode)))?;
-    let output = Output::parse(args.output)
-        .ok_or_else(|| Failure::Input(format!("unknown output {:?} (full, direct, indirect)", args.output)))?;
+    let (mode, output) = (args.mode, args.output);
     let (w, h) = parse_size(args.size)?;
     if !(args.exposure.is_finite() && args.exposure > 0.0) {
         return Err(Failure::Input("--exposure must be a positive number".into()));
@@ -84,11 +80,11 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         check_writable(p)?;
     }
     let scene = load_scene(args.scene)?;
-    let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
     eprintln!("sgltc: adapter {}", gpu.describe());
     let start = Instant::now();
-    let mut renderer = Renderer::new(&gpu, scene, &table, w, h).map_err(|e| Failure::Input(e.to_string()))?;
+    let mut renderer = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h))
+        .map_err(|e| Failure::Input(e.to_string()))?;
     eprintln!(
         "sgltc: {} reflector triangles, {w}x{h}, mode {}, output {}",
         renderer.reflector_count(),
@@ -103,7 +99,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         cull: args.cull,
         ..Default::default()
     };
-    renderer.render(&gpu, &settings).map_err(|e| Failure::Runtime(e.to_string()))?;
+    renderer.render(&settings).map_err(|e| Failure::Runtime(e.to_string()))?;
     gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
     while mode == Mode::Reference && output != Output::Direct && renderer.reference_samples() < args.spp {
         eprintln!(
@@ -112,17 +108,17 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
             args.spp,
             start.elapsed().as_secs_f64()
         );
-        renderer.render(&gpu, &settings).map_err(|e| Failure::Runtime(e.to_string()))?;
+        renderer.render(&settings).map_err(|e| Failure::Runtime(e.to_string()))?;
         gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
     }
-    let ldr = renderer.read_ldr(&gpu).map_err(|e| Failure::Runtime(e.to_string()))?;
+    let ldr = renderer.read_ldr().map_err(|e| Failure::Runtime(e.to_string()))?;
     eprintln!("sgltc: rendered in {:.2} s", start.elapsed().as_secs_f64());
     let rgb = image::DynamicImage::ImageRgba8(ldr).to_rgb8();
     write_png_atomic(args.out, &rgb).map_err(|e| Failure::Input(e.to_string()))?;
     eprintln!("sgltc: wrote {}", args.out.display());
     if let Some(p) = args.hdr {
-        let hdr = renderer.read_hdr(&gpu).map_err(|e| Failure::Runtime(e.to_string()))?;
-        write_atomic(p, &hdr.to_pfm()).map_err(Failure::Input)?;
+        let hdr = renderer.read_hdr().map_err(|e| Failure::Runtime(e.to_string()))?;
+        write_atomic(p, &hdr.to_pfm()).map_err(|e| Failure::Input(e.to_string()))?;
         eprintln!("sgltc: wrote {}", p.display());
     }
     Ok(())

@@ -4,7 +4,8 @@
 
 use super::render::{check_writable, load_scene, parse_size};
 use super::Failure;
-use sgltc::app::options::{parse_mode, Animate, ViewOutput, ViewerOptions};
+use sgltc::app::options::{Animate, ViewOutput, ViewerOptions};
+use sgltc::render::Mode;
 use sgltc::app::{wgpu_options, Outcome, ViewerApp};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
@@ -12,24 +13,19 @@ use std::sync::{Arc, Mutex};
 pub struct ViewArgs<'a> {
     pub scene: Option<&'a Path>,
     pub size: &'a str,
-    pub mode: &'a str,
-    pub output: &'a str,
-    pub reference: &'a str,
+    pub mode: Mode,
+    pub output: ViewOutput,
+    pub reference: Mode,
     pub exposure: f32,
     pub frames: Option<u32>,
     pub screenshot: Option<&'a Path>,
     pub window_shot: Option<&'a Path>,
-    pub animate: &'a str,
+    pub animate: Animate,
     pub cull: Option<f32>,
 }
 
 pub fn run(args: ViewArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(args.size)?;
-    let output = ViewOutput::parse(args.output)
-        .ok_or_else(|| Failure::Input(format!("unknown output {:?} (full, direct, indirect, error)", args.output)))?;
-    let animate = Animate::parse(args.animate).ok_or_else(|| {
-        Failure::Input(format!("unknown animation {:?} (none, orbit, light, exposure)", args.animate))
-    })?;
     if (args.screenshot.is_some() || args.window_shot.is_some()) && args.frames.is_none() {
         return Err(Failure::Input("--screenshot and --window-shot need --frames N".into()));
     }
@@ -45,14 +41,14 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         scene_label: args.scene.map(|p| p.display().to_string()).unwrap_or_else(|| "default scene".into()),
         width,
         height,
-        mode: parse_mode(args.mode).map_err(Failure::Input)?,
-        output,
-        error_reference: parse_mode(args.reference).map_err(Failure::Input)?,
+        mode: args.mode,
+        output: args.output,
+        error_reference: args.reference,
         exposure: args.exposure,
         frames: args.frames,
         screenshot: args.screenshot.map(Path::to_path_buf),
         window_shot: args.window_shot.map(Path::to_path_buf),
-        animate,
+        animate: args.animate,
         cull: args.cull,
     };
     options.validate().map_err(Failure::Input)?;
@@ -72,7 +68,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
             Failure::Runtime(format!(
                 "cannot open the viewer window ({e}); the viewer needs a display (X11 or Wayland; headless, \
                  run it under xvfb-run -a, from apt-get install -y xvfb xauth) and a GPU adapter: {}",
-                sgltc::gpu::context::INSTALL_HINT
+                sgltc::gpu::errors::INSTALL_HINT
             ))
         })?;
     let result = outcome.lock().ok().and_then(|mut o| o.take());

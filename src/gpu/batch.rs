@@ -1,16 +1,26 @@
 //! Batch evaluation of SG-over-polygon integrals with the WGSL integrators
 //! (`wgsl/batch.wgsl`): one compute invocation per case.
 
-use super::dispatch::{BatchKernel, BATCH_WORKGROUP};
-use super::{sg_table, shader, Gpu, GpuError};
+use super::bind::{SetLayouts, Shader};
+use super::dispatch::run_batch;
+use super::shader::ShaderSpec;
+use super::tables::Tables;
+use super::{Gpu, GpuError};
+use crate::math::ggx_table::embedded_table;
 use crate::math::method::Method;
 use crate::math::polygon::Case;
 use crate::math::sg_table::SgTable;
 use bytemuck::{Pod, Zeroable};
 use std::time::Duration;
 
-/// Vertices per polygon the WGSL batch entry accepts (`MAX_POLY_VERTS`).
+/// Vertices per polygon the general batch pipeline accepts (`MAX_POLY_VERTS` of
+/// `wgsl/polygon.wgsl`).
 pub const MAX_POLY_VERTS: usize = 16;
+
+/// The batch shaders: for triangles (the renderer's case, whose small polygon arrays stay in
+/// registers), and for polygons of up to [`MAX_POLY_VERTS`] vertices.
+pub const SHADERS: [ShaderSpec; 2] =
+    [ShaderSpec::with("batch", &[("MAX_POLY_VERTS", "3u")]), ShaderSpec::new("batch")];
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
@@ -21,16 +31,13 @@ struct GpuCase {
     pad: [u32; 2],
 }
 
-/// Compiled pipelines for every WGSL integrator, and the uploaded table.
+/// Compiled pipelines for every WGSL integrator, and the uploaded tables.
 ///
-/// Each method has two pipelines: one specialised for triangles (`MAX_POLY_VERTS = 3`,
-/// the renderer's case, whose small polygon arrays stay in registers) and one for general
-/// polygons of up to [`MAX_POLY_VERTS`] vertices.
+/// Each method has two pipelines, one per shader of [`SHADERS`].
 pub struct BatchIntegrator {
-    kernel: BatchKernel,
-    triangles: Vec<(Method, wgpu::ComputePipeline)>,
-    polygons: Vec<(Method, wgpu::ComputePipeline)>,
-    table: wgpu::Buffer,
+    /// The triangle and the polygon shader, and their pipelines per method.
+    shaders: Vec<(Shader, Vec<(Method, wgpu::ComputePipeline)>)>,
+    tables: Tables,
 }
 
 /// Results of one batch, and how long the GPU took.
@@ -51,18 +58,19 @@ fn entry_point(method: Method) -> &'static str {
 }
 
 impl BatchIntegrator {
+    /// Compiles the batch shaders and uploads `sg_table` (and the embedded GGX table, which the
+    /// tables' bind group also holds).
     pub fn new(gpu: &Gpu, sg_table: &SgTable) -> Result<BatchIntegrator, GpuError> {
         let device = &gpu.device;
-        let kernel = BatchKernel::new(device, "batch");
-        let pipelines = |max_verts: usize| -> Result<Vec<(Method, wgpu::ComputePipeline)>, GpuError> {
-            let max = format!("{max_verts}u");
-            let module = shader::create_module(device, "batch", &[("MAX_POLY_VERTS", &max)])
-                .map_err(|e| GpuError::Device(e.to_string()))?;
-            Ok(Method::ALL.iter().map(|&m| (m, kernel.pipeline(device, &module, entry_point(m)))).collect())
-        };
-        let table = sg_table::create_buffer(device, sg_table).map_err(GpuError::Unsupported)?;
-        let (triangles, polygons) = (pipelines(3)?, pipelines(MAX_POLY_VERTS)?);
-        Ok(BatchIntegrator { kernel, triangles, polygons, table })
+        let sets = SetLayouts::new(device)?;
+        let tables = Tables::new(device, &sets, sg_table, embedded_table())?;
+        let mut shaders = Vec::new();
+        for spec in &SHADERS {
+            let shader = Shader::new(device, spec, &sets, &[])?;
+            let pipelines = Method::ALL.iter().map(|&m| (m, shader.compute_pipeline(device, entry_point(m)))).collect();
+            shaders.push((shader, pipelines));
+        }
+        Ok(BatchIntegrator { shaders, tables })
     }
 
     /// Evaluates every case with `method` on the GPU.
@@ -70,7 +78,8 @@ impl BatchIntegrator {
     /// Vertices are sent as unit directions (computed in f64): the spherical polygon depends
     /// on directions only, and this keeps points at any distance within f32 range.
     pub fn run(&self, gpu: &Gpu, method: Method, cases: &[Case]) -> Result<BatchRun, GpuError> {
-        let max_cases = BATCH_WORKGROUP as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
+        let workgroup = self.shaders[0].0.reflection.workgroup_size(entry_point(method)).map_or(1, |w| w[0]);
+        let max_cases = workgroup as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
         if cases.len() > max_cases {
             return Err(GpuError::Unsupported(format!("{} cases in one batch (at most {max_cases})", cases.len())));
         }
@@ -98,11 +107,11 @@ impl BatchIntegrator {
             return Ok(BatchRun { values: Vec::new(), elapsed: Duration::ZERO, timed_on_gpu: false });
         }
         let all_triangles = cases.iter().all(|c| c.vertices.len() == 3);
-        let set = if all_triangles { &self.triangles } else { &self.polygons };
-        let pipeline = &set.iter().find(|(m, _)| *m == method).expect("every method has a pipeline").1;
-        let cases_bytes = bytemuck::cast_slice(&gpu_cases);
-        let run =
-            self.kernel.run(gpu, pipeline, &self.table, cases.len(), cases_bytes, bytemuck::cast_slice(&verts), 4)?;
+        let (shader, pipelines) = &self.shaders[if all_triangles { 0 } else { 1 }];
+        let pipeline = &pipelines.iter().find(|(m, _)| *m == method).expect("every method has a pipeline").1;
+        let entry = entry_point(method);
+        let (cases_bytes, verts_bytes) = (bytemuck::cast_slice(&gpu_cases), bytemuck::cast_slice(&verts));
+        let run = run_batch(gpu, shader, pipeline, entry, &self.tables, cases.len(), cases_bytes, verts_bytes, 4)?;
         let values = bytemuck::cast_slice::<u8, f32>(&run.bytes).iter().map(|&v| v as f64).collect();
         let (elapsed, timed_on_gpu) = (run.elapsed, run.timed_on_gpu);
         Ok(BatchRun { values, elapsed, timed_on_gpu })

@@ -1,44 +1,23 @@
-//! Adapter and device selection, with errors that say how to get an adapter.
+//! Adapter and device selection, with errors that say how to get an adapter; blocking
+//! readback (native only); timestamp queries.
 
-use std::fmt;
+use super::GpuError;
 
-/// A device and queue, and what they run on.
+/// A device and queue of the adapter wgpu picked, and what they run on: how the command line
+/// and the tests get a GPU. A host application with a device of its own (the viewer) hands
+/// that device to [`crate::render::Renderer::new`] instead.
 pub struct Gpu {
+    /// The adapter.
     pub adapter: wgpu::Adapter,
+    /// Its device, with the adapter's own limits.
     pub device: wgpu::Device,
+    /// The device's queue.
     pub queue: wgpu::Queue,
+    /// The adapter's name, backend and kind.
     pub info: wgpu::AdapterInfo,
     /// Whether timestamp queries can time passes on the GPU itself.
     pub timestamps: bool,
-    /// Validation errors reported by wgpu, kept instead of wgpu's default panic.
-    errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
 }
-
-#[derive(Debug)]
-pub enum GpuError {
-    NoAdapter(String),
-    Device(String),
-    Readback(String),
-    Unsupported(String),
-}
-
-/// How to get the software adapter this project's tests run on.
-pub const INSTALL_HINT: &str = "install a GPU driver or the software Vulkan adapter lavapipe \
-(Debian/Ubuntu: apt-get install -y mesa-vulkan-drivers libvulkan1), or use OpenGL through \
-llvmpipe with WGPU_BACKEND=gl (apt-get install -y libegl1 libgles2 libegl-mesa0)";
-
-impl fmt::Display for GpuError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            GpuError::NoAdapter(e) => write!(f, "no GPU adapter found ({e}); {INSTALL_HINT}"),
-            GpuError::Device(e) => write!(f, "could not create a GPU device: {e}"),
-            GpuError::Readback(e) => write!(f, "could not read results back from the GPU: {e}"),
-            GpuError::Unsupported(e) => write!(f, "not supported on this adapter: {e}"),
-        }
-    }
-}
-
-impl std::error::Error for GpuError {}
 
 impl Gpu {
     /// Picks an adapter (backends from `WGPU_BACKEND`, default all; a software fallback if
@@ -62,30 +41,16 @@ impl Gpu {
         Self::from_adapter(adapter).await
     }
 
-    /// Wraps a device created elsewhere (e.g. by eframe) so the renderer can share it.
+    /// Wraps a device created elsewhere (e.g. by eframe) to describe it and wait on it; the
+    /// device's error handling stays the host's.
     pub fn from_device(adapter: wgpu::Adapter, device: wgpu::Device, queue: wgpu::Queue) -> Gpu {
         let info = adapter.get_info();
         let timestamps = device.features().contains(wgpu::Features::TIMESTAMP_QUERY);
-        Self::assemble(adapter, device, queue, info, timestamps)
+        Gpu { adapter, device, queue, info, timestamps }
     }
 
-    fn assemble(
-        adapter: wgpu::Adapter,
-        device: wgpu::Device,
-        queue: wgpu::Queue,
-        info: wgpu::AdapterInfo,
-        timestamps: bool,
-    ) -> Gpu {
-        let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
-        let sink = errors.clone();
-        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
-            if let Ok(mut v) = sink.lock() {
-                v.push(e.to_string());
-            }
-        }));
-        Gpu { adapter, device, queue, info, timestamps, errors }
-    }
-
+    /// A device on `adapter` with the adapter's own limits, and timestamp queries where it
+    /// has them.
     pub async fn from_adapter(adapter: wgpu::Adapter) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
         let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
@@ -99,7 +64,7 @@ impl Gpu {
             })
             .await
             .map_err(|e| GpuError::Device(e.to_string()))?;
-        Ok(Self::assemble(adapter, device, queue, info, timestamps))
+        Ok(Gpu { adapter, device, queue, info, timestamps })
     }
 
     /// Blocking [`Gpu::new`] for native command-line use.
@@ -113,35 +78,37 @@ impl Gpu {
         format!("{} ({:?}, {:?})", self.info.name, self.info.backend, self.info.device_type)
     }
 
-    /// The first wgpu error since the last call, if any.
-    pub fn take_error(&self) -> Option<String> {
-        let mut v = self.errors.lock().ok()?;
-        let first = v.first().cloned();
-        v.clear();
-        first
-    }
-
     /// Waits for all submitted work.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn wait(&self) -> Result<(), GpuError> {
-        self.device.poll(wgpu::PollType::wait_indefinitely()).map(|_| ()).map_err(|e| GpuError::Readback(e.to_string()))
-    }
-
-    /// Copies `buffer` (which must have `MAP_READ`) to host memory.
-    pub fn read_buffer(&self, buffer: &wgpu::Buffer) -> Result<Vec<u8>, GpuError> {
-        let slice = buffer.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        self.wait()?;
-        rx.recv().map_err(|e| GpuError::Readback(e.to_string()))?.map_err(|e| GpuError::Readback(e.to_string()))?;
-        let bytes = slice.get_mapped_range().map_err(|e| GpuError::Readback(e.to_string()))?.to_vec();
-        buffer.unmap();
-        Ok(bytes)
+        wait(&self.device)
     }
 }
 
+/// Waits for all work submitted to `device` (native only: the browser cannot block).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn wait(device: &wgpu::Device) -> Result<(), GpuError> {
+    device.poll(wgpu::PollType::wait_indefinitely()).map(|_| ()).map_err(|e| GpuError::Readback(e.to_string()))
+}
+
+/// Copies `buffer` (which must have `MAP_READ`) to host memory, waiting for the GPU (native
+/// only: the browser cannot block on the GPU).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_buffer(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8>, GpuError> {
+    let slice = buffer.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    wait(device)?;
+    rx.recv().map_err(|e| GpuError::Readback(e.to_string()))?.map_err(|e| GpuError::Readback(e.to_string()))?;
+    let bytes = slice.get_mapped_range().map_err(|e| GpuError::Readback(e.to_string()))?.to_vec();
+    buffer.unmap();
+    Ok(bytes)
+}
+
 /// GPU time of one pass from a pair of timestamp queries.
+#[derive(Debug)]
 pub struct Timer {
     set: wgpu::QuerySet,
     resolve: wgpu::Buffer,
@@ -150,14 +117,15 @@ pub struct Timer {
 }
 
 impl Timer {
-    pub fn new(gpu: &Gpu) -> Timer {
-        let set = gpu.device.create_query_set(&wgpu::QuerySetDescriptor {
+    /// Two queries and their buffers on `device`; `queue` gives the tick length.
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Timer {
+        let set = device.create_query_set(&wgpu::QuerySetDescriptor {
             label: Some("timer"),
             ty: wgpu::QueryType::Timestamp,
             count: 2,
         });
         let buffer = |usage| {
-            gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("timer"),
                 size: 16,
                 usage,
@@ -168,7 +136,7 @@ impl Timer {
             set,
             resolve: buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC),
             readback: buffer(wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST),
-            period_ns: gpu.queue.get_timestamp_period() as f64,
+            period_ns: queue.get_timestamp_period() as f64,
         }
     }
 
@@ -220,9 +188,10 @@ impl Timer {
         encoder.copy_buffer_to_buffer(&self.resolve, 0, &self.readback, 0, 16);
     }
 
-    /// The measured interval, after the work has been submitted.
-    pub fn read(&self, gpu: &Gpu) -> Result<std::time::Duration, GpuError> {
-        let bytes = gpu.read_buffer(&self.readback)?;
+    /// The measured interval, after the work has been submitted (native only).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn read(&self, device: &wgpu::Device) -> Result<std::time::Duration, GpuError> {
+        let bytes = read_buffer(device, &self.readback)?;
         let t: &[u64] = bytemuck::cast_slice(&bytes);
         let ns = t[1].saturating_sub(t[0]) as f64 * self.period_ns;
         Ok(std::time::Duration::from_nanos(ns as u64))

@@ -1,18 +1,21 @@
-//! Packs the GGX LTC table (`src/math/ggx_ltc.rs`) into the uniform buffer layout of
-//! `wgsl/ggx_ltc.wgsl`: a header `(√α_min, alpha_count, view_count, 0)`, then two `vec4`
-//! rows per cell `k = i · view_count + j`: `(m00, m02, m20, m22)` of `M⁻¹` and
-//! `(n1 / u, n2 / u, n1, 0)`, padded to the WGSL array's fixed length (32 KiB in all, within
-//! WebGPU's 64 KiB uniform binding).
+//! Packs the GGX LTC table ([`crate::math::ggx_table`]) into the uniform `ggx_table` of
+//! `wgsl/bindings/tables.wgsl`, which `wgsl/ggx_table.wgsl` looks up: a header
+//! `(√α_min, alpha_count, view_count, 0)`, then two `vec4` rows per cell
+//! `k = i · view_count + j`: `(m00, m02, m20, m22)` of `M⁻¹` and `(n1 / u, n2 / u, n1, 0)`,
+//! padded to the WGSL array's fixed length (32 KiB in all, within WebGPU's 64 KiB uniform
+//! binding).
 
+use super::GpuError;
 use crate::math::ggx_table::GgxTable;
 
-/// Cells the uniform can hold (`GGX_TABLE_MAX_CELLS` in WGSL).
+/// Cells the uniform can hold (`GGX_TABLE_MAX_CELLS` in `wgsl/bindings/tables.wgsl`).
 pub const MAX_CELLS: usize = 1024;
 
-pub fn pack(table: &GgxTable) -> Result<Vec<[f32; 4]>, String> {
+/// The rows of the uniform.
+pub fn pack(table: &GgxTable) -> Result<Vec<[f32; 4]>, GpuError> {
     let n = table.cells.len();
     if n > MAX_CELLS {
-        return Err(format!("GGX LTC table has {n} cells; the GPU layout holds {MAX_CELLS}"));
+        return Err(GpuError::Unsupported(format!("GGX LTC table has {n} cells; the GPU layout holds {MAX_CELLS}")));
     }
     let mut rows = vec![[0.0f32; 4]; 1 + 2 * MAX_CELLS];
     rows[0] = [table.sqrt_alpha_min() as f32, table.alpha_count as f32, table.view_count as f32, 0.0];
@@ -21,17 +24,6 @@ pub fn pack(table: &GgxTable) -> Result<Vec<[f32; 4]>, String> {
         rows[2 + 2 * k] = [(c.n1 / c.upper) as f32, (c.n2 / c.upper) as f32, c.n1 as f32, 0.0];
     }
     Ok(rows)
-}
-
-/// A uniform buffer holding the packed table.
-pub fn create_buffer(device: &wgpu::Device, table: &GgxTable) -> Result<wgpu::Buffer, String> {
-    use wgpu::util::DeviceExt;
-    let rows = pack(table)?;
-    Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("ggx_ltc_table"),
-        contents: bytemuck::cast_slice(&rows),
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-    }))
 }
 
 #[cfg(test)]

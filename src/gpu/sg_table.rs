@@ -1,15 +1,17 @@
-//! Packs the SG→LTC table into the uniform buffer layout of `wgsl/sg_table.wgsl`.
+//! Packs the SG→LTC table ([`crate::math::sg_table`]) into the uniform `sg_table` of
+//! `wgsl/bindings/tables.wgsl`, which `wgsl/sg_table.wgsl` looks up.
 
+use super::GpuError;
 use crate::math::sg_table::SgTable;
 
-/// Entries the uniform can hold (`SG_TABLE_MAX_ENTRIES` in WGSL).
+/// Entries the uniform can hold (`SG_TABLE_MAX_ENTRIES` in `wgsl/bindings/tables.wgsl`).
 pub const MAX_ENTRIES: usize = 192;
 
 /// `header` then three `vec4` rows per entry, padded to the WGSL array's fixed length.
-pub fn pack(table: &SgTable) -> Result<Vec<[f32; 4]>, String> {
+pub fn pack(table: &SgTable) -> Result<Vec<[f32; 4]>, GpuError> {
     let n = table.entries.len();
     if n > MAX_ENTRIES {
-        return Err(format!("SG→LTC table has {n} entries; the GPU layout holds {MAX_ENTRIES}"));
+        return Err(GpuError::Unsupported(format!("SG→LTC table has {n} entries; the GPU layout holds {MAX_ENTRIES}")));
     }
     let mut rows = vec![[0.0f32; 4]; 1 + 3 * MAX_ENTRIES];
     rows[0] = [table.log2_lambda_min as f32, table.samples_per_octave as f32, n as f32, 0.0];
@@ -27,13 +29,3 @@ pub fn pack(table: &SgTable) -> Result<Vec<[f32; 4]>, String> {
     Ok(rows)
 }
 
-/// A uniform buffer holding the packed table.
-pub fn create_buffer(device: &wgpu::Device, table: &SgTable) -> Result<wgpu::Buffer, String> {
-    use wgpu::util::DeviceExt;
-    let rows = pack(table)?;
-    Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("sg_ltc_table"),
-        contents: bytemuck::cast_slice(&rows),
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-    }))
-}

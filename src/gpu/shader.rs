@@ -1,73 +1,142 @@
 //! WGSL modules, composed at load time.
 //!
-//! Each file in `wgsl/` is a small module; an entry shader lists what it needs with
-//! `// #import name` lines, and [`compose`] prepends those modules (depth first, each once).
-//! WGSL's module-scope declarations are order-independent, so a module may use constants
-//! that its importer declares (`MAX_POLY_VERTS`, the table's binding).
+//! Each file in `wgsl/` is a small module that names what it needs with `// #import name`
+//! lines; [`compose`] prepends those modules (depth first, each once), so an entry shader
+//! lists only its direct dependencies. Bindings shared by several passes live in the
+//! `bindings/*` modules, one per bind group (see [`super::bind`]).
+//!
+//! A [`ShaderSpec`] is an entry module plus the values of some of its tree's `const`
+//! declarations: `SG_METHOD` picks the chain's integrator, `MAX_POLY_VERTS = 3u` specialises
+//! the polygon code for triangles. Every spec the code uses is listed by its owner
+//! (`render::passes::SHADERS`, [`super::batch::SHADERS`], the viewer's error view) so that
+//! `tests/wgsl_modules.rs` validates each one.
 
-use std::fmt;
+use thiserror::Error;
 
 /// Every WGSL module, by name. Sources are embedded so that the browser build needs no files.
 pub const MODULES: &[(&str, &str)] = &[
+    ("consts", include_str!("../../wgsl/consts.wgsl")),
     ("frame", include_str!("../../wgsl/frame.wgsl")),
     ("polygon", include_str!("../../wgsl/polygon.wgsl")),
     ("ltc", include_str!("../../wgsl/ltc.wgsl")),
     ("broad", include_str!("../../wgsl/broad.wgsl")),
-    ("sg_table", include_str!("../../wgsl/sg_table.wgsl")),
     ("exact", include_str!("../../wgsl/exact.wgsl")),
+    ("bindings/tables", include_str!("../../wgsl/bindings/tables.wgsl")),
+    ("sg_table", include_str!("../../wgsl/sg_table.wgsl")),
+    ("ggx_table", include_str!("../../wgsl/ggx_table.wgsl")),
     ("sg_integrals", include_str!("../../wgsl/sg_integrals.wgsl")),
-    ("batch", include_str!("../../wgsl/batch.wgsl")),
     ("brdf", include_str!("../../wgsl/brdf.wgsl")),
     ("sg", include_str!("../../wgsl/sg.wgsl")),
+    ("ggx_ltc", include_str!("../../wgsl/ggx_ltc.wgsl")),
     ("scene_types", include_str!("../../wgsl/scene_types.wgsl")),
+    ("bindings/scene", include_str!("../../wgsl/bindings/scene.wgsl")),
+    ("bindings/derived", include_str!("../../wgsl/bindings/derived.wgsl")),
     ("shadow", include_str!("../../wgsl/shadow.wgsl")),
     ("direct", include_str!("../../wgsl/direct.wgsl")),
+    ("surface", include_str!("../../wgsl/surface.wgsl")),
     ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
     ("reference", include_str!("../../wgsl/reference.wgsl")),
-    ("gbuffer", include_str!("../../wgsl/gbuffer.wgsl")),
+    ("fullscreen", include_str!("../../wgsl/fullscreen.wgsl")),
+    // Entry modules: one per pass or batch kernel.
     ("shadow_depth", include_str!("../../wgsl/shadow_depth.wgsl")),
     ("radiance", include_str!("../../wgsl/radiance.wgsl")),
-    ("shade", include_str!("../../wgsl/shade.wgsl")),
+    ("gbuffer", include_str!("../../wgsl/gbuffer.wgsl")),
+    ("cull", include_str!("../../wgsl/cull.wgsl")),
+    ("receiver", include_str!("../../wgsl/receiver.wgsl")),
+    ("compose", include_str!("../../wgsl/compose.wgsl")),
     ("reference_accumulate", include_str!("../../wgsl/reference_accumulate.wgsl")),
     ("tonemap", include_str!("../../wgsl/tonemap.wgsl")),
-    ("ggx_ltc", include_str!("../../wgsl/ggx_ltc.wgsl")),
+    ("batch", include_str!("../../wgsl/batch.wgsl")),
     ("ggx_batch", include_str!("../../wgsl/ggx_batch.wgsl")),
-    ("cull", include_str!("../../wgsl/cull.wgsl")),
-    ("fullscreen", include_str!("../../wgsl/fullscreen.wgsl")),
     ("error_view", include_str!("../../wgsl/error_view.wgsl")),
 ];
 
-/// The modules that are entry shaders (they declare what the library modules expect).
-pub const ENTRY_POINTS: &[&str] = &[
-    "batch",
-    "gbuffer",
-    "shadow_depth",
-    "radiance",
-    "shade",
-    "reference_accumulate",
-    "tonemap",
-    "cull",
-    "ggx_batch",
-    "error_view",
-];
+/// Why a shader could not be composed or read.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum ShaderError {
+    /// No module of that name in [`MODULES`].
+    #[error("no WGSL module named {0:?}")]
+    UnknownModule(String),
+    /// A module imports one that does not exist.
+    #[error("WGSL module {module:?} imports unknown module {import:?}")]
+    UnknownImport {
+        /// The importing module.
+        module: String,
+        /// The name it imports.
+        import: String,
+    },
+    /// Modules import each other in a circle.
+    #[error("WGSL import cycle through {0:?}")]
+    ImportCycle(String),
+    /// A specialisation names a constant that the composed tree declares not once.
+    #[error("{shader}: `const {name}` is declared {count} times in the composed tree (a specialisation needs exactly one)")]
+    Constant {
+        /// The entry module.
+        shader: String,
+        /// The constant's name.
+        name: String,
+        /// How many declarations were found.
+        count: usize,
+    },
+    /// naga could not parse or validate the composed source.
+    #[error("{shader}: {message}")]
+    Invalid {
+        /// The spec's label.
+        shader: String,
+        /// naga's report, with the source lines it points at.
+        message: String,
+    },
+    /// A binding whose WGSL type the bind-group code does not handle.
+    #[error("{shader}: binding `{name}` has a type sgltc does not bind ({what})")]
+    UnsupportedBinding {
+        /// The spec's label.
+        shader: String,
+        /// The global's name.
+        name: String,
+        /// What it is.
+        what: String,
+    },
+}
 
-#[derive(Debug, PartialEq)]
-pub struct ShaderError(pub String);
+/// An entry module and the constants it is specialised with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ShaderSpec {
+    /// The entry module's name in [`MODULES`].
+    pub module: &'static str,
+    /// `(name, WGSL value)` pairs, e.g. `("MAX_POLY_VERTS", "3u")`, replacing the value of
+    /// the one `const name: T = …;` line in the composed tree.
+    pub constants: &'static [(&'static str, &'static str)],
+}
 
-impl fmt::Display for ShaderError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "WGSL composition: {}", self.0)
+impl ShaderSpec {
+    /// `module` as written.
+    pub const fn new(module: &'static str) -> ShaderSpec {
+        ShaderSpec { module, constants: &[] }
+    }
+
+    /// `module` with `constants` replaced.
+    pub const fn with(module: &'static str, constants: &'static [(&'static str, &'static str)]) -> ShaderSpec {
+        ShaderSpec { module, constants }
+    }
+
+    /// A readable name: `receiver[SG_METHOD=0u]`.
+    pub fn label(&self) -> String {
+        if self.constants.is_empty() {
+            return self.module.to_string();
+        }
+        let c: Vec<String> = self.constants.iter().map(|(n, v)| format!("{n}={v}")).collect();
+        format!("{}[{}]", self.module, c.join(","))
+    }
+
+    /// The composed, specialised WGSL source.
+    pub fn source(&self) -> Result<String, ShaderError> {
+        compose_with(self.module, self.constants)
     }
 }
 
-impl std::error::Error for ShaderError {}
-
-fn source(name: &str) -> Result<&'static str, ShaderError> {
-    MODULES
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map(|(_, s)| *s)
-        .ok_or_else(|| ShaderError(format!("no WGSL module named {name:?}")))
+fn module(name: &str) -> Result<(&'static str, &'static str), ShaderError> {
+    MODULES.iter().find(|(n, _)| *n == name).copied().ok_or_else(|| ShaderError::UnknownModule(name.to_string()))
 }
 
 fn imports(src: &str) -> impl Iterator<Item = &str> {
@@ -79,41 +148,30 @@ pub fn compose(entry: &str) -> Result<String, ShaderError> {
     compose_with(entry, &[])
 }
 
-/// [`compose`], with the values of some of the entry module's `const` declarations
-/// replaced: e.g. `("MAX_POLY_VERTS", "3u")` specialises polygon code for triangles.
+/// [`compose`], with the values of some `const` declarations of the composed tree replaced:
+/// e.g. `("MAX_POLY_VERTS", "3u")` specialises the polygon code for triangles.
 pub fn compose_with(entry: &str, constants: &[(&str, &str)]) -> Result<String, ShaderError> {
-    let entry = MODULES
-        .iter()
-        .find(|(n, _)| *n == entry)
-        .map(|(n, _)| *n)
-        .ok_or_else(|| ShaderError(format!("no WGSL module named {entry:?}")))?;
+    let (entry, _) = module(entry)?;
     let mut order = Vec::new();
     visit(entry, &mut order, &mut Vec::new())?;
-    let mut out = String::new();
+    let mut lines = Vec::new();
     for name in order {
-        out.push_str(&format!("// ---- module {name} ----\n"));
-        if name == entry {
-            out.push_str(&override_constants(source(name)?, constants)?);
-        } else {
-            out.push_str(source(name)?);
-        }
-        out.push('\n');
+        lines.push(format!("// ---- module {name} ----"));
+        lines.extend(module(name)?.1.lines().map(str::to_string));
     }
-    Ok(out)
-}
-
-fn override_constants(src: &str, constants: &[(&str, &str)]) -> Result<String, ShaderError> {
-    let mut lines: Vec<String> = src.lines().map(str::to_string).collect();
     for (name, value) in constants {
         let prefix = format!("const {name}:");
-        let line = lines
-            .iter_mut()
-            .find(|l| l.trim_start().starts_with(&prefix))
-            .ok_or_else(|| ShaderError(format!("no const {name} to override")))?;
+        let hits: Vec<usize> = (0..lines.len()).filter(|&i| lines[i].trim_start().starts_with(&prefix)).collect();
+        if hits.len() != 1 {
+            return Err(ShaderError::Constant { shader: entry.into(), name: name.to_string(), count: hits.len() });
+        }
+        let line = &mut lines[hits[0]];
         let ty = line.split(':').nth(1).and_then(|r| r.split('=').next()).unwrap_or("").trim().to_string();
         *line = format!("const {name}: {ty} = {value};");
     }
-    Ok(lines.join("\n"))
+    let mut out = lines.join("\n");
+    out.push('\n');
+    Ok(out)
 }
 
 fn visit(name: &'static str, order: &mut Vec<&'static str>, stack: &mut Vec<&'static str>) -> Result<(), ShaderError> {
@@ -121,34 +179,17 @@ fn visit(name: &'static str, order: &mut Vec<&'static str>, stack: &mut Vec<&'st
         return Ok(());
     }
     if stack.contains(&name) {
-        return Err(ShaderError(format!("import cycle through {name:?}")));
+        return Err(ShaderError::ImportCycle(name.to_string()));
     }
     stack.push(name);
-    let src = source(name)?;
-    for dep in imports(src) {
-        let dep = MODULES
-            .iter()
-            .find(|(n, _)| *n == dep)
-            .map(|(n, _)| *n)
-            .ok_or_else(|| ShaderError(format!("{name:?} imports unknown module {dep:?}")))?;
+    for dep in imports(module(name)?.1) {
+        let (dep, _) = module(dep)
+            .map_err(|_| ShaderError::UnknownImport { module: name.to_string(), import: dep.to_string() })?;
         visit(dep, order, stack)?;
     }
     stack.pop();
     order.push(name);
     Ok(())
-}
-
-/// Creates a shader module from a composed entry.
-pub fn create_module(
-    device: &wgpu::Device,
-    entry: &str,
-    constants: &[(&str, &str)],
-) -> Result<wgpu::ShaderModule, ShaderError> {
-    let code = compose_with(entry, constants)?;
-    Ok(device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(entry),
-        source: wgpu::ShaderSource::Wgsl(code.into()),
-    }))
 }
 
 #[cfg(test)]
@@ -158,12 +199,14 @@ mod tests {
     #[test]
     fn batch_imports_every_integrator_once() {
         let code = compose("batch").unwrap();
-        for m in ["frame", "polygon", "ltc", "broad", "sg_table", "exact", "sg_integrals"] {
-            assert_eq!(code.matches(&format!("// ---- module {m} ----")).count(), 1, "{m}");
+        for m in ["frame", "polygon", "ltc", "broad", "sg_table", "exact", "sg_integrals", "bindings/tables"] {
+            assert_eq!(code.matches(&format!("// ---- module {m} ----\n")).count(), 1, "{m}");
         }
-        assert!(compose("nope").is_err());
-        let tri = compose_with("batch", &[("MAX_POLY_VERTS", "3u")]).unwrap();
+        assert!(matches!(compose("nope"), Err(ShaderError::UnknownModule(_))));
+        // MAX_POLY_VERTS lives in polygon.wgsl, which batch.wgsl reaches through sg_integrals.
+        let tri = ShaderSpec::with("batch", &[("MAX_POLY_VERTS", "3u")]).source().unwrap();
         assert!(tri.contains("const MAX_POLY_VERTS: u32 = 3u;"));
-        assert!(compose_with("batch", &[("NO_SUCH", "1u")]).is_err());
+        assert!(!tri.contains("const MAX_POLY_VERTS: u32 = 16u;"));
+        assert!(matches!(compose_with("batch", &[("NO_SUCH", "1u")]), Err(ShaderError::Constant { count: 0, .. })));
     }
 }

@@ -8,6 +8,7 @@ use std::f64::consts::PI;
 
 /// An integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Method {
     /// Edge integrals with adaptive quadrature: exact to ~1e-12 of the lobe total.
     Exact,
@@ -16,6 +17,7 @@ pub enum Method {
     /// sgltc's method: five Taylor lobes of the LTC family (one shared clip, one `atan2` per
     /// edge) fitted on the worst-case region error, plus solid-angle and first-moment terms
     /// for broad lobes. The recommended real-time method.
+    #[cfg_attr(feature = "cli", value(alias = "best"))]
     Taylor,
 }
 

@@ -2,67 +2,122 @@
 //! in its own buffer so that a change re-uploads only what changed (a light move touches the
 //! light buffer alone). Upload counters make that testable.
 
+use super::RenderError;
 use crate::scene::{subdivide::subdivide, Material, PointLight, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
+/// Point lights the shaders hold (`MAX_LIGHTS` in `wgsl/scene_types.wgsl`).
 pub const MAX_LIGHTS: usize = 4;
 
+/// A receiver vertex (`VertexIn` of `wgsl/gbuffer.wgsl`; the shadow pass reads `position`).
 #[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct Vertex {
+    /// World position.
     pub position: [f32; 3],
+    /// Shading normal.
     pub normal: [f32; 3],
+    /// Material index.
     pub material: u32,
 }
 
+/// `Reflector` of `wgsl/scene_types.wgsl`: a subdivided reflector triangle.
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable, Debug, PartialEq)]
 pub struct GpuReflector {
+    /// First vertex; `w` is the material index.
     pub v0: [f32; 4],
+    /// Second vertex; `w` is the area.
     pub v1: [f32; 4],
+    /// Third vertex.
     pub v2: [f32; 4],
+    /// Unit normal (counter-clockwise winding) and area.
     pub normal_area: [f32; 4],
 }
 
+/// `Material` of `wgsl/scene_types.wgsl`.
 #[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct GpuMaterial {
-    albedo_roughness: [f32; 4],
-    f0: [f32; 4],
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct GpuMaterial {
+    /// Kd and GGX α.
+    pub albedo_roughness: [f32; 4],
+    /// Ks.
+    pub f0: [f32; 4],
 }
 
+/// `Light` of `wgsl/scene_types.wgsl`.
 #[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct GpuLight {
-    position: [f32; 4],
-    intensity: [f32; 4],
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct GpuLight {
+    /// Position (w = 1).
+    pub position: [f32; 4],
+    /// Radiant intensity per channel (W/sr).
+    pub intensity: [f32; 4],
 }
 
-/// Bytes per reflector of the radiance buffer (`ReflectorRadiance` in WGSL).
-pub const RADIANCE_STRIDE: u64 = 16 + 32 * MAX_LIGHTS as u64;
+/// `Lobe` of `wgsl/scene_types.wgsl`: one SG of a reflector's outgoing radiance.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct GpuLobe {
+    /// Axis and sharpness λ.
+    pub axis_sharpness: [f32; 4],
+    /// RGB amplitude.
+    pub amplitude: [f32; 4],
+}
+
+/// `ReflectorRadiance` of `wgsl/scene_types.wgsl`: what the radiance pass writes per
+/// reflector triangle.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct GpuRadiance {
+    /// Diffuse outgoing radiance (RGB).
+    pub diffuse: [f32; 4],
+    /// One glossy lobe per light.
+    pub lobes: [GpuLobe; MAX_LIGHTS],
+}
+
+/// Bytes per reflector of the radiance buffer.
+pub const RADIANCE_STRIDE: u64 = std::mem::size_of::<GpuRadiance>() as u64;
 
 /// How often each buffer has been (re)written.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UploadCounts {
+    /// Receiver vertices.
     pub geometry: u32,
+    /// Reflector triangles (and their radiance buffer).
     pub reflectors: u32,
+    /// Materials.
     pub materials: u32,
+    /// Lights.
     pub lights: u32,
 }
 
+/// The scene's buffers.
+#[derive(Debug)]
 pub struct GpuScene {
+    /// Every mesh's triangles, unindexed ([`Vertex`]).
     pub vertices: wgpu::Buffer,
+    /// Vertices in `vertices`.
     pub vertex_count: u32,
+    /// [`GpuReflector`]s.
     pub reflectors: wgpu::Buffer,
+    /// Cumulative reflector areas, normalised to 1.
     pub reflector_cdf: wgpu::Buffer,
+    /// Reflector triangles.
     pub reflector_count: u32,
+    /// Their total area.
     pub reflector_area: f32,
+    /// [`GpuRadiance`] per reflector, written by the radiance pass.
     pub radiance: wgpu::Buffer,
+    /// [`GpuMaterial`]s.
     pub materials: wgpu::Buffer,
+    /// [`GpuLight`]s, [`MAX_LIGHTS`] of them.
     pub lights: wgpu::Buffer,
+    /// Lights in use.
     pub light_count: u32,
+    /// How often each buffer was written.
     pub uploads: UploadCounts,
 }
 
@@ -126,12 +181,10 @@ fn light_data(lights: &[PointLight]) -> Vec<GpuLight> {
 }
 
 impl GpuScene {
-    pub fn new(device: &wgpu::Device, scene: &Scene) -> Result<GpuScene, String> {
+    /// Uploads `scene`.
+    pub fn new(device: &wgpu::Device, scene: &Scene) -> Result<GpuScene, RenderError> {
         if scene.lights.len() > MAX_LIGHTS {
-            return Err(format!(
-                "the scene has {} lights; the renderer takes at most {MAX_LIGHTS}",
-                scene.lights.len()
-            ));
+            return Err(RenderError::TooManyLights { count: scene.lights.len(), max: MAX_LIGHTS });
         }
         let mut vertices = Vec::new();
         for mesh in &scene.meshes {
@@ -190,9 +243,10 @@ impl GpuScene {
         self.uploads.reflectors += 1;
     }
 
-    pub fn set_lights(&mut self, queue: &wgpu::Queue, lights: &[PointLight]) -> Result<(), String> {
+    /// Rewrites the light buffer.
+    pub fn set_lights(&mut self, queue: &wgpu::Queue, lights: &[PointLight]) -> Result<(), RenderError> {
         if lights.len() > MAX_LIGHTS {
-            return Err(format!("{} lights; the renderer takes at most {MAX_LIGHTS}", lights.len()));
+            return Err(RenderError::TooManyLights { count: lights.len(), max: MAX_LIGHTS });
         }
         queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(&light_data(lights)));
         self.light_count = lights.len() as u32;
@@ -200,6 +254,7 @@ impl GpuScene {
         Ok(())
     }
 
+    /// Rewrites the material buffer (same count).
     pub fn set_materials(&mut self, queue: &wgpu::Queue, materials: &[Material]) {
         queue.write_buffer(&self.materials, 0, bytemuck::cast_slice(&material_data(materials)));
         self.uploads.materials += 1;

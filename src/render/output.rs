@@ -1,90 +1,58 @@
-//! Reading images back from the GPU, and writing them: PNG (display transform applied) and
-//! PFM (linear radiance, for comparisons). Writes go through a temporary file, so a failure
-//! never leaves a partial file.
+//! Linear images and writing them: PFM (linear radiance, for comparisons), the error
+//! figures, and files written through a temporary file, so a failure never leaves a partial
+//! file. No GPU here (reading images back is `Renderer::read_hdr` and friends).
 
-use super::RenderError;
-use crate::gpu::Gpu;
 use std::path::Path;
+use thiserror::Error;
+
+/// A file could not be written.
+#[derive(Debug, Error)]
+#[error("cannot write {path}: {cause}")]
+pub struct WriteError {
+    /// The file.
+    pub path: String,
+    /// Why, in words.
+    pub cause: String,
+    /// Whether the path itself is the problem (a missing directory), not the system.
+    pub bad_path: bool,
+}
+
+/// A PFM file could not be read.
+#[derive(Debug, Error, PartialEq)]
+#[error("{label} is not a colour PFM file: {why}")]
+pub struct PfmError {
+    /// The file's name.
+    pub label: String,
+    /// What is wrong with it.
+    pub why: String,
+}
 
 /// Linear RGB radiance, row-major from the top row.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HdrImage {
+    /// Pixels per row.
     pub width: u32,
+    /// Rows.
     pub height: u32,
+    /// `width · height` pixels.
     pub rgb: Vec<[f32; 3]>,
 }
 
-fn read_texture(
-    gpu: &Gpu,
-    texture: &wgpu::Texture,
-    width: u32,
-    height: u32,
-    texel: u32,
-) -> Result<Vec<u8>, RenderError> {
-    let row = width * texel;
-    let padded = row.div_ceil(256) * 256;
-    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("readback"),
-        size: padded as u64 * height as u64,
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    encoder.copy_texture_to_buffer(
-        texture.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded),
-                rows_per_image: Some(height),
-            },
-        },
-        wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-    );
-    gpu.queue.submit([encoder.finish()]);
-    let bytes = gpu.read_buffer(&buffer).map_err(|e| RenderError(e.to_string()))?;
-    let mut out = Vec::with_capacity((row * height) as usize);
-    for y in 0..height as usize {
-        out.extend_from_slice(&bytes[y * padded as usize..y * padded as usize + row as usize]);
-    }
-    Ok(out)
-}
-
-pub fn read_hdr(gpu: &Gpu, texture: &wgpu::Texture, width: u32, height: u32) -> Result<HdrImage, RenderError> {
-    let bytes = read_texture(gpu, texture, width, height, 16)?;
-    let floats: &[f32] = bytemuck::cast_slice(&bytes);
-    let rgb = floats.chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect();
-    Ok(HdrImage { width, height, rgb })
-}
-
-pub fn read_hdr_rgba(
-    gpu: &Gpu,
-    texture: &wgpu::Texture,
-    width: u32,
-    height: u32,
-) -> Result<Vec<[f32; 4]>, RenderError> {
-    let bytes = read_texture(gpu, texture, width, height, 16)?;
-    Ok(bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec())
-}
-
-pub fn read_ldr(gpu: &Gpu, texture: &wgpu::Texture, width: u32, height: u32) -> Result<image::RgbaImage, RenderError> {
-    let bytes = read_texture(gpu, texture, width, height, 4)?;
-    image::RgbaImage::from_raw(width, height, bytes)
-        .ok_or_else(|| RenderError("display readback has the wrong size".into()))
-}
-
 /// Writes `bytes` to `path` via a temporary file in the same directory.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     if !dir.is_dir() {
-        return Err(format!("cannot write {}: directory {} does not exist", path.display(), dir.display()));
+        return Err(WriteError {
+            path: path.display().to_string(),
+            cause: format!("directory {} does not exist", dir.display()),
+            bad_path: true,
+        });
     }
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
     std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path)).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
-        format!("cannot write {}: {e}", path.display())
+        WriteError { path: path.display().to_string(), cause: e.to_string(), bad_path: false }
     })
 }
 
@@ -117,8 +85,9 @@ impl HdrImage {
         out
     }
 
-    pub fn from_pfm(bytes: &[u8], label: &str) -> Result<HdrImage, String> {
-        let bad = |why: &str| format!("{label} is not a colour PFM file: {why}");
+    /// Reads a colour PFM (either byte order); `label` names it in errors.
+    pub fn from_pfm(bytes: &[u8], label: &str) -> Result<HdrImage, PfmError> {
+        let bad = |why: &str| PfmError { label: label.to_string(), why: why.to_string() };
         let mut fields = Vec::new();
         let mut pos = 0;
         while fields.len() < 4 {

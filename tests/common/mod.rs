@@ -40,8 +40,8 @@ pub fn settings(mode: Mode, output: Output) -> Settings {
 
 /// Renders and returns linear RGB.
 pub fn hdr(gpu: &Gpu, r: &mut Renderer, mode: Mode, output: Output, spp: u32) -> Vec<[f32; 3]> {
-    r.render_converged(gpu, &settings(mode, output), spp).unwrap();
-    r.read_hdr(gpu).unwrap().rgb
+    r.render_converged(&settings(mode, output), spp).unwrap();
+    r.read_hdr().unwrap().rgb
 }
 
 /// RMSE of `a − b` relative to the RMS of `b`.

@@ -1,7 +1,9 @@
-//! The interreflection chain of `wgsl/interreflection.wgsl`, mirrored in f64 on the CPU for
-//! one receiver point: for tests of the shader and for looking into single pixels.
+//! The interreflection chain of `wgsl/interreflection.wgsl`, summed over the reflector
+//! triangles as `wgsl/receiver.wgsl` sums it, in f64 for one receiver point: for tests of
+//! the shader and for looking into single pixels.
 
-use super::gpu_scene::GpuReflector;
+use super::radiance::Radiance;
+use crate::render::gpu_scene::{reflector_triangles, GpuReflector};
 use crate::math::brdf::{schlick, smith_g2};
 use crate::math::frame;
 use crate::math::polygon::clip_upper;
@@ -12,42 +14,30 @@ use crate::math::sg_table::SgTable;
 use glam::{DVec3, Vec3};
 use std::f64::consts::PI;
 
-/// One reflector's outgoing radiance as the radiance pass computed it.
-#[derive(Clone, Copy, Debug)]
-pub struct Radiance {
-    pub diffuse: DVec3,
-    /// Per light: SG axis, sharpness, RGB amplitude.
-    pub lobes: [(DVec3, f64, DVec3); super::gpu_scene::MAX_LIGHTS],
-}
-
-impl Radiance {
-    /// Decodes one `ReflectorRadiance` record.
-    pub fn from_gpu(floats: &[f32]) -> Radiance {
-        let v = |i: usize| DVec3::new(floats[i] as f64, floats[i + 1] as f64, floats[i + 2] as f64);
-        let mut lobes = [(DVec3::Z, 1.0, DVec3::ZERO); super::gpu_scene::MAX_LIGHTS];
-        for (l, lobe) in lobes.iter_mut().enumerate() {
-            let base = 4 + 8 * l;
-            *lobe = (v(base), floats[base + 3] as f64, v(base + 4));
-        }
-        Radiance { diffuse: v(0), lobes }
-    }
-}
-
 /// A receiver point's BRDF parameters.
 #[derive(Clone, Copy, Debug)]
 pub struct Receiver {
+    /// Position.
     pub x: DVec3,
+    /// Unit normal.
     pub n: DVec3,
+    /// Unit direction to the viewer.
     pub o: DVec3,
+    /// Lambert albedo.
     pub albedo: DVec3,
+    /// Schlick F0.
     pub f0: DVec3,
+    /// GGX α.
     pub alpha: f64,
 }
 
 /// One SG integral of the chain: the case, and the RGB factor it is multiplied by.
 pub struct Term {
+    /// The SG and the spherical polygon.
     pub case: Case,
+    /// The SG's amplitude.
     pub amplitude: f64,
+    /// RGB factor of the integral.
     pub weight: DVec3,
 }
 
@@ -116,19 +106,20 @@ pub fn d(v: Vec3) -> DVec3 {
     v.as_dvec3()
 }
 
-/// The mirror's indirect light at pixel `(px, py)` of what `renderer` last drew (G-buffer and
-/// reflector radiance read back from the GPU), or `None` on background.
+/// The mirror's indirect light at pixel `(px, py)` of what `renderer` last drew (its G-buffer
+/// read back), with the reflectors' radiance from [`super::radiance::all`] — not from the
+/// GPU — or `None` on background.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn pixel(
-    gpu: &crate::gpu::Gpu,
-    renderer: &super::Renderer,
+    renderer: &crate::render::Renderer,
     px: u32,
     py: u32,
     method: Method,
     table: &SgTable,
-) -> Result<Option<(DVec3, Vec<Term>)>, super::RenderError> {
-    let Some((p, m, n)) = renderer.read_gbuffer_pixel(gpu, px, py)? else { return Ok(None) };
-    let radiance = renderer.read_radiance(gpu)?;
+) -> Result<Option<(DVec3, Vec<Term>)>, crate::render::RenderError> {
+    let Some((p, m, n)) = renderer.read_gbuffer_pixel(px, py)? else { return Ok(None) };
     let s = renderer.scene();
+    let radiance = super::radiance::all(s);
     let mat = &s.materials[m];
     let rec = Receiver {
         x: d(p),
@@ -138,6 +129,5 @@ pub fn pixel(
         f0: d(mat.f0),
         alpha: mat.roughness as f64,
     };
-    let reflectors = super::gpu_scene::reflector_triangles(s);
-    Ok(Some(indirect(&rec, &reflectors, &radiance, s.lights.len(), method, table)))
+    Ok(Some(indirect(&rec, &reflector_triangles(s), &radiance, s.lights.len(), method, table)))
 }

@@ -1,0 +1,83 @@
+//! The reflector-radiance pass (`wgsl/radiance.wgsl`) in f64: per reflector triangle, the
+//! irradiance at its centroid from each point light, a diffuse part and one SG per light in
+//! the outgoing direction. Visibility is an input (the GPU's comes from its shadow maps).
+
+use super::visibility::{occluded, triangles};
+use crate::math::brdf::{schlick, smith_g2};
+use crate::math::sg::Sg;
+use crate::render::gpu_scene::{reflector_triangles, GpuRadiance, GpuReflector, MAX_LIGHTS};
+use crate::scene::Scene;
+use glam::DVec3;
+use std::f64::consts::PI;
+
+/// One reflector's outgoing radiance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Radiance {
+    /// Diffuse outgoing radiance (RGB).
+    pub diffuse: DVec3,
+    /// Per light: SG axis, sharpness, RGB amplitude.
+    pub lobes: [(DVec3, f64, DVec3); MAX_LIGHTS],
+}
+
+impl Radiance {
+    /// Decodes one record of the GPU's radiance buffer.
+    pub fn from_gpu(r: &GpuRadiance) -> Radiance {
+        let v = |a: [f32; 4]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
+        Radiance {
+            diffuse: v(r.diffuse),
+            lobes: r.lobes.map(|l| (v(l.axis_sharpness), l.axis_sharpness[3] as f64, v(l.amplitude))),
+        }
+    }
+}
+
+/// `main` of `wgsl/radiance.wgsl` for reflector `tri`, with `visibility(light)` in place of
+/// `shadow_visibility`.
+pub fn reflector(scene: &Scene, tri: &GpuReflector, visibility: impl Fn(usize) -> f64) -> Radiance {
+    let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+    let m = &scene.materials[tri.v0[3] as usize];
+    let (albedo, f0, alpha) = (m.albedo.as_dvec3(), m.f0.as_dvec3(), m.roughness as f64);
+    let n = d3(tri.normal_area);
+    let c = (d3(tri.v0) + d3(tri.v1) + d3(tri.v2)) / 3.0;
+    let mut out = Radiance { diffuse: DVec3::ZERO, lobes: [(n, 1.0, DVec3::ZERO); MAX_LIGHTS] };
+    for (i, light) in scene.lights.iter().enumerate().take(MAX_LIGHTS) {
+        let d = light.position.as_dvec3() - c;
+        let dist2 = d.length_squared().max(1e-8);
+        let l = d / dist2.sqrt();
+        let n_l = n.dot(l);
+        if n_l <= 0.0 {
+            continue;
+        }
+        // Irradiance over cos: E / (n·l).
+        let e = visibility(i) * (light.color * light.intensity).as_dvec3() / dist2;
+        out.diffuse += albedo / PI * e * n_l;
+        // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
+        let lobe = Sg::ggx_ndf(n, alpha).warp_ndf(l);
+        let cos_l = n_l.max(1e-3);
+        let f = schlick(f0, cos_l);
+        let g = smith_g2(cos_l, cos_l, alpha);
+        out.lobes[i] = (lobe.axis, lobe.sharpness, lobe.amplitude * f * g / (4.0 * cos_l) * e);
+    }
+    out
+}
+
+/// Every reflector's radiance, each light's visibility at the centroid by a ray cast.
+pub fn all(scene: &Scene) -> Vec<Radiance> {
+    let blockers = triangles(scene);
+    let (lo, hi) = scene.bounds();
+    let eps = 1e-5 * (hi - lo).length().max(1e-3) as f64;
+    reflector_triangles(scene)
+        .iter()
+        .map(|tri| {
+            let c = [tri.v0, tri.v1, tri.v2].iter().map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).sum::<DVec3>()
+                / 3.0;
+            reflector(scene, tri, |i| {
+                let lp = scene.lights[i].position.as_dvec3();
+                if occluded(&blockers, c, lp, eps) {
+                    0.0
+                } else {
+                    1.0
+                }
+            })
+        })
+        .collect()
+}

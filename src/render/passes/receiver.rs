@@ -1,0 +1,137 @@
+//! The receiver passes (`wgsl/receiver.wgsl`, compute, one invocation per pixel): the SG
+//! chain summed over the reflector triangles — or each tile's culled list — into a per-pixel
+//! buffer, [`CHUNK`] triangles per dispatch.
+//!
+//! The chunks exist because lavapipe (Mesa's llvmpipe) silently ends every loop of an
+//! invocation once all its loops together have run 65535 iterations, and one triangle costs
+//! up to ~150 inner iterations: an unchunked sum over thousands of triangles would lose most
+//! of them (`tests/render_chain.rs` checks 4096). Short dispatches also keep browsers' GPU
+//! watchdogs quiet.
+
+use super::cull::Tiles;
+use super::reference::pixel_sums;
+use crate::gpu::bind::{GroupLayout, SetGroups, SetLayouts, Shader};
+use crate::gpu::shader::ShaderSpec;
+use crate::gpu::GpuError;
+use crate::render::settings::Mode;
+
+/// One shader per `SG_METHOD` (ltc, taylor, exact: [`Mode::sg_method`]), each for triangles.
+pub const SHADERS: [ShaderSpec; 3] = [
+    ShaderSpec::with("receiver", &[("SG_METHOD", "0u"), ("MAX_POLY_VERTS", "3u")]),
+    ShaderSpec::with("receiver", &[("SG_METHOD", "1u"), ("MAX_POLY_VERTS", "3u")]),
+    ShaderSpec::with("receiver", &[("SG_METHOD", "2u"), ("MAX_POLY_VERTS", "3u")]),
+];
+/// Reflector triangles (or tile-list entries) per dispatch.
+pub const CHUNK: u32 = 256;
+/// Dynamic-offset stride of the chunk ranges (WebGPU's minimum uniform offset alignment).
+const CHUNK_STRIDE: u64 = 256;
+
+/// The receiver passes and the sum they write.
+#[derive(Debug)]
+pub struct ReceiverPass {
+    /// By `SG_METHOD`; their own groups are identical, so one bind group serves all three.
+    shaders: Vec<(Shader, wgpu::ComputePipeline)>,
+    own: Option<wgpu::BindGroup>,
+    /// `(first, last)` per chunk, at [`CHUNK_STRIDE`].
+    chunks: wgpu::Buffer,
+    /// Per pixel: the interreflection (rgb).
+    pub indirect_sum: wgpu::Buffer,
+}
+
+impl ReceiverPass {
+    /// The pipelines, for a `width`×`height` image and `reflectors` triangles.
+    pub fn new(
+        device: &wgpu::Device,
+        sets: &SetLayouts,
+        width: u32,
+        height: u32,
+        reflectors: u32,
+    ) -> Result<ReceiverPass, GpuError> {
+        let mut shaders = Vec::new();
+        for spec in &SHADERS {
+            let shader = Shader::new(device, spec, sets, &["chunk"])?;
+            let pipeline = shader.compute_pipeline(device, "main");
+            shaders.push((shader, pipeline));
+        }
+        Ok(ReceiverPass {
+            shaders,
+            own: None,
+            chunks: chunk_buffer(device, reflectors),
+            indirect_sum: pixel_sums(device, "indirect_sum", width, height),
+        })
+    }
+
+    fn layout(&self) -> Result<&GroupLayout, GpuError> {
+        self.shaders[0].0.own()
+    }
+
+    /// New sums for a new image size (then [`ReceiverPass::rebind`]).
+    pub fn resize(&mut self, device: &wgpu::Device, width: u32, height: u32) {
+        self.indirect_sum = pixel_sums(device, "indirect_sum", width, height);
+    }
+
+    /// Room for the chunks of `reflectors` triangles (then [`ReceiverPass::rebind`]).
+    pub fn set_reflector_count(&mut self, device: &wgpu::Device, reflectors: u32) {
+        self.chunks = chunk_buffer(device, reflectors);
+    }
+
+    /// Binds `tiles`, the chunks and the sum.
+    pub fn rebind(&mut self, device: &wgpu::Device, tiles: &Tiles) -> Result<(), GpuError> {
+        let own = self.layout()?;
+        self.own = Some(own.bind(
+            device,
+            &[
+                ("tile_counts", tiles.counts.as_entire_binding()),
+                ("tile_lists", tiles.lists.as_entire_binding()),
+                ("indirect_sum", self.indirect_sum.as_entire_binding()),
+                ("chunk", own.dynamic_window("chunk", &self.chunks)),
+            ],
+        )?);
+        Ok(())
+    }
+
+    /// Clears the sum and adds `total` triangles (or list entries) in chunks; the first
+    /// dispatch takes `timestamps`.
+    pub fn encode(
+        &self,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        sets: &SetGroups<'_>,
+        mode: Mode,
+        size: (u32, u32),
+        total: u32,
+        timestamps: &mut Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        let Some(method) = mode.sg_method() else { return Ok(()) };
+        let (shader, pipeline) = &self.shaders[method as usize];
+        let chunks = total.div_ceil(CHUNK);
+        let mut bytes = vec![0u8; chunks as usize * CHUNK_STRIDE as usize];
+        for k in 0..chunks as usize {
+            let range = [k as u32 * CHUNK, (k as u32 + 1) * CHUNK];
+            bytes[k * CHUNK_STRIDE as usize..k * CHUNK_STRIDE as usize + 8].copy_from_slice(bytemuck::cast_slice(&range));
+        }
+        queue.write_buffer(&self.chunks, 0, &bytes);
+        encoder.clear_buffer(&self.indirect_sum, 0, None);
+        let [x, y, _] = shader.workgroups("main", [size.0, size.1, 1])?;
+        for k in 0..chunks {
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("receiver"),
+                timestamp_writes: timestamps.take(),
+            });
+            pass.set_pipeline(pipeline);
+            shader.bind(&mut pass, sets, self.own.as_ref(), &[(k as u64 * CHUNK_STRIDE) as u32]);
+            pass.dispatch_workgroups(x, y, 1);
+        }
+        Ok(())
+    }
+}
+
+/// The chunk ranges of `reflectors` triangles.
+fn chunk_buffer(device: &wgpu::Device, reflectors: u32) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("chunks"),
+        size: reflectors.max(1).div_ceil(CHUNK) as u64 * CHUNK_STRIDE,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}

@@ -1,0 +1,60 @@
+//! The progressive Monte Carlo reference (`wgsl/reference_accumulate.wgsl`, compute): each
+//! dispatch adds samples per pixel to a running sum that the compose pass divides out.
+
+use super::storage_buffer;
+use crate::gpu::bind::{SetGroups, SetLayouts, Shader};
+use crate::gpu::shader::ShaderSpec;
+use crate::gpu::GpuError;
+
+/// The reference pass's shader.
+pub const SHADER: ShaderSpec = ShaderSpec::new("reference_accumulate");
+
+/// The reference pass and its running sums.
+#[derive(Debug)]
+pub struct ReferencePass {
+    shader: Shader,
+    pipeline: wgpu::ComputePipeline,
+    own: wgpu::BindGroup,
+    /// Per pixel: summed samples (rgb) and their count (w).
+    pub sum: wgpu::Buffer,
+}
+
+impl ReferencePass {
+    /// The pipeline and sums for a `width`×`height` image.
+    pub fn new(device: &wgpu::Device, sets: &SetLayouts, width: u32, height: u32) -> Result<ReferencePass, GpuError> {
+        let shader = Shader::new(device, &SHADER, sets, &[])?;
+        let pipeline = shader.compute_pipeline(device, "main");
+        let sum = pixel_sums(device, "reference_sum", width, height);
+        let own = shader.own()?.bind(device, &[("reference_sum", sum.as_entire_binding())])?;
+        Ok(ReferencePass { shader, pipeline, own, sum })
+    }
+
+    /// New sums for a new image size.
+    pub fn resize(&mut self, device: &wgpu::Device, width: u32, height: u32) -> Result<(), GpuError> {
+        self.sum = pixel_sums(device, "reference_sum", width, height);
+        self.own = self.shader.own()?.bind(device, &[("reference_sum", self.sum.as_entire_binding())])?;
+        Ok(())
+    }
+
+    /// Adds `frame.reference_samples` samples to every pixel.
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        sets: &SetGroups<'_>,
+        size: (u32, u32),
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        let [x, y, _] = self.shader.workgroups("main", [size.0, size.1, 1])?;
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("reference"), timestamp_writes: timestamps });
+        pass.set_pipeline(&self.pipeline);
+        self.shader.bind(&mut pass, sets, Some(&self.own), &[]);
+        pass.dispatch_workgroups(x, y, 1);
+        Ok(())
+    }
+}
+
+/// One `vec4f` per pixel, cleared by `clear_buffer`.
+pub(crate) fn pixel_sums(device: &wgpu::Device, label: &str, width: u32, height: u32) -> wgpu::Buffer {
+    storage_buffer(device, label, width as u64 * height as u64 * 16, wgpu::BufferUsages::COPY_DST)
+}

@@ -1,0 +1,199 @@
+//! What the passes of a frame share: the device, the scene's buffers, the targets, the frame
+//! uniform, and the bind groups of the three sets ([`crate::gpu::bind`]), rebuilt whenever a
+//! buffer or target they hold is replaced.
+
+use super::frame::{FrameInputs, FrameUniform};
+use super::gpu_scene::GpuScene;
+use super::passes::compose::ComposePass;
+use super::passes::cull::{CullPass, Tiles};
+use super::passes::gbuffer::GBufferPass;
+use super::passes::radiance::RadiancePass;
+use super::passes::receiver::ReceiverPass;
+use super::passes::reference::ReferencePass;
+use super::passes::shadow::ShadowPass;
+use super::passes::tonemap::TonemapPass;
+use super::settings::Settings;
+use super::targets::Targets;
+use super::{camera, RenderError};
+use crate::gpu::bind::{SetGroups, SetLayouts};
+use crate::gpu::errors::ErrorLog;
+use crate::gpu::tables::Tables;
+use crate::math::ggx_table::GgxTable;
+use crate::math::sg_table::SgTable;
+use crate::scene::Scene;
+
+/// What a [`super::Renderer`] is made of.
+#[derive(Clone, Debug)]
+pub struct RendererOptions {
+    /// The scene to upload.
+    pub scene: Scene,
+    /// Image width in pixels.
+    pub width: u32,
+    /// Image height in pixels.
+    pub height: u32,
+    /// The SG→LTC table; the embedded one when `None`.
+    pub sg_table: Option<SgTable>,
+    /// The GGX LTC table; the embedded one when `None`.
+    pub ggx_table: Option<GgxTable>,
+}
+
+impl RendererOptions {
+    /// `scene` at `width` × `height`, with the embedded tables.
+    pub fn new(scene: Scene, width: u32, height: u32) -> RendererOptions {
+        RendererOptions { scene, width, height, sg_table: None, ggx_table: None }
+    }
+}
+
+/// The device, the scene's data on it, and every pass.
+pub(super) struct Resources {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub errors: ErrorLog,
+    pub timestamps: bool,
+    pub scene: Scene,
+    /// Diagonal of the scene's bounds: sets near planes and the shadow bias.
+    pub extent: f32,
+    sets: SetLayouts,
+    tables: Tables,
+    frame: wgpu::Buffer,
+    pub gpu_scene: GpuScene,
+    pub targets: Targets,
+    pub tiles: Tiles,
+    scene_group: Option<wgpu::BindGroup>,
+    derived_group: Option<wgpu::BindGroup>,
+    pub shadow: ShadowPass,
+    pub radiance: RadiancePass,
+    pub gbuffer: GBufferPass,
+    pub cull: CullPass,
+    pub reference: ReferencePass,
+    pub receiver: ReceiverPass,
+    pub compose: ComposePass,
+    pub tonemap: TonemapPass,
+}
+
+impl Resources {
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        errors: ErrorLog,
+        options: RendererOptions,
+    ) -> Result<Resources, RenderError> {
+        let RendererOptions { scene, width, height, sg_table, ggx_table } = options;
+        let sets = SetLayouts::new(device)?;
+        let sg = match sg_table {
+            Some(t) => t,
+            None => SgTable::embedded().map_err(|e| RenderError::Table(e.to_string()))?,
+        };
+        let ggx = ggx_table.as_ref().unwrap_or_else(|| crate::math::ggx_table::embedded_table());
+        let tables = Tables::new(device, &sets, &sg, ggx)?;
+        let gpu_scene = GpuScene::new(device, &scene)?;
+        let (lo, hi) = scene.bounds();
+        let reflectors = gpu_scene.reflector_count;
+        let mut res = Resources {
+            device: device.clone(),
+            queue: queue.clone(),
+            errors,
+            timestamps: device.features().contains(wgpu::Features::TIMESTAMP_QUERY),
+            extent: (hi - lo).length().max(1e-3),
+            scene,
+            frame: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("frame"),
+                size: std::mem::size_of::<FrameUniform>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            targets: Targets::new(device, width, height),
+            tiles: Tiles::new(device, width, height, reflectors),
+            scene_group: None,
+            derived_group: None,
+            shadow: ShadowPass::new(device, &sets)?,
+            radiance: RadiancePass::new(device, &sets)?,
+            gbuffer: GBufferPass::new(device, &sets)?,
+            cull: CullPass::new(device, &sets)?,
+            reference: ReferencePass::new(device, &sets, width, height)?,
+            receiver: ReceiverPass::new(device, &sets, width, height, reflectors)?,
+            compose: ComposePass::new(device, &sets)?,
+            tonemap: TonemapPass::new(device, &sets)?,
+            gpu_scene,
+            sets,
+            tables,
+        };
+        res.rebind()?;
+        Ok(res)
+    }
+
+    /// New targets and per-pixel buffers.
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
+        self.targets = Targets::new(&self.device, width, height);
+        self.tiles = Tiles::new(&self.device, width, height, self.gpu_scene.reflector_count);
+        self.reference.resize(&self.device, width, height)?;
+        self.receiver.resize(&self.device, width, height);
+        self.rebind()
+    }
+
+    /// Re-subdivides and uploads the reflectors (after `scene.reflector_edge` changed).
+    pub fn set_reflectors(&mut self) -> Result<(), RenderError> {
+        self.gpu_scene.set_reflectors(&self.device, &self.scene);
+        let n = self.gpu_scene.reflector_count;
+        self.tiles = Tiles::new(&self.device, self.targets.width, self.targets.height, n);
+        self.receiver.set_reflector_count(&self.device, n);
+        self.rebind()
+    }
+
+    /// The sets' bind groups and every pass's own, over the current buffers and targets.
+    fn rebind(&mut self) -> Result<(), RenderError> {
+        use wgpu::BindingResource as R;
+        let (device, scene, targets) = (&self.device, &self.gpu_scene, &self.targets);
+        self.scene_group = Some(self.sets.sets[1].bind(
+            device,
+            &[
+                ("frame", self.frame.as_entire_binding()),
+                ("lights", scene.lights.as_entire_binding()),
+                ("materials", scene.materials.as_entire_binding()),
+                ("reflectors", scene.reflectors.as_entire_binding()),
+                ("reflector_cdf", scene.reflector_cdf.as_entire_binding()),
+                ("shadow_maps", R::TextureView(&self.shadow.array)),
+                ("shadow_sampler", R::Sampler(&self.shadow.sampler)),
+                ("shadow_matrices", self.shadow.matrices.as_entire_binding()),
+            ],
+        )?);
+        self.derived_group = Some(self.sets.sets[2].bind(
+            device,
+            &[
+                ("gbuffer_position", R::TextureView(&targets.position.view)),
+                ("gbuffer_normal", R::TextureView(&targets.normal.view)),
+                ("radiance", scene.radiance.as_entire_binding()),
+            ],
+        )?);
+        self.radiance.rebind(device, scene)?;
+        self.cull.rebind(device, &self.tiles)?;
+        self.receiver.rebind(device, &self.tiles)?;
+        self.compose.rebind(device, &self.receiver.indirect_sum, &self.reference.sum)?;
+        self.tonemap.rebind(device, targets)?;
+        Ok(())
+    }
+
+    /// The three sets' bind groups.
+    pub fn set_groups(&self) -> SetGroups<'_> {
+        SetGroups { groups: [Some(&self.tables.group), self.scene_group.as_ref(), self.derived_group.as_ref()] }
+    }
+
+    /// Writes the frame uniform for `settings`.
+    pub fn write_frame(&self, settings: &Settings, reference_frames: u32) {
+        let (w, h) = (self.targets.width, self.targets.height);
+        let (view_proj, _) = camera::view_proj(&self.scene.camera, w as f32 / h as f32, self.extent);
+        let inputs = FrameInputs {
+            view_proj,
+            eye: self.scene.camera.eye,
+            size: (w, h),
+            light_count: self.gpu_scene.light_count,
+            reflector_count: self.gpu_scene.reflector_count,
+            reflector_area: self.gpu_scene.reflector_area,
+            extent: self.extent,
+            reference_frames,
+            tiles_across: self.tiles.across,
+            tile_capacity: self.tiles.capacity,
+        };
+        self.queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&FrameUniform::new(&inputs, settings)));
+    }
+}

@@ -1,0 +1,70 @@
+// #import surface
+// #import interreflection
+//
+// The receiver pass (compute, one invocation per pixel): adds the one-bounce
+// interreflection from reflector triangles [chunk.first, chunk.last) — or from those entries
+// of the pixel's tile list when culling (cull.wgsl) — to `indirect_sum`, by SG_METHOD. The
+// renderer dispatches it once per chunk of triangles (src/render/passes/receiver.rs): lavapipe
+// (Mesa's llvmpipe) silently ends every loop of an invocation once their iterations together
+// reach 65535. It is a compute pass because it only accumulates into a buffer; the compose
+// pass (compose.wgsl) then turns the sum into the image.
+
+// Pixels per workgroup side.
+const RECEIVER_WORKGROUP: u32 = 8u;
+
+struct Chunk {
+    first: u32,
+    last: u32,
+}
+
+// The culling pass's output (cull.wgsl), read-only here.
+@group(3) @binding(0) var<storage, read> tile_counts: array<u32>;
+@group(3) @binding(1) var<storage, read> tile_lists: array<u32>;
+// Linear RGB interreflection per pixel, summed over the chunks (w unused).
+@group(3) @binding(2) var<storage, read_write> indirect_sum: array<vec4f>;
+// This dispatch's range, at a dynamic offset.
+@group(3) @binding(3) var<uniform> chunk: Chunk;
+
+// Σ over reflector triangles [first, last).
+fn receiver_all(s: Surface, first: u32, last: u32) -> vec3f {
+    let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
+    var sum = vec3f(0.0);
+    for (var t = first; t < min(last, frame.reflector_count); t++) {
+        sum += ir_triangle(r, t);
+    }
+    return sum;
+}
+
+// Σ over entries [first, last) of the pixel's tile list.
+fn receiver_culled(s: Surface, pixel: vec2u, first: u32, last: u32) -> vec3f {
+    let tile = (pixel.y / CULL_TILE) * frame.tiles_across + pixel.x / CULL_TILE;
+    let capacity = frame.tile_capacity;
+    let count = min(min(tile_counts[tile], capacity), last);
+    if (first >= count) {
+        return vec3f(0.0);
+    }
+    let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
+    var sum = vec3f(0.0);
+    for (var i = first; i < count; i++) {
+        sum += ir_triangle(r, tile_lists[tile * capacity + i]);
+    }
+    return sum;
+}
+
+@compute @workgroup_size(RECEIVER_WORKGROUP, RECEIVER_WORKGROUP)
+fn main(@builtin(global_invocation_id) id: vec3u) {
+    if (id.x >= u32(frame.size.x) || id.y >= u32(frame.size.y)) {
+        return;
+    }
+    let s = surface_at(vec2i(id.xy));
+    if (s.background) {
+        return;
+    }
+    var add: vec3f;
+    if (frame.culling != 0u) {
+        add = receiver_culled(s, id.xy, chunk.first, chunk.last);
+    } else {
+        add = receiver_all(s, chunk.first, chunk.last);
+    }
+    indirect_sum[s.index] += vec4f(add, 0.0);
+}

@@ -1,0 +1,27 @@
+// #import bindings/scene
+// #import bindings/derived
+//
+// The G-buffer's surface at a pixel, as the receiver, compose and reference passes see it.
+
+struct Surface {
+    x: vec3f,
+    n: vec3f,
+    o: vec3f,
+    albedo: vec3f,
+    f0: vec3f,
+    alpha: f32,
+    // Row-major pixel index into the per-pixel buffers.
+    index: u32,
+    background: bool,
+}
+
+fn surface_at(px: vec2i) -> Surface {
+    let g = textureLoad(gbuffer_position, px, 0);
+    let index = u32(px.y) * u32(frame.size.x) + u32(px.x);
+    if (g.w < 0.0) {
+        return Surface(vec3f(0.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0), vec3f(0.0), 1.0, index, true);
+    }
+    let m = materials[u32(g.w)];
+    let n = normalize(textureLoad(gbuffer_normal, px, 0).xyz);
+    return Surface(g.xyz, n, normalize(frame.eye - g.xyz), m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w, index, false);
+}
