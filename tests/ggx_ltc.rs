@@ -7,7 +7,11 @@
 use bytemuck::{Pod, Zeroable};
 use glam::DVec3;
 use sgltc::accuracy::Rng;
-use sgltc::gpu::{dispatch, ggx_table, shader, Gpu};
+use sgltc::gpu::batch::GGX_SHADERS;
+use sgltc::gpu::bind::{SetLayouts, Shader};
+use sgltc::gpu::tables::Tables;
+use sgltc::gpu::{dispatch, Gpu};
+use sgltc::math::sg_table::SgTable;
 use sgltc::math::ggx_ltc::polygon_integral_with;
 use sgltc::math::ggx_table::GgxTable;
 
@@ -82,10 +86,14 @@ fn gpu() -> Gpu {
 /// `max_verts` specialises `MAX_POLY_VERTS` (3: the renderer's triangles).
 fn run_gpu(gpu: &Gpu, table: &GgxTable, cases: &[Case], max_verts: usize) -> Vec<[f32; 4]> {
     let device = &gpu.device;
-    let max = format!("{max_verts}u");
-    let module = shader::create_module(device, "ggx_batch", &[("MAX_POLY_VERTS", &max)]).unwrap();
-    let kernel = dispatch::BatchKernel::new(device, "ggx_batch");
-    let pipeline = kernel.pipeline(device, &module, "ggx_ltc_batch");
+    let spec = match max_verts {
+        3 => GGX_SHADERS[0],
+        _ => GGX_SHADERS[1],
+    };
+    assert!(spec.constants[0].1 == format!("{max_verts}u"));
+    let sets = SetLayouts::new(device).unwrap_or_else(|e| panic!("{e}"));
+    let shader = Shader::new(device, &spec, &sets, &[]).unwrap_or_else(|e| panic!("{e}"));
+    let pipeline = shader.compute_pipeline(device, "ggx_ltc_batch");
     let mut gpu_cases = Vec::new();
     let mut verts: Vec<[f32; 4]> = Vec::new();
     for c in cases {
@@ -99,17 +107,10 @@ fn run_gpu(gpu: &Gpu, table: &GgxTable, cases: &[Case], max_verts: usize) -> Vec
         });
         verts.extend(c.vertices.iter().map(|v| [v.x as f32, v.y as f32, v.z as f32, 0.0]));
     }
-    let table_buf = ggx_table::create_buffer(device, table).unwrap();
-    let run = kernel
-        .run(
-            gpu,
-            &pipeline,
-            &table_buf,
-            cases.len(),
-            bytemuck::cast_slice(&gpu_cases),
-            bytemuck::cast_slice(&verts),
-            16,
-        )
+    let sg = SgTable::embedded().unwrap();
+    let tables = Tables::new(device, &sets, &sg, table).unwrap_or_else(|e| panic!("{e}"));
+    let (c, v) = (bytemuck::cast_slice(&gpu_cases), bytemuck::cast_slice(&verts));
+    let run = dispatch::run_batch(gpu, &shader, &pipeline, "ggx_ltc_batch", &tables, cases.len(), c, v, 16)
         .unwrap_or_else(|e| panic!("{e}"));
     bytemuck::cast_slice::<u8, [f32; 4]>(&run.bytes).to_vec()
 }

@@ -11,10 +11,10 @@ fn taylor_and_ltc_against_exact_and_reference() {
     let gpu = common::gpu();
     let (w, h) = (64, 48);
     let mut r = common::renderer(&gpu, default_scene::load().unwrap(), w, h);
-    let exact = common::hdr(&gpu, &mut r, Mode::Exact, Output::Indirect, 1);
-    let taylor = common::hdr(&gpu, &mut r, Mode::Taylor, Output::Indirect, 1);
-    let ltc = common::hdr(&gpu, &mut r, Mode::Ltc, Output::Indirect, 1);
-    let reference = common::hdr(&gpu, &mut r, Mode::Reference, Output::Indirect, 4096);
+    let exact = common::hdr(&mut r, Mode::Exact, Output::Indirect, 1);
+    let taylor = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
+    let ltc = common::hdr(&mut r, Mode::Ltc, Output::Indirect, 1);
+    let reference = common::hdr(&mut r, Mode::Reference, Output::Indirect, 4096);
     let (te, le) = (common::relative_rmse(&taylor, &exact), common::relative_rmse(&ltc, &exact));
     let (tr, lr) = (common::relative_rmse(&taylor, &reference), common::relative_rmse(&ltc, &reference));
     let er = common::relative_rmse(&exact, &reference);

@@ -1,24 +1,48 @@
-//! The receiver shader against the f64 mirror of its chain (`render::chain`), pixel by
-//! pixel, on the default scene and on a synthetic scene of 4096 reflector triangles (which
+//! The renderer's GPU stages against their f64 mirrors (`render::mirror`): the radiance pass
+//! per reflector triangle, and the receiver passes pixel by pixel, fed with the mirror's own
+//! radiance, on the default scene and on a synthetic scene of 4096 reflector triangles (which
 //! needs 16 chunked receiver passes: lavapipe stops an invocation's loops after 65535
 //! iterations in all, so an unchunked sum would silently lose triangles).
+//!
+//! Light visibility at the reflectors is the one input the mirror cannot always compute as
+//! the GPU does: the mirror casts rays, the GPU reads shadow maps. On the default scene the two
+//! agree at every reflector triangle (checked below), so the mirror runs on its own there. In
+//! the panel field, thin panels shadow each other and 512² shadow-map texels miss some, so the
+//! mirror takes the visibility the GPU's radiance implies (`radiance::gpu_visibility`) and
+//! computes everything else itself.
 
 mod common;
 use sgltc::math::method::Method;
 use sgltc::math::sg_table::SgTable;
-use sgltc::render::{chain, Mode, Output};
+use sgltc::render::mirror::{chain, radiance};
+use sgltc::render::{Mode, Output};
 use sgltc::scene::{default_scene, synthetic};
 
-fn check(name: &str, scene: sgltc::scene::Scene, pixels: &[(u32, u32)]) {
+/// Where the mirror's light visibility comes from.
+#[derive(Clone, Copy, PartialEq)]
+enum Visibility {
+    RayCast,
+    FromShadowMaps,
+}
+
+fn check(name: &str, scene: sgltc::scene::Scene, visibility: Visibility, pixels: &[(u32, u32)]) {
     let gpu = common::gpu();
     let table = SgTable::embedded().unwrap();
     let (w, h) = (48, 36);
-    let mut r = common::renderer(&gpu, scene, w, h);
+    let mut r = common::renderer(&gpu, scene.clone(), w, h);
+    r.render(&common::settings(Mode::Taylor, Output::Direct)).unwrap();
+    let radiance = match visibility {
+        Visibility::RayCast => radiance::all(&scene),
+        Visibility::FromShadowMaps => {
+            let vis = radiance::gpu_visibility(&scene, &r.read_radiance().unwrap());
+            radiance::all_with(&scene, |t, l| vis[t][l])
+        }
+    };
     let mut checked = 0;
     for (mode, method) in [(Mode::Ltc, Method::Ltc), (Mode::Taylor, Method::Taylor), (Mode::Exact, Method::Exact)] {
-        let img = common::hdr(&gpu, &mut r, mode, Output::Indirect, 1);
+        let img = common::hdr(&mut r, mode, Output::Indirect, 1);
         for &(x, y) in pixels {
-            let Some((mirror, _)) = chain::pixel(&gpu, &r, x, y, method, &table).unwrap() else { continue };
+            let Some((mirror, _)) = chain::pixel(&r, &radiance, x, y, method, &table).unwrap() else { continue };
             let shader = img[(y * w + x) as usize];
             checked += 1;
             for c in 0..3 {
@@ -36,10 +60,41 @@ fn check(name: &str, scene: sgltc::scene::Scene, pixels: &[(u32, u32)]) {
 
 #[test]
 fn shader_matches_mirror_on_the_default_scene() {
-    check("default", default_scene::load().unwrap(), &[(6, 29), (35, 22), (24, 18), (40, 30), (10, 10)]);
+    check("default", default_scene::load().unwrap(), Visibility::RayCast, &[(6, 29), (35, 22), (24, 18), (40, 30), (10, 10)]);
 }
 
 #[test]
 fn shader_matches_mirror_with_thousands_of_reflectors() {
-    check("synthetic-4096", synthetic::panel_field(4096, 7), &[(14, 26), (24, 20), (30, 30)]);
+    check("synthetic-4096", synthetic::panel_field(4096, 7), Visibility::FromShadowMaps, &[(14, 26), (24, 20), (30, 30)]);
+}
+
+/// The radiance pass against its mirror, triangle by triangle, the mirror with ray-cast
+/// visibility (or the visibility the shadow maps gave): every record agrees to 1e-4.
+fn radiance_agrees(name: &str, scene: sgltc::scene::Scene, visibility: Visibility) {
+    let gpu = common::gpu();
+    let mut r = common::renderer(&gpu, scene.clone(), 16, 12);
+    r.render(&common::settings(Mode::Taylor, Output::Direct)).unwrap();
+    let shader = r.read_radiance().unwrap();
+    let mirror = match visibility {
+        Visibility::RayCast => radiance::all(&scene),
+        Visibility::FromShadowMaps => {
+            let vis = radiance::gpu_visibility(&scene, &shader);
+            radiance::all_with(&scene, |t, l| vis[t][l])
+        }
+    };
+    assert_eq!(shader.len(), mirror.len());
+    let rel = |a: glam::DVec3, b: glam::DVec3| (a - b).abs().max_element() / b.abs().max_element().max(1e-12);
+    for (t, (g, m)) in shader.iter().zip(&mirror).enumerate() {
+        assert!(rel(g.diffuse, m.diffuse) <= 1e-4, "{name}: triangle {t}: diffuse {:?} vs {:?}", g.diffuse, m.diffuse);
+        for (lg, lm) in g.lobes.iter().zip(&m.lobes) {
+            let worst = rel(lg.2, lm.2).max((lg.0 - lm.0).length()).max((lg.1 - lm.1).abs() / lm.1);
+            assert!(worst <= 1e-4, "{name}: triangle {t}: lobe differs by {worst}: {lg:?} vs {lm:?}");
+        }
+    }
+}
+
+#[test]
+fn radiance_pass_matches_its_mirror() {
+    radiance_agrees("default", default_scene::load().unwrap(), Visibility::RayCast);
+    radiance_agrees("synthetic-4096", synthetic::panel_field(4096, 7), Visibility::FromShadowMaps);
 }

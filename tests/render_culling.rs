@@ -11,7 +11,7 @@ fn culling_is_accurate_selective_and_reproducible() {
     let gpu = common::gpu();
     let (w, h) = (48, 48);
     let mut r = common::renderer(&gpu, synthetic::panel_field(2048, 7), w, h);
-    let full = common::hdr(&gpu, &mut r, Mode::Taylor, Output::Indirect, 1);
+    let full = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
     let culled_settings = Settings { cull: Some(1e-4), ..common::settings(Mode::Taylor, Output::Indirect) };
     r.render_converged(&culled_settings, 1).unwrap();
     let culled = r.read_hdr().unwrap().rgb;
@@ -27,6 +27,6 @@ fn culling_is_accurate_selective_and_reproducible() {
     r.invalidate_culling();
     r.render_converged(&culled_settings, 1).unwrap();
     assert_eq!(r.read_hdr().unwrap().rgb, culled, "culled frames are reproducible");
-    let again = common::hdr(&gpu, &mut r, Mode::Taylor, Output::Indirect, 1);
+    let again = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
     assert_eq!(again, full, "turning culling off restores the unculled image");
 }

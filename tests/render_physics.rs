@@ -13,7 +13,7 @@ fn black_reflectors_add_nothing_and_doubling_the_light_doubles_radiance() {
     let gpu = common::gpu();
     let scene = default_scene::load().unwrap();
     let mut r = common::renderer(&gpu, scene.clone(), W, H);
-    let before: Vec<_> = Mode::ALL.iter().map(|&m| common::hdr(&gpu, &mut r, m, Output::Full, SPP)).collect();
+    let before: Vec<_> = Mode::ALL.iter().map(|&m| common::hdr(&mut r, m, Output::Full, SPP)).collect();
     let mut lights = scene.lights.clone();
     for l in &mut lights {
         l.intensity *= 2.0;
@@ -24,7 +24,7 @@ fn black_reflectors_add_nothing_and_doubling_the_light_doubles_radiance() {
     assert_eq!(r.uploads().reflectors, uploads.reflectors, "nor the reflector triangles");
     assert_eq!(r.uploads().lights, uploads.lights + 1);
     for (m, old) in Mode::ALL.iter().zip(&before) {
-        let new = common::hdr(&gpu, &mut r, *m, Output::Full, SPP);
+        let new = common::hdr(&mut r, *m, Output::Full, SPP);
         for (p, q) in new.iter().zip(old) {
             for c in 0..3 {
                 assert!(
@@ -46,7 +46,7 @@ fn black_reflectors_add_nothing_and_doubling_the_light_doubles_radiance() {
     }
     r.set_materials(materials).unwrap();
     for m in Mode::ALL {
-        let ind = common::hdr(&gpu, &mut r, m, Output::Indirect, SPP);
+        let ind = common::hdr(&mut r, m, Output::Indirect, SPP);
         assert!(ind.iter().all(|p| p.iter().all(|&c| c == 0.0)), "{}: black reflectors still add light", m.name());
     }
 }
@@ -57,13 +57,13 @@ fn farther_receivers_get_less_and_reflectors_facing_away_give_nothing() {
     for m in Mode::ALL {
         let mut near = common::renderer(&gpu, common::wall_and_tile(0.2, false), W, H);
         let mut far = common::renderer(&gpu, common::wall_and_tile(1.2, false), W, H);
-        let a = common::centre(&common::hdr(&gpu, &mut near, m, Output::Indirect, 1024), W, H);
-        let b = common::centre(&common::hdr(&gpu, &mut far, m, Output::Indirect, 1024), W, H);
+        let a = common::centre(&common::hdr(&mut near, m, Output::Indirect, 1024), W, H);
+        let b = common::centre(&common::hdr(&mut far, m, Output::Indirect, 1024), W, H);
         let sum = |p: [f32; 3]| p[0] + p[1] + p[2];
         assert!(sum(a) > 0.0, "{}: the near tile receives light", m.name());
         assert!(sum(b) < 0.7 * sum(a), "{}: far {:?} should be clearly below near {:?}", m.name(), b, a);
         let mut away = common::renderer(&gpu, common::wall_and_tile(0.2, true), W, H);
-        let c = common::hdr(&gpu, &mut away, m, Output::Indirect, 256);
+        let c = common::hdr(&mut away, m, Output::Indirect, 256);
         assert!(c.iter().all(|p| p.iter().all(|&v| v == 0.0)), "{}: a reflector facing away lights the tile", m.name());
     }
 }

@@ -1,24 +1,103 @@
-//! Every WGSL entry shader composes and passes naga's parser and validator.
+//! The WGSL tree: every shader the code builds validates for WebGPU, every module says what
+//! it needs, and constants that Rust also knows agree on both sides.
 
-use sgltc::gpu::shader;
+use naga::valid::{Capabilities, ValidationFlags, Validator};
+use sgltc::gpu::reflect::Reflection;
+use sgltc::gpu::shader::{self, ShaderSpec, MODULES};
+
+/// What wgpu grants a device with no optional features on an adapter that meets WebGPU's
+/// baseline (`wgpu-naga-bridge`'s mapping of `Features::empty()` and compliant downlevel flags).
+fn webgpu() -> Capabilities {
+    Capabilities::MULTISAMPLED_SHADING | Capabilities::CUBE_ARRAY_TEXTURES
+}
+
+fn validate(label: &str, code: &str) {
+    let module = naga::front::wgsl::parse_str(code)
+        .unwrap_or_else(|e| panic!("{label} does not parse:\n{}", e.emit_to_string(code)));
+    Validator::new(ValidationFlags::all(), webgpu())
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{label} does not validate for WebGPU:\n{}", e.emit_to_string(code)));
+}
+
+/// Every specialisation the code builds: the renderer's passes, the batch kernels, the
+/// viewer's error view.
+fn every_spec() -> Vec<ShaderSpec> {
+    let mut all = sgltc::render::passes::shaders();
+    all.extend(sgltc::gpu::batch::SHADERS);
+    all.extend(sgltc::gpu::batch::GGX_SHADERS);
+    all.push(sgltc::app::error_view::SHADER);
+    all
+}
 
 #[test]
-fn entry_shaders_validate_with_naga() {
-    for entry in shader::ENTRY_POINTS {
-        let code = shader::compose(entry).unwrap_or_else(|e| panic!("{entry}: {e}"));
-        let module = naga::front::wgsl::parse_str(&code)
-            .unwrap_or_else(|e| panic!("{entry} does not parse:\n{}", e.emit_to_string(&code)));
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{entry} does not validate:\n{}", e.emit_to_string(&code)));
+fn every_specialisation_validates_for_webgpu() {
+    let specs = every_spec();
+    assert!(specs.len() >= 14, "{} specs", specs.len());
+    for spec in &specs {
+        validate(&spec.label(), &spec.source().unwrap_or_else(|e| panic!("{e}")));
+    }
+    // Each method's receiver and the triangle batch are specialised as the code claims.
+    for (m, spec) in sgltc::render::passes::receiver::SHADERS.iter().enumerate() {
+        let r = Reflection::new(&spec.source().unwrap(), &spec.label()).unwrap();
+        assert_eq!(r.constant("SG_METHOD"), Some(m as f64));
+        assert_eq!(r.constant("MAX_POLY_VERTS"), Some(3.0));
+    }
+    let tri = &sgltc::gpu::batch::SHADERS[0];
+    assert_eq!(Reflection::new(&tri.source().unwrap(), "tri").unwrap().constant("MAX_POLY_VERTS"), Some(3.0));
+}
+
+#[test]
+fn every_module_says_what_it_needs() {
+    // Composed on its own (its imports and theirs, nothing else), every module is complete
+    // WGSL: a module that used something it does not import would fail here.
+    for (name, _) in MODULES {
+        validate(name, &shader::compose(name).unwrap_or_else(|e| panic!("{e}")));
     }
 }
 
 #[test]
-fn every_module_is_used_by_some_entry() {
-    let composed: Vec<String> = shader::ENTRY_POINTS.iter().map(|e| shader::compose(e).unwrap()).collect();
-    for (name, _) in shader::MODULES {
-        let marker = format!("// ---- module {name} ----");
-        assert!(composed.iter().any(|c| c.contains(&marker)), "module {name} is not imported by any entry shader");
+fn every_module_is_used_by_some_shader() {
+    let composed: Vec<String> = every_spec().iter().map(|s| s.source().unwrap()).collect();
+    for (name, _) in MODULES {
+        let marker = format!("// ---- module {name} ----\n");
+        assert!(composed.iter().any(|c| c.contains(&marker)), "module {name} is not part of any shader the code builds");
+    }
+}
+
+#[test]
+fn constants_agree_with_rust() {
+    use sgltc::render::{passes, Mode, Output};
+    let receiver = Reflection::new(&passes::receiver::SHADERS[1].source().unwrap(), "receiver").unwrap();
+    let compose = Reflection::new(&ShaderSpec::new("compose").source().unwrap(), "compose").unwrap();
+    let batch = Reflection::new(&ShaderSpec::new("batch").source().unwrap(), "batch").unwrap();
+    let mut checked = 0;
+    let mut check = |r: &Reflection, name: &str, rust: f64| {
+        assert_eq!(r.constant(name), Some(rust), "WGSL `{name}` differs from Rust");
+        checked += 1;
+    };
+    check(&receiver, "MAX_LIGHTS", sgltc::render::gpu_scene::MAX_LIGHTS as f64);
+    check(&receiver, "SHADOW_LAYERS", passes::shadow::SHADOW_LAYERS as f64);
+    check(&receiver, "CULL_TILE", sgltc::render::CULL_TILE as f64);
+    check(&receiver, "SG_TABLE_MAX_ENTRIES", sgltc::gpu::sg_table::MAX_ENTRIES as f64);
+    check(&receiver, "GGX_TABLE_MAX_CELLS", sgltc::gpu::ggx_table::MAX_CELLS as f64);
+    check(&receiver, "BRDF_F90_PER_F0", sgltc::math::brdf::F90_PER_F0);
+    check(&receiver, "PI", std::f32::consts::PI as f64);
+    for (name, mode) in [("SG_METHOD_LTC", Mode::Ltc), ("SG_METHOD_TAYLOR", Mode::Taylor), ("SG_METHOD_EXACT", Mode::Exact)] {
+        check(&receiver, name, mode.sg_method().unwrap() as f64);
+    }
+    for (name, output) in [("OUTPUT_FULL", Output::Full), ("OUTPUT_DIRECT", Output::Direct), ("OUTPUT_INDIRECT", Output::Indirect)] {
+        check(&compose, name, output.index() as f64);
+    }
+    check(&compose, "INDIRECT_REFERENCE", 1.0);
+    check(&batch, "MAX_POLY_VERTS", sgltc::gpu::batch::MAX_POLY_VERTS as f64);
+    assert_eq!(checked, 15);
+}
+
+#[test]
+fn one_pi_and_one_f90_rule() {
+    // Literal π and the F90 factor appear in exactly one module each.
+    for (needle, home) in [("3.14159", "consts"), ("50.0", "brdf")] {
+        let homes: Vec<&str> = MODULES.iter().filter(|(_, src)| src.contains(needle)).map(|(n, _)| *n).collect();
+        assert_eq!(homes, vec![home], "{needle} is written in {homes:?}");
     }
 }

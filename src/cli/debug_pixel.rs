@@ -32,9 +32,10 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     for (mode, v) in shader {
         println!("shader {:>6}: {:?}", mode.name(), v);
     }
+    let radiance = sgltc::render::mirror::radiance::all(r.scene());
     let mut terms = Vec::new();
     for method in [Method::Ltc, Method::Taylor, Method::Exact] {
-        if let Some((v, t)) = chain::pixel(&r, x, y, method, &table).map_err(run)? {
+        if let Some((v, t)) = chain::pixel(&r, &radiance, x, y, method, &table).map_err(run)? {
             println!("mirror {:>6}: {:?}", method.name(), v.to_array());
             terms = t;
         }

@@ -17,18 +17,28 @@ use std::time::Duration;
 /// `wgsl/polygon.wgsl`).
 pub const MAX_POLY_VERTS: usize = 16;
 
+/// The GGX LTC batch entry (`wgsl/ggx_batch.wgsl`) as `tests/ggx_ltc.rs` runs it: for
+/// triangles (the renderer's case) and for polygons of up to 8 vertices.
+pub const GGX_SHADERS: [ShaderSpec; 2] =
+    [ShaderSpec::with("ggx_batch", &[("MAX_POLY_VERTS", "3u")]), ShaderSpec::with("ggx_batch", &[("MAX_POLY_VERTS", "8u")])];
+
 /// The batch shaders: for triangles (the renderer's case, whose small polygon arrays stay in
 /// registers), and for polygons of up to [`MAX_POLY_VERTS`] vertices.
 pub const SHADERS: [ShaderSpec; 2] =
     [ShaderSpec::with("batch", &[("MAX_POLY_VERTS", "3u")]), ShaderSpec::new("batch")];
 
+/// `BatchCase` of `wgsl/batch.wgsl`: one SG and where its polygon's vertices are.
 #[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct GpuCase {
-    axis_lambda: [f32; 4],
-    first_vertex: u32,
-    vertex_count: u32,
-    pad: [u32; 2],
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct GpuCase {
+    /// Unit axis and λ.
+    pub axis_lambda: [f32; 4],
+    /// Index of the first vertex in the vertex buffer.
+    pub first_vertex: u32,
+    /// Vertices of the polygon.
+    pub vertex_count: u32,
+    /// Up to 16 bytes.
+    pub pad: [u32; 2],
 }
 
 /// Compiled pipelines for every WGSL integrator, and the uploaded tables.

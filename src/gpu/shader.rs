@@ -11,6 +11,7 @@
 //! (`render::passes::SHADERS`, [`super::batch::SHADERS`], the viewer's error view) so that
 //! `tests/wgsl_modules.rs` validates each one.
 
+use std::borrow::Cow;
 use thiserror::Error;
 
 /// Every WGSL module, by name. Sources are embedded so that the browser build needs no files.
@@ -135,8 +136,27 @@ impl ShaderSpec {
     }
 }
 
-fn module(name: &str) -> Result<(&'static str, &'static str), ShaderError> {
-    MODULES.iter().find(|(n, _)| *n == name).copied().ok_or_else(|| ShaderError::UnknownModule(name.to_string()))
+thread_local! {
+    /// Module sources that replace the embedded ones on this thread (see [`with_module_source`]).
+    static OVERRIDES: std::cell::RefCell<Vec<(&'static str, String)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Runs `f` with module `name` composed from `source` instead of its embedded text, on this
+/// thread: for trying a shader change without rebuilding, and for the tests that alter a
+/// binding to show the mismatch is caught (`tests/bindings.rs`).
+pub fn with_module_source<T>(name: &str, source: &str, f: impl FnOnce() -> T) -> Result<T, ShaderError> {
+    let (name, _) = MODULES.iter().find(|(n, _)| *n == name).copied().ok_or_else(|| ShaderError::UnknownModule(name.into()))?;
+    OVERRIDES.with(|o| o.borrow_mut().push((name, source.to_string())));
+    let out = f();
+    OVERRIDES.with(|o| o.borrow_mut().retain(|(n, _)| *n != name));
+    Ok(out)
+}
+
+fn module(name: &str) -> Result<(&'static str, Cow<'static, str>), ShaderError> {
+    let (name, embedded) =
+        MODULES.iter().find(|(n, _)| *n == name).copied().ok_or_else(|| ShaderError::UnknownModule(name.to_string()))?;
+    let replaced = OVERRIDES.with(|o| o.borrow().iter().rev().find(|(n, _)| *n == name).map(|(_, s)| s.clone()));
+    Ok((name, replaced.map_or(Cow::Borrowed(embedded), Cow::Owned)))
 }
 
 fn imports(src: &str) -> impl Iterator<Item = &str> {
@@ -182,7 +202,8 @@ fn visit(name: &'static str, order: &mut Vec<&'static str>, stack: &mut Vec<&'st
         return Err(ShaderError::ImportCycle(name.to_string()));
     }
     stack.push(name);
-    for dep in imports(module(name)?.1) {
+    let (_, source) = module(name)?;
+    for dep in imports(&source) {
         let (dep, _) = module(dep)
             .map_err(|_| ShaderError::UnknownImport { module: name.to_string(), import: dep.to_string() })?;
         visit(dep, order, stack)?;

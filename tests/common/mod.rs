@@ -4,8 +4,7 @@
 
 use glam::Vec3;
 use sgltc::gpu::Gpu;
-use sgltc::math::sg_table::SgTable;
-use sgltc::render::{Mode, Output, Renderer, Settings};
+use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
 use sgltc::scene::{Camera, Material, Mesh, PointLight, Scene};
 
 /// Runs the `sgltc` binary (with a runtime dir, which the Vulkan loader wants) to completion.
@@ -31,7 +30,7 @@ pub fn gpu() -> Gpu {
 }
 
 pub fn renderer(gpu: &Gpu, scene: Scene, w: u32, h: u32) -> Renderer {
-    Renderer::new(gpu, scene, &SgTable::embedded().unwrap(), w, h).unwrap_or_else(|e| panic!("{e}"))
+    Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h)).unwrap_or_else(|e| panic!("{e}"))
 }
 
 pub fn settings(mode: Mode, output: Output) -> Settings {
@@ -39,7 +38,7 @@ pub fn settings(mode: Mode, output: Output) -> Settings {
 }
 
 /// Renders and returns linear RGB.
-pub fn hdr(gpu: &Gpu, r: &mut Renderer, mode: Mode, output: Output, spp: u32) -> Vec<[f32; 3]> {
+pub fn hdr(r: &mut Renderer, mode: Mode, output: Output, spp: u32) -> Vec<[f32; 3]> {
     r.render_converged(&settings(mode, output), spp).unwrap();
     r.read_hdr().unwrap().rgb
 }

@@ -107,11 +107,12 @@ pub fn d(v: Vec3) -> DVec3 {
 }
 
 /// The mirror's indirect light at pixel `(px, py)` of what `renderer` last drew (its G-buffer
-/// read back), with the reflectors' radiance from [`super::radiance::all`] — not from the
-/// GPU — or `None` on background.
+/// read back) from the reflectors' `radiance` (e.g. [`super::radiance::all`]), or `None` on
+/// background.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn pixel(
     renderer: &crate::render::Renderer,
+    radiance: &[Radiance],
     px: u32,
     py: u32,
     method: Method,
@@ -119,7 +120,6 @@ pub fn pixel(
 ) -> Result<Option<(DVec3, Vec<Term>)>, crate::render::RenderError> {
     let Some((p, m, n)) = renderer.read_gbuffer_pixel(px, py)? else { return Ok(None) };
     let s = renderer.scene();
-    let radiance = super::radiance::all(s);
     let mat = &s.materials[m];
     let rec = Receiver {
         x: d(p),
@@ -129,5 +129,5 @@ pub fn pixel(
         f0: d(mat.f0),
         alpha: mat.roughness as f64,
     };
-    Ok(Some(indirect(&rec, &reflector_triangles(s), &radiance, s.lights.len(), method, table)))
+    Ok(Some(indirect(&rec, &reflector_triangles(s), radiance, s.lights.len(), method, table)))
 }

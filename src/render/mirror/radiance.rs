@@ -60,24 +60,51 @@ pub fn reflector(scene: &Scene, tri: &GpuReflector, visibility: impl Fn(usize) -
     out
 }
 
+/// Every reflector's radiance, with `visibility(triangle, light)` at its centroid.
+pub fn all_with(scene: &Scene, visibility: impl Fn(usize, usize) -> f64) -> Vec<Radiance> {
+    reflector_triangles(scene).iter().enumerate().map(|(t, tri)| reflector(scene, tri, |l| visibility(t, l))).collect()
+}
+
 /// Every reflector's radiance, each light's visibility at the centroid by a ray cast.
 pub fn all(scene: &Scene) -> Vec<Radiance> {
     let blockers = triangles(scene);
     let (lo, hi) = scene.bounds();
     let eps = 1e-5 * (hi - lo).length().max(1e-3) as f64;
-    reflector_triangles(scene)
-        .iter()
-        .map(|tri| {
-            let c = [tri.v0, tri.v1, tri.v2].iter().map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).sum::<DVec3>()
-                / 3.0;
-            reflector(scene, tri, |i| {
-                let lp = scene.lights[i].position.as_dvec3();
-                if occluded(&blockers, c, lp, eps) {
-                    0.0
+    let tris = reflector_triangles(scene);
+    all_with(scene, |t, l| {
+        let tri = &tris[t];
+        let c = [tri.v0, tri.v1, tri.v2].iter().map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).sum::<DVec3>()
+            / 3.0;
+        if occluded(&blockers, c, scene.lights[l].position.as_dvec3(), eps) {
+            0.0
+        } else {
+            1.0
+        }
+    })
+}
+
+/// The light visibility the GPU's shadow maps gave at each reflector's centroid, recovered
+/// from the GPU's radiance `gpu`: per light the ratio of its lobe's amplitude to the
+/// unshadowed mirror's, or (for a reflector without a lobe) the diffuse part's ratio when
+/// there is one light. What the mirror cannot compute itself where shadow maps and ray casts
+/// disagree (their texels against a thin occluder); every formula after it is the mirror's.
+pub fn gpu_visibility(scene: &Scene, gpu: &[Radiance]) -> Vec<[f64; MAX_LIGHTS]> {
+    let lit = all_with(scene, |_, _| 1.0);
+    let ratio = |a: DVec3, b: DVec3| if b.max_element() > 0.0 { (a.max_element() / b.max_element()).clamp(0.0, 1.0) } else { 1.0 };
+    gpu.iter()
+        .zip(&lit)
+        .map(|(g, m)| {
+            let mut v = [1.0; MAX_LIGHTS];
+            for (l, vis) in v.iter_mut().enumerate().take(scene.lights.len()) {
+                *vis = if m.lobes[l].2.max_element() > 0.0 {
+                    ratio(g.lobes[l].2, m.lobes[l].2)
+                } else if scene.lights.len() == 1 {
+                    ratio(g.diffuse, m.diffuse)
                 } else {
                     1.0
-                }
-            })
+                };
+            }
+            v
         })
         .collect()
 }

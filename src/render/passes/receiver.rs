@@ -26,6 +26,16 @@ pub const CHUNK: u32 = 256;
 /// Dynamic-offset stride of the chunk ranges (WebGPU's minimum uniform offset alignment).
 const CHUNK_STRIDE: u64 = 256;
 
+/// `Chunk` of `wgsl/receiver.wgsl`: the triangles (or list entries) of one dispatch.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct ChunkRange {
+    /// First index.
+    pub first: u32,
+    /// One past the last.
+    pub last: u32,
+}
+
 /// The receiver passes and the sum they write.
 #[derive(Debug)]
 pub struct ReceiverPass {
@@ -107,8 +117,9 @@ impl ReceiverPass {
         let chunks = total.div_ceil(CHUNK);
         let mut bytes = vec![0u8; chunks as usize * CHUNK_STRIDE as usize];
         for k in 0..chunks as usize {
-            let range = [k as u32 * CHUNK, (k as u32 + 1) * CHUNK];
-            bytes[k * CHUNK_STRIDE as usize..k * CHUNK_STRIDE as usize + 8].copy_from_slice(bytemuck::cast_slice(&range));
+            let range = ChunkRange { first: k as u32 * CHUNK, last: (k as u32 + 1) * CHUNK };
+            let at = k * CHUNK_STRIDE as usize;
+            bytes[at..at + size_of::<ChunkRange>()].copy_from_slice(bytemuck::bytes_of(&range));
         }
         queue.write_buffer(&self.chunks, 0, &bytes);
         encoder.clear_buffer(&self.indirect_sum, 0, None);

@@ -1,0 +1,86 @@
+//! Every struct the host writes for a shader has naga's WGSL layout: the same size and, member
+//! by member, the same offsets (padding members aside). A field added on one side only, or
+//! reordered, fails here instead of shifting every value after it.
+
+use sgltc::gpu::reflect::Reflection;
+use sgltc::gpu::shader::ShaderSpec;
+use sgltc::render::frame::FrameUniform;
+use sgltc::render::gpu_scene::{GpuLight, GpuLobe, GpuMaterial, GpuRadiance, GpuReflector};
+
+/// `(size, [(field, offset)])` of a Rust struct.
+macro_rules! rust_layout {
+    ($t:ty { $($f:ident),* $(,)? }) => {
+        (std::mem::size_of::<$t>() as u64, vec![$((stringify!($f), std::mem::offset_of!($t, $f) as u64)),*])
+    };
+}
+
+fn check(shader: &Reflection, wgsl: &str, (size, fields): (u64, Vec<(&str, u64)>)) {
+    let (wgsl_size, members) = shader.struct_layout(wgsl).unwrap_or_else(|| panic!("no WGSL struct {wgsl}"));
+    assert_eq!(wgsl_size, size, "{wgsl}: WGSL size {wgsl_size}, Rust {size}");
+    let members: Vec<(String, u64)> = members.into_iter().filter(|(n, _)| !n.starts_with("pad")).collect();
+    for (name, offset) in &members {
+        let rust = fields.iter().find(|(f, _)| f == name).unwrap_or_else(|| panic!("{wgsl}.{name} has no Rust field"));
+        assert_eq!(rust.1, *offset, "{wgsl}.{name}: WGSL offset {offset}, Rust {}", rust.1);
+    }
+    for (field, _) in &fields {
+        assert!(
+            field.starts_with("pad") || field.starts_with("_pad") || members.iter().any(|(n, _)| n == field),
+            "Rust field {field} is not in WGSL {wgsl}"
+        );
+    }
+}
+
+fn reflect(module: &'static str) -> Reflection {
+    let spec = ShaderSpec::new(module);
+    Reflection::new(&spec.source().unwrap(), module).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn host_structs_match_wgsl_layouts() {
+    let scene = reflect("receiver");
+    check(
+        &scene,
+        "Frame",
+        rust_layout!(FrameUniform {
+            view_proj,
+            eye,
+            light_count,
+            size,
+            reflector_count,
+            output,
+            reference_seed,
+            reference_samples,
+            shadow_bias,
+            reflector_area,
+            culling,
+            cull_epsilon,
+            tiles_across,
+            tile_capacity,
+            indirect_source,
+            _pad
+        }),
+    );
+    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0 }));
+    check(&scene, "Reflector", rust_layout!(GpuReflector { v0, v1, v2, normal_area }));
+    check(&scene, "Light", rust_layout!(GpuLight { position, intensity }));
+    check(&scene, "Lobe", rust_layout!(GpuLobe { axis_sharpness, amplitude }));
+    check(&scene, "ReflectorRadiance", rust_layout!(GpuRadiance { diffuse, lobes }));
+    check(&scene, "Chunk", rust_layout!(sgltc::render::passes::receiver::ChunkRange { first, last }));
+    let batch = reflect("batch");
+    check(
+        &batch,
+        "BatchCase",
+        rust_layout!(sgltc::gpu::batch::GpuCase { axis_lambda, first_vertex, vertex_count, pad }),
+    );
+}
+
+#[test]
+fn packed_tables_fill_their_uniforms_exactly() {
+    let tables = reflect("bindings/tables");
+    let sg = sgltc::gpu::sg_table::pack(&sgltc::math::sg_table::SgTable::embedded().unwrap()).unwrap();
+    let ggx = sgltc::gpu::ggx_table::pack(sgltc::math::ggx_table::embedded_table()).unwrap();
+    for (name, rows) in [("sg_table", sg.len()), ("ggx_table", ggx.len())] {
+        let b = tables.binding(name).unwrap();
+        assert_eq!(b.size, Some(16 * rows as u64), "{name}: WGSL {:?} bytes, packed {} rows", b.size, rows);
+    }
+}
