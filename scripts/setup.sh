@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what sgltc needs on a fresh Debian/Ubuntu machine; safe to run again.
 # - lavapipe (software Vulkan) and EGL/GLES for llvmpipe: the adapter the tests run on;
-# - Xvfb for the native viewer test;
+# - Xvfb for the native viewer test; rustfmt and clippy for the code checks;
 # - for the browser demo and its test: Chromium (Debian's), Node with npm, the wasm32 target,
 #   wasm-bindgen-cli 0.2.130 (= the wasm-bindgen crate in Cargo.lock), playwright-core (npm ci).
 set -euo pipefail
@@ -24,13 +24,18 @@ fi
 
 command -v cargo >/dev/null || { echo "setup: cargo not found; install Rust from https://rustup.rs" >&2; exit 1; }
 
+if command -v rustup >/dev/null; then
+  for c in rustfmt clippy; do
+    rustup component list --installed | grep -q "^$c" || { echo "setup: adding the $c component"; rustup component add "$c"; }
+  done
+fi
 if command -v rustup >/dev/null && ! rustup target list --installed | grep -q '^wasm32-unknown-unknown$'; then
   echo "setup: adding the wasm32-unknown-unknown target"
   rustup target add wasm32-unknown-unknown
 fi
 WASM_BINDGEN_VERSION=0.2.130
 if ! wasm-bindgen --version 2>/dev/null | grep -q " $WASM_BINDGEN_VERSION"; then
-  # Not --locked: a locked dependency version is missing from the registry (TOOLCHAIN.md).
+  # Not --locked: a locked dependency version is missing from the registry (docs/toolchain.md).
   echo "setup: installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 3 min)"
   cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
 fi

@@ -79,8 +79,14 @@ fn renumbering_within_an_entry_needs_no_rust_change() {
     let gpu = common::gpu();
     // Numbers live only in WGSL: swapping two of the receiver's own bindings still builds.
     let text = source("receiver")
-        .replace("@group(3) @binding(0) var<storage, read> tile_counts", "@group(3) @binding(7) var<storage, read> tile_counts")
-        .replace("@group(3) @binding(2) var<storage, read_write> indirect_sum", "@group(3) @binding(0) var<storage, read_write> indirect_sum");
+        .replace(
+            "@group(3) @binding(0) var<storage, read> tile_counts",
+            "@group(3) @binding(7) var<storage, read> tile_counts",
+        )
+        .replace(
+            "@group(3) @binding(2) var<storage, read_write> indirect_sum",
+            "@group(3) @binding(0) var<storage, read_write> indirect_sum",
+        );
     let r = with_module_source("receiver", &text, || {
         Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(default_scene::load().unwrap(), 16, 12))
     })

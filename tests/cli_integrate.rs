@@ -96,6 +96,6 @@ fn bad_input_is_named_and_rejected() {
         "case 0: vertex 1 is at the shading point",
     );
     fails_with(&[], r#"[{"lambda": 2, "axis": [0,0,1]}]"#, "case 0: missing field \"vertices\"");
-    fails_with(&["--method", "magic"], "[]", "unknown method");
+    fails_with(&["--method", "magic"], "[]", "invalid value 'magic' for '--method");
     fails_with(&["--input", "/no/such/file.json"], "", "cannot read /no/such/file.json");
 }

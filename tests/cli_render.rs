@@ -84,7 +84,7 @@ fn bad_input_is_reported_without_output() {
     fails(&["render", "--scene", &json, "--out", o], "malformed scene file", &png);
     fails(&["render", "--size", "0x10", "--out", o], "--size", &png);
     fails(&["render", "--size", "big", "--out", o], "--size", &png);
-    fails(&["render", "--mode", "magic", "--out", o], "unknown mode", &png);
+    fails(&["render", "--mode", "magic", "--out", o], "invalid value 'magic' for '--mode", &png);
     let nowhere = Path::new("/no/such/dir/out.png");
     fails(&["render", "--size", "8x8", "--out", nowhere.to_str().unwrap()], "cannot write", nowhere);
     let pfm = write("x.pfm", "not a pfm");

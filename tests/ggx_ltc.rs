@@ -11,9 +11,9 @@ use sgltc::gpu::batch::GGX_SHADERS;
 use sgltc::gpu::bind::{SetLayouts, Shader};
 use sgltc::gpu::tables::Tables;
 use sgltc::gpu::{dispatch, Gpu};
-use sgltc::math::sg_table::SgTable;
 use sgltc::math::ggx_ltc::polygon_integral_with;
 use sgltc::math::ggx_table::GgxTable;
+use sgltc::math::sg_table::SgTable;
 
 const MAX_POLY_VERTS: usize = 8;
 

@@ -60,12 +60,22 @@ fn check(name: &str, scene: sgltc::scene::Scene, visibility: Visibility, pixels:
 
 #[test]
 fn shader_matches_mirror_on_the_default_scene() {
-    check("default", default_scene::load().unwrap(), Visibility::RayCast, &[(6, 29), (35, 22), (24, 18), (40, 30), (10, 10)]);
+    check(
+        "default",
+        default_scene::load().unwrap(),
+        Visibility::RayCast,
+        &[(6, 29), (35, 22), (24, 18), (40, 30), (10, 10)],
+    );
 }
 
 #[test]
 fn shader_matches_mirror_with_thousands_of_reflectors() {
-    check("synthetic-4096", synthetic::panel_field(4096, 7), Visibility::FromShadowMaps, &[(14, 26), (24, 20), (30, 30)]);
+    check(
+        "synthetic-4096",
+        synthetic::panel_field(4096, 7),
+        Visibility::FromShadowMaps,
+        &[(14, 26), (24, 20), (30, 30)],
+    );
 }
 
 /// The radiance pass against its mirror, triangle by triangle, the mirror with ray-cast

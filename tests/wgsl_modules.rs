@@ -60,7 +60,10 @@ fn every_module_is_used_by_some_shader() {
     let composed: Vec<String> = every_spec().iter().map(|s| s.source().unwrap()).collect();
     for (name, _) in MODULES {
         let marker = format!("// ---- module {name} ----\n");
-        assert!(composed.iter().any(|c| c.contains(&marker)), "module {name} is not part of any shader the code builds");
+        assert!(
+            composed.iter().any(|c| c.contains(&marker)),
+            "module {name} is not part of any shader the code builds"
+        );
     }
 }
 
@@ -82,10 +85,14 @@ fn constants_agree_with_rust() {
     check(&receiver, "GGX_TABLE_MAX_CELLS", sgltc::gpu::ggx_table::MAX_CELLS as f64);
     check(&receiver, "BRDF_F90_PER_F0", sgltc::math::brdf::F90_PER_F0);
     check(&receiver, "PI", std::f32::consts::PI as f64);
-    for (name, mode) in [("SG_METHOD_LTC", Mode::Ltc), ("SG_METHOD_TAYLOR", Mode::Taylor), ("SG_METHOD_EXACT", Mode::Exact)] {
+    for (name, mode) in
+        [("SG_METHOD_LTC", Mode::Ltc), ("SG_METHOD_TAYLOR", Mode::Taylor), ("SG_METHOD_EXACT", Mode::Exact)]
+    {
         check(&receiver, name, mode.sg_method().unwrap() as f64);
     }
-    for (name, output) in [("OUTPUT_FULL", Output::Full), ("OUTPUT_DIRECT", Output::Direct), ("OUTPUT_INDIRECT", Output::Indirect)] {
+    for (name, output) in
+        [("OUTPUT_FULL", Output::Full), ("OUTPUT_DIRECT", Output::Direct), ("OUTPUT_INDIRECT", Output::Indirect)]
+    {
         check(&compose, name, output.index() as f64);
     }
     check(&compose, "INDIRECT_REFERENCE", 1.0);

@@ -2,6 +2,7 @@
 //! a pass that colour-maps `|a − b|` into a display texture. No readback, so the browser
 //! (which cannot block on the GPU) shows it the same way as the native viewer.
 
+use super::error::AppError;
 use crate::gpu::bind::{SetGroups, SetLayouts, Shader};
 use crate::gpu::shader::ShaderSpec;
 use crate::gpu::Gpu;
@@ -36,7 +37,7 @@ pub struct ErrorView {
 pub const SHADER: ShaderSpec = ShaderSpec::new("error_view");
 
 impl ErrorView {
-    pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<ErrorView, String> {
+    pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<ErrorView, AppError> {
         let device = &gpu.device;
         let texture = |label, format, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
@@ -68,25 +69,22 @@ impl ErrorView {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let sets = SetLayouts::new(device).map_err(|e| e.to_string())?;
-        let shader = Shader::new(device, &SHADER, &sets, &[]).map_err(|e| e.to_string())?;
+        let sets = SetLayouts::new(device)?;
+        let shader = Shader::new(device, &SHADER, &sets, &[])?;
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let (va, vb, vl) = (view(&a), view(&b), view(&lut));
         use wgpu::BindingResource as R;
-        let bind = shader
-            .own()
-            .and_then(|own| {
-                own.bind(
-                    device,
-                    &[
-                        ("image_a", R::TextureView(&va)),
-                        ("image_b", R::TextureView(&vb)),
-                        ("lut", R::TextureView(&vl)),
-                        ("params", params.as_entire_binding()),
-                    ],
-                )
-            })
-            .map_err(|e| e.to_string())?;
+        let bind = shader.own().and_then(|own| {
+            own.bind(
+                device,
+                &[
+                    ("image_a", R::TextureView(&va)),
+                    ("image_b", R::TextureView(&vb)),
+                    ("lut", R::TextureView(&vl)),
+                    ("params", params.as_entire_binding()),
+                ],
+            )
+        })?;
         let pipeline = fullscreen_pipeline(device, &shader, LDR_FORMAT.into());
         let out_view = view(&out);
         Ok(ErrorView { width, height, a, b, out, out_view, params, bind, shader, pipeline })
@@ -129,10 +127,10 @@ impl ErrorView {
     /// RMSE and relative RMSE (against B) of the two slots, read back: native only, where
     /// blocking on the GPU is allowed.
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn rmse(&self, gpu: &Gpu) -> Result<(f64, f64), String> {
+    pub fn rmse(&self, gpu: &Gpu) -> Result<(f64, f64), AppError> {
         use crate::render::readback::read_hdr_texture;
-        let a = read_hdr_texture(&gpu.device, &gpu.queue, &self.a).map_err(|e| e.to_string())?;
-        let b = read_hdr_texture(&gpu.device, &gpu.queue, &self.b).map_err(|e| e.to_string())?;
+        let a = read_hdr_texture(&gpu.device, &gpu.queue, &self.a)?;
+        let b = read_hdr_texture(&gpu.device, &gpu.queue, &self.b)?;
         Ok(crate::render::output::rmse(&a.rgb, &b.rgb))
     }
 

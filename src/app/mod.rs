@@ -15,6 +15,7 @@
 
 pub mod clock;
 pub mod controls;
+pub mod error;
 pub mod error_view;
 pub mod lobe_plot;
 pub mod options;
@@ -26,6 +27,7 @@ pub mod viewport;
 
 use crate::scene::default_scene;
 use controls::Controls;
+pub use error::AppError;
 use options::{Animate, ViewerOptions};
 use shot::{Capture, PixelRect};
 use std::sync::{Arc, Mutex};
@@ -51,7 +53,7 @@ pub struct FrameSignal {
 pub type FrameHook = Box<dyn FnMut(&FrameSignal)>;
 
 /// How a `--frames` run ended: `Ok` after its screenshots, `Err` with why not.
-pub type Outcome = Arc<Mutex<Option<Result<(), String>>>>;
+pub type Outcome = Arc<Mutex<Option<Result<(), AppError>>>>;
 
 /// Where a requested window capture goes.
 enum CaptureUse {
@@ -80,7 +82,7 @@ pub struct ViewerApp {
     outcome: Outcome,
     hook: Option<FrameHook>,
     last_signal: FrameSignal,
-    dropped: Arc<Mutex<Vec<Result<scene_input::InputFile, String>>>>,
+    dropped: Arc<Mutex<Vec<Result<scene_input::InputFile, AppError>>>>,
     drops_expected: usize,
     #[cfg(not(target_arch = "wasm32"))]
     picker: scene_input::Picker,
@@ -117,21 +119,21 @@ impl ViewerApp {
         cc.egui_ctx.set_theme(egui::Theme::Dark);
         let scene = match options.scene.take() {
             Some(s) => Ok(s),
-            None => default_scene::load().map_err(|e| e.to_string()),
+            None => default_scene::load().map_err(AppError::from),
         };
         let (viewport, fatal, controls) = match scene {
             Ok(scene) => {
                 let controls = Controls::new(&scene, &options);
                 let vp = match &cc.wgpu_render_state {
                     Some(rs) => Viewport::new(rs, &cc.egui_ctx, scene, options.width, options.height),
-                    None => Err("eframe started without a wgpu device".to_string()),
+                    None => Err(AppError::NoDevice),
                 };
                 match vp {
                     Ok(v) => (Some(v), None, controls),
                     Err(e) => (None, Some(format!("cannot start the renderer: {e}")), controls),
                 }
             }
-            Err(e) => (None, Some(e), Controls::new(&empty_scene(), &options)),
+            Err(e) => (None, Some(e.to_string()), Controls::new(&empty_scene(), &options)),
         };
         ViewerApp {
             viewport,
@@ -172,10 +174,10 @@ impl ViewerApp {
     }
 
     /// Ends a `--frames` run (or, interactively, reports a failure in the panel).
-    fn end(&mut self, ctx: &egui::Context, result: Result<(), String>) {
+    fn end(&mut self, ctx: &egui::Context, result: Result<(), AppError>) {
         if self.options.frames.is_none() {
             if let Err(e) = result {
-                self.message = e;
+                self.message = e.to_string();
             }
             return;
         }
@@ -197,7 +199,7 @@ impl ViewerApp {
     }
 
     /// Loads a scene into the renderer and the controls; failures go to the panel.
-    fn load_scene(&mut self, loaded: Result<(crate::scene::Scene, String), String>) {
+    fn load_scene(&mut self, loaded: Result<(crate::scene::Scene, String), AppError>) {
         let Some(vp) = &mut self.viewport else { return };
         match loaded.and_then(|(scene, label)| {
             let c = scene.clone();
@@ -227,7 +229,10 @@ impl ViewerApp {
                 {
                     // A path on disk: MTL files next to the OBJ are found there.
                     let name = f.path().display().to_string();
-                    let read = f.bytes().map(|bytes| scene_input::InputFile { name, bytes });
+                    let read = f
+                        .bytes()
+                        .map(|bytes| scene_input::InputFile { name: name.clone(), bytes })
+                        .map_err(|cause| AppError::Read { name, cause });
                     if let Ok(mut d) = sink.lock() {
                         d.push(read);
                     };
@@ -238,7 +243,11 @@ impl ViewerApp {
                     let name = f.path().file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
                     let ctx = ctx.clone();
                     wasm_bindgen_futures::spawn_local(async move {
-                        let r = f.bytes_async().await.map(|bytes| scene_input::InputFile { name, bytes });
+                        let r = f
+                            .bytes_async()
+                            .await
+                            .map(|bytes| scene_input::InputFile { name: name.clone(), bytes })
+                            .map_err(|cause| AppError::Read { name, cause });
                         if let Ok(mut d) = sink.lock() {
                             d.push(r);
                         }
@@ -256,13 +265,13 @@ impl ViewerApp {
         }
         self.drops_expected = 0;
         let got: Vec<_> = self.dropped.lock().map(|mut d| std::mem::take(&mut *d)).unwrap_or_default();
-        let files: Result<Vec<_>, String> = got.into_iter().collect();
+        let files: Result<Vec<_>, AppError> = got.into_iter().collect();
         let loaded = files.and_then(|files| self.scene_from_drop(&files));
         self.load_scene(loaded);
     }
 
     #[cfg(not(target_arch = "wasm32"))]
-    fn scene_from_drop(&self, files: &[scene_input::InputFile]) -> Result<(crate::scene::Scene, String), String> {
+    fn scene_from_drop(&self, files: &[scene_input::InputFile]) -> Result<(crate::scene::Scene, String), AppError> {
         // One OBJ or scene file dropped from disk: load it from there (its MTL beside it).
         if let [one] = files {
             return scene_input::from_path(std::path::Path::new(&one.name));
@@ -271,7 +280,7 @@ impl ViewerApp {
     }
 
     #[cfg(target_arch = "wasm32")]
-    fn scene_from_drop(&self, files: &[scene_input::InputFile]) -> Result<(crate::scene::Scene, String), String> {
+    fn scene_from_drop(&self, files: &[scene_input::InputFile]) -> Result<(crate::scene::Scene, String), AppError> {
         scene_input::from_files(files)
     }
 
@@ -368,8 +377,7 @@ impl ViewerApp {
             self.announced = false;
             if let Err(e) = vp.step(&self.controls) {
                 vp.sync_controls(&mut self.controls);
-                let msg = format!("render failed: {e}");
-                self.end(ctx, Err(msg));
+                self.end(ctx, Err(e));
             }
             ctx.request_repaint();
         }
@@ -379,7 +387,7 @@ impl ViewerApp {
     fn after_frame(&mut self, ctx: &egui::Context) {
         let Some(vp) = &mut self.viewport else {
             if let Some(f) = self.fatal.clone() {
-                self.end(ctx, Err(f));
+                self.end(ctx, Err(AppError::Start(f)));
             }
             self.signal();
             return;
@@ -406,9 +414,9 @@ impl ViewerApp {
                     });
                     self.end(ctx, result)
                 }
-                _ => match result {
-                    Ok(m) | Err(m) => self.message = m,
-                },
+                _ => {
+                    self.message = result.unwrap_or_else(|e| e.to_string());
+                }
             }
         }
         if let Some(n) = self.options.frames {
@@ -426,8 +434,8 @@ impl ViewerApp {
     }
 
     /// Writes a window capture where it was asked for; `Ok` says what was written.
-    fn use_capture(&self, image: &egui::ColorImage) -> Result<String, String> {
-        let rect = self.image_px.ok_or("no image on screen")?;
+    fn use_capture(&self, image: &egui::ColorImage) -> Result<String, AppError> {
+        let rect = self.image_px.ok_or_else(|| AppError::Screenshot("no image on screen".into()))?;
         match &self.capture_use {
             Some(CaptureUse::User(path)) => shot::save(&shot::crop(image, rect)?, path),
             Some(CaptureUse::Exit) => {
@@ -440,7 +448,7 @@ impl ViewerApp {
                 }
                 Ok(done.join(", "))
             }
-            None => Err("no screenshot was asked for".into()),
+            None => Err(AppError::Screenshot("no screenshot was asked for".into())),
         }
     }
 

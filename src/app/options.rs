@@ -1,6 +1,7 @@
 //! What the viewer is asked to show at start: from `sgltc view`'s flags natively, from a
 //! JSON string the page passes in the browser. Bad values are errors, never panics.
 
+use super::error::AppError;
 use crate::render::{Mode, Output};
 use crate::scene::Scene;
 use serde::Deserialize;
@@ -124,49 +125,55 @@ struct PageOptions {
 
 impl ViewerOptions {
     /// Checks what flags and pages can get wrong; `Err` says which value and why.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), AppError> {
+        let bad = |option, problem: String| Err(AppError::Option { option, problem });
         if self.width == 0
             || self.height == 0
             || self.width > crate::render::MAX_SIZE
             || self.height > crate::render::MAX_SIZE
         {
-            return Err(format!("image size {}x{} is not within 1x1 to 8192x8192", self.width, self.height));
+            let max = crate::render::MAX_SIZE;
+            return bad("size", format!("image size {}x{} is not within 1x1 to {max}x{max}", self.width, self.height));
         }
         if !(self.exposure.is_finite() && self.exposure > 0.0) {
-            return Err(format!("exposure must be a positive number, got {}", self.exposure));
+            return bad("exposure", format!("must be a positive number, got {}", self.exposure));
         }
         if self.cull.is_some_and(|e| !(0.0..1.0).contains(&e)) {
-            return Err(format!("the culling budget must be in [0, 1), got {:?}", self.cull));
+            return bad("cull", format!("the culling budget must be in [0, 1), got {:?}", self.cull));
         }
         if self.frames == Some(0) {
-            return Err("frames must be at least 1".into());
+            return bad("frames", "must be at least 1".into());
         }
         Ok(())
     }
 
     /// Options from the page's JSON (an empty string means all defaults).
-    pub fn from_json(text: &str) -> Result<ViewerOptions, String> {
+    pub fn from_json(text: &str) -> Result<ViewerOptions, AppError> {
         let page: PageOptions = if text.trim().is_empty() {
             PageOptions::default()
         } else {
-            serde_json::from_str(text).map_err(|e| format!("bad viewer options: {e}"))?
+            serde_json::from_str(text).map_err(|e| AppError::OptionsJson(e.to_string()))?
         };
         let mut o = ViewerOptions::default();
         o.width = page.width.unwrap_or(o.width);
         o.height = page.height.unwrap_or(o.height);
         if let Some(m) = page.mode {
-            o.mode = parse_mode(&m)?;
+            o.mode = parse_mode("mode", &m)?;
         }
         if let Some(m) = page.reference {
-            o.error_reference = parse_mode(&m)?;
+            o.error_reference = parse_mode("reference", &m)?;
         }
         if let Some(s) = page.output {
-            o.output =
-                ViewOutput::parse(&s).ok_or_else(|| format!("unknown output {s:?} (full, direct, indirect, error)"))?;
+            o.output = ViewOutput::parse(&s).ok_or_else(|| AppError::Option {
+                option: "output",
+                problem: format!("unknown output {s:?} (full, direct, indirect, error)"),
+            })?;
         }
         if let Some(a) = page.animate {
-            o.animate =
-                Animate::parse(&a).ok_or_else(|| format!("unknown animation {a:?} (none, orbit, light, exposure)"))?;
+            o.animate = Animate::parse(&a).ok_or_else(|| AppError::Option {
+                option: "animate",
+                problem: format!("unknown animation {a:?} (none, orbit, light, exposure)"),
+            })?;
         }
         o.exposure = page.exposure.unwrap_or(o.exposure);
         o.cull = page.cull.or(o.cull);
@@ -175,8 +182,12 @@ impl ViewerOptions {
     }
 }
 
-pub fn parse_mode(s: &str) -> Result<Mode, String> {
-    Mode::parse(s).ok_or_else(|| format!("unknown mode {s:?} (ltc, taylor, best, exact, reference)"))
+/// A mode by name, for option `option`.
+pub fn parse_mode(option: &'static str, s: &str) -> Result<Mode, AppError> {
+    Mode::parse(s).ok_or_else(|| AppError::Option {
+        option,
+        problem: format!("unknown mode {s:?} (ltc, taylor, best, exact, reference)"),
+    })
 }
 
 #[cfg(test)]
@@ -189,7 +200,7 @@ mod tests {
             ViewerOptions::from_json(r#"{"width": 160, "height": 120, "mode": "best", "output": "error"}"#).unwrap();
         assert_eq!((o.width, o.height, o.mode, o.output), (160, 120, Mode::Taylor, ViewOutput::Error));
         assert!(ViewerOptions::from_json("").is_ok());
-        assert!(ViewerOptions::from_json(r#"{"mode": "fast"}"#).unwrap_err().contains("fast"));
+        assert!(ViewerOptions::from_json(r#"{"mode": "fast"}"#).unwrap_err().to_string().contains("fast"));
         assert!(ViewerOptions::from_json(r#"{"width": 0}"#).is_err());
         assert!(ViewerOptions::from_json(r#"{"colour": 1}"#).is_err());
     }

@@ -2,11 +2,14 @@
 //! file dialog, a path, or files dropped on the window or the page. Every failure is a
 //! message for the panel.
 
-use crate::scene::{file, obj, Scene};
+use super::error::AppError;
+use crate::scene::{file, obj, Scene, SceneError};
 
 /// A dropped or picked file: its name (the browser gives no directory) and contents.
 pub struct InputFile {
+    /// Its name (with a directory where the platform gives one).
     pub name: String,
+    /// Its contents.
     pub bytes: Vec<u8>,
 }
 
@@ -20,39 +23,40 @@ fn has_extension(name: &str, ext: &str) -> bool {
 
 /// Builds a scene from files given together: one `.obj`, the `.mtl` files it names, and
 /// optionally a `.json` scene file (its `obj` must be the dropped OBJ's name).
-pub fn from_files(files: &[InputFile]) -> Result<(Scene, String), String> {
-    let text = |f: &InputFile| String::from_utf8(f.bytes.clone()).map_err(|_| format!("{} is not UTF-8 text", f.name));
+pub fn from_files(files: &[InputFile]) -> Result<(Scene, String), AppError> {
+    let read = |name: &str, cause: &str| AppError::Read { name: name.to_string(), cause: cause.to_string() };
+    let text = |f: &InputFile| String::from_utf8(f.bytes.clone()).map_err(|_| read(&f.name, "it is not UTF-8 text"));
     let scene_file = files.iter().find(|f| has_extension(&f.name, "json"));
     let desc: file::SceneFile = match scene_file {
-        Some(f) => serde_json::from_str(&text(f)?).map_err(|e| format!("malformed scene file {}: {e}", f.name))?,
+        Some(f) => serde_json::from_str(&text(f)?)
+            .map_err(|e| SceneError::SceneFile { path: f.name.clone(), cause: e.to_string() })?,
         None => file::SceneFile::default(),
     };
     let obj_file = match scene_file {
         Some(_) => files.iter().find(|f| base_name(&f.name) == base_name(&desc.obj)).ok_or_else(|| {
-            format!("the scene file names {:?}: drop that OBJ (and its MTL files) together with it", desc.obj)
+            read(&desc.obj, "the scene file names it: drop that OBJ (and its MTL files) together with it")
         })?,
-        None => {
-            files.iter().find(|f| has_extension(&f.name, "obj")).ok_or("drop an .obj file (with its .mtl files)")?
-        }
-    };
-    let mtl = |name: &str| -> Result<String, String> {
-        files
+        None => files
             .iter()
-            .find(|f| base_name(&f.name) == base_name(name))
-            .ok_or_else(|| format!("{name} was not dropped together with the OBJ"))
-            .and_then(&text)
+            .find(|f| has_extension(&f.name, "obj"))
+            .ok_or_else(|| read("the dropped files", "drop an .obj file (with its .mtl files)"))?,
+    };
+    let mtl = |name: &str| -> std::io::Result<String> {
+        let missing = || std::io::Error::new(std::io::ErrorKind::NotFound, "it was not dropped together with the OBJ");
+        let f = files.iter().find(|f| base_name(&f.name) == base_name(name)).ok_or_else(missing)?;
+        String::from_utf8(f.bytes.clone())
+            .map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "not UTF-8 text"))
     };
     let label = obj_file.name.clone();
-    let (meshes, materials) =
-        obj::load_text(&label, &text(obj_file)?, &mtl, &desc.reflectors).map_err(|e| e.to_string())?;
-    let scene = file::assemble(&label, desc, meshes, materials).map_err(|e| e.to_string())?;
+    let (meshes, materials) = obj::load_text(&label, &text(obj_file)?, &mtl, &desc.reflectors)?;
+    let scene = file::assemble(&label, desc, meshes, materials)?;
     Ok((scene, label))
 }
 
 /// A scene file or OBJ on disk (native).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn from_path(path: &std::path::Path) -> Result<(Scene, String), String> {
-    file::load(path).map(|s| (s, path.display().to_string())).map_err(|e| e.to_string())
+pub fn from_path(path: &std::path::Path) -> Result<(Scene, String), AppError> {
+    Ok(file::load(path).map(|s| (s, path.display().to_string()))?)
 }
 
 /// The native file dialog, on its own thread so the viewer keeps drawing while it is open.
@@ -135,13 +139,13 @@ mod tests {
 
     #[test]
     fn bad_drops_are_messages() {
-        let e = from_files(&[file("m.mtl", MTL)]).err().unwrap();
+        let e = from_files(&[file("m.mtl", MTL)]).err().unwrap().to_string();
         assert!(e.contains(".obj"), "{e}");
-        let e = from_files(&[file("room.obj", OBJ)]).err().unwrap();
+        let e = from_files(&[file("room.obj", OBJ)]).err().unwrap().to_string();
         assert!(e.contains("m.mtl"), "{e}");
-        let e = from_files(&[file("x.obj", "v 0 0 0\nv 1 q 0\nf 1 2 3\n")]).err().unwrap();
+        let e = from_files(&[file("x.obj", "v 0 0 0\nv 1 q 0\nf 1 2 3\n")]).err().unwrap().to_string();
         assert!(e.contains("malformed OBJ"), "{e}");
-        let e = from_files(&[file("x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")]).err().unwrap();
+        let e = from_files(&[file("x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")]).err().unwrap().to_string();
         assert!(e.contains("no reflectors"), "{e}");
         let scene = r#"{"obj": "room.obj", "reflector_edge": 0.1}"#;
         let (s, _) = from_files(&[file("s.json", scene), file("room.obj", OBJ), file("m.mtl", MTL)]).unwrap();

@@ -2,6 +2,7 @@
 //! user sees, after egui's own colour handling), and the image's rectangle is cut out of it.
 //! So a screenshot checks the display path too, not only the render target.
 
+use super::error::AppError;
 use std::sync::{Arc, Mutex};
 
 /// The rectangle of the image in physical pixels.
@@ -55,46 +56,50 @@ pub fn window_rgb(image: &egui::ColorImage) -> image::RgbImage {
 }
 
 /// `rect` cut out of the window image; `Err` if it does not lie inside.
-pub fn crop(image: &egui::ColorImage, rect: PixelRect) -> Result<image::RgbImage, String> {
+pub fn crop(image: &egui::ColorImage, rect: PixelRect) -> Result<image::RgbImage, AppError> {
     let [w, h] = image.size;
     if rect.x as usize + rect.width as usize > w || rect.y as usize + rect.height as usize > h {
-        return Err(format!(
+        return Err(AppError::Screenshot(format!(
             "the image ({}x{} at {},{}) is not inside the {w}x{h} window; make the window larger",
             rect.width, rect.height, rect.x, rect.y
-        ));
+        )));
     }
     Ok(image::imageops::crop_imm(&window_rgb(image), rect.x, rect.y, rect.width, rect.height).to_image())
 }
 
 /// PNG bytes of an image.
-pub fn png_bytes(img: &image::RgbImage) -> Result<Vec<u8>, String> {
+pub fn png_bytes(img: &image::RgbImage) -> Result<Vec<u8>, AppError> {
     let mut out = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| e.to_string())?;
+    img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| AppError::Screenshot(e.to_string()))?;
     Ok(out.into_inner())
 }
 
 /// Saves natively (through a temporary file), downloads in the browser.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn save(img: &image::RgbImage, path: &std::path::Path) -> Result<String, String> {
-    crate::plot::write_png_atomic(path, img).map_err(|e| e.to_string())?;
+pub fn save(img: &image::RgbImage, path: &std::path::Path) -> Result<String, AppError> {
+    crate::plot::write_png_atomic(path, img).map_err(|e| AppError::Screenshot(e.to_string()))?;
     Ok(format!("saved {}", path.display()))
 }
 
 #[cfg(target_arch = "wasm32")]
-pub fn save(img: &image::RgbImage, path: &std::path::Path) -> Result<String, String> {
+pub fn save(img: &image::RgbImage, path: &std::path::Path) -> Result<String, AppError> {
     use wasm_bindgen::JsCast;
     let bytes = png_bytes(img)?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "sgltc.png".into());
-    let fail = |e: wasm_bindgen::JsValue| format!("download failed: {e:?}");
+    let fail = |e: wasm_bindgen::JsValue| AppError::Screenshot(format!("download failed: {e:?}"));
     let array = js_sys::Uint8Array::from(bytes.as_slice());
     let parts = js_sys::Array::of1(&array);
     let options = web_sys::BlobPropertyBag::new();
     options.set_type("image/png");
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(fail)?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(fail)?;
-    let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
-    let a: web_sys::HtmlAnchorElement =
-        document.create_element("a").map_err(fail)?.dyn_into().map_err(|_| "no anchor")?;
+    let document =
+        web_sys::window().and_then(|w| w.document()).ok_or_else(|| AppError::Screenshot("no document".into()))?;
+    let a: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(fail)?
+        .dyn_into()
+        .map_err(|_| AppError::Screenshot("no anchor element".into()))?;
     a.set_href(&url);
     a.set_download(&name);
     a.click();

@@ -7,11 +7,12 @@
 
 use super::clock;
 use super::controls::Controls;
+use super::error::AppError;
 use super::error_view::{ErrorView, Slot};
 use super::options::ViewOutput;
 use crate::gpu::Gpu;
 use crate::math::sg_table::SgTable;
-use crate::render::{gpu_scene::UploadCounts, Mode, Output, Renderer, RendererOptions, Settings};
+use crate::render::{gpu_scene::UploadCounts, Mode, Output, RenderError, Renderer, RendererOptions, Settings};
 use crate::scene::Scene;
 use std::sync::{Arc, Mutex};
 
@@ -92,12 +93,12 @@ impl Viewport {
         scene: Scene,
         width: u32,
         height: u32,
-    ) -> Result<Viewport, String> {
+    ) -> Result<Viewport, AppError> {
         let gpu =
             Gpu::from_device(render_state.adapter.clone(), render_state.device.clone(), render_state.queue.clone());
-        let table = SgTable::embedded().map_err(|e| e.to_string())?;
+        let table = SgTable::embedded().map_err(|e| RenderError::Table(e.to_string()))?;
         let options = RendererOptions { sg_table: Some(table.clone()), ..RendererOptions::new(scene, width, height) };
-        let renderer = Renderer::new(&gpu.device, &gpu.queue, options).map_err(|e| e.to_string())?;
+        let renderer = Renderer::new(&gpu.device, &gpu.queue, options)?;
         let texture = render_state.renderer.write().register_native_texture(
             &gpu.device,
             renderer.display_view(),
@@ -159,10 +160,10 @@ impl Viewport {
 
     /// Replaces the scene: a new renderer, so new geometry buffers (the one change that
     /// needs them).
-    pub fn set_scene(&mut self, scene: Scene) -> Result<(), String> {
+    pub fn set_scene(&mut self, scene: Scene) -> Result<(), AppError> {
         let (w, h) = self.size();
         let options = RendererOptions { sg_table: Some(self.table.clone()), ..RendererOptions::new(scene, w, h) };
-        self.renderer = Renderer::new(&self.gpu.device, &self.gpu.queue, options).map_err(|e| e.to_string())?;
+        self.renderer = Renderer::new(&self.gpu.device, &self.gpu.queue, options)?;
         self.targets_generation += 1;
         self.generation += 1;
         self.light_key = None;
@@ -229,24 +230,23 @@ impl Viewport {
     }
 
     /// Pushes changed controls into the renderer, each through its cheapest call.
-    fn apply(&mut self, c: &Controls) -> Result<(), String> {
-        let e = |e: crate::render::RenderError| e.to_string();
+    fn apply(&mut self, c: &Controls) -> Result<(), AppError> {
         if (c.width, c.height) != self.size() {
-            self.renderer.resize(c.width, c.height).map_err(e)?;
+            self.renderer.resize(c.width, c.height)?;
             self.error = None;
             self.targets_generation += 1;
             self.generation += 1;
         }
         if c.lights != self.renderer.scene().lights {
-            self.renderer.set_lights(c.lights.clone()).map_err(e)?;
+            self.renderer.set_lights(c.lights.clone())?;
             self.generation += 1;
         }
         if c.materials != self.renderer.scene().materials {
-            self.renderer.set_materials(c.materials.clone()).map_err(e)?;
+            self.renderer.set_materials(c.materials.clone())?;
             self.generation += 1;
         }
         if c.reflector_edge != self.renderer.scene().reflector_edge {
-            self.renderer.set_reflector_edge(c.reflector_edge).map_err(e)?;
+            self.renderer.set_reflector_edge(c.reflector_edge)?;
             self.generation += 1;
         }
         let camera = c.orbit.camera();
@@ -260,7 +260,7 @@ impl Viewport {
     /// Does at most one step of work: a frame (or the two of a fresh error image), more
     /// reference samples, or only the display transform. In the browser the step completes
     /// later; [`Viewport::take_finished`] reports it once it has.
-    pub fn step(&mut self, c: &Controls) -> Result<(), String> {
+    pub fn step(&mut self, c: &Controls) -> Result<(), AppError> {
         self.poll();
         if self.in_flight.is_some() || !self.needs_work(c) {
             return Ok(());
@@ -276,7 +276,7 @@ impl Viewport {
         Ok(())
     }
 
-    fn step_light(&mut self, c: &Controls, output: Output, stats: &mut FrameStats) -> Result<(), String> {
+    fn step_light(&mut self, c: &Controls, output: Output, stats: &mut FrameStats) -> Result<(), AppError> {
         let key = LightKey { generation: self.generation, mode: c.mode, output, cull: c.cull.map(f32::to_bits) };
         let settings = c.settings(c.mode, output);
         if self.light_key != Some(key) || self.accumulating(c, c.mode, output) {
@@ -285,14 +285,14 @@ impl Viewport {
             self.error_key = None;
             self.toned_exposure = c.exposure;
         } else if self.toned_exposure != c.exposure {
-            self.renderer.retonemap(c.exposure).map_err(|e| e.to_string())?;
+            self.renderer.retonemap(c.exposure)?;
             self.toned_exposure = c.exposure;
         }
         self.shown = Shown::Display;
         Ok(())
     }
 
-    fn step_error(&mut self, c: &Controls, stats: &mut FrameStats) -> Result<(), String> {
+    fn step_error(&mut self, c: &Controls, stats: &mut FrameStats) -> Result<(), AppError> {
         let (w, h) = self.size();
         if self.error.as_ref().is_none_or(|v| (v.width, v.height) != (w, h)) {
             self.error = Some(ErrorView::new(&self.gpu, w, h)?);
@@ -363,8 +363,8 @@ impl Viewport {
 
     /// One renderer frame: natively timed and waited for; in the browser only submitted.
     #[cfg(not(target_arch = "wasm32"))]
-    fn frame(&mut self, settings: &Settings, stats: &mut FrameStats) -> Result<(), String> {
-        let t = self.renderer.render_timed(settings).map_err(|e| e.to_string())?;
+    fn frame(&mut self, settings: &Settings, stats: &mut FrameStats) -> Result<(), AppError> {
+        let t = self.renderer.render_timed(settings)?;
         stats.renders += 1;
         stats.wall += t.wall.as_secs_f64();
         if let Some(g) = t.gpu {
@@ -374,8 +374,8 @@ impl Viewport {
     }
 
     #[cfg(target_arch = "wasm32")]
-    fn frame(&mut self, settings: &Settings, stats: &mut FrameStats) -> Result<(), String> {
-        self.renderer.render(settings).map_err(|e| e.to_string())?;
+    fn frame(&mut self, settings: &Settings, stats: &mut FrameStats) -> Result<(), AppError> {
+        self.renderer.render(settings)?;
         stats.renders += 1;
         Ok(())
     }

@@ -239,7 +239,9 @@ fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(),
 fn reference_equal_error(gpu: &Gpu, w: u32, h: u32) -> Result<serde_json::Value, Failure> {
     const TRUTH_SPP: u32 = 8192;
     eprintln!("bench: reference at {w}x{h}, {TRUTH_SPP} spp for the ground truth ...");
-    let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(default_scene::load().map_err(fail)?, w, h)).map_err(fail)?;
+    let mut r =
+        Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(default_scene::load().map_err(fail)?, w, h))
+            .map_err(fail)?;
     let base = Settings { output: Output::Indirect, reference_samples_per_frame: 64, ..Default::default() };
     r.render_converged(&Settings { mode: Mode::Reference, reference_seed: 1, ..base }, TRUTH_SPP).map_err(fail)?;
     let truth = r.read_hdr().map_err(fail)?;

@@ -69,35 +69,50 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>, Failure> {
     Ok(cases)
 }
 
-fn number(v: &Value, what: &str) -> Result<f64, String> {
+/// What is wrong with one case of the input.
+#[derive(Debug, thiserror::Error)]
+enum CaseInputError {
+    /// A field of the wrong shape or missing.
+    #[error("{0}")]
+    Shape(String),
+    /// Well-formed, but not a valid integration case.
+    #[error(transparent)]
+    Case(#[from] sgltc::math::polygon::CaseError),
+}
+
+fn shape(msg: String) -> CaseInputError {
+    CaseInputError::Shape(msg)
+}
+
+fn number(v: &Value, what: &str) -> Result<f64, CaseInputError> {
     match v {
         Value::Number(x) => Ok(*x),
-        other => Err(format!("{what} must be a number, not {}", other.kind())),
+        other => Err(shape(format!("{what} must be a number, not {}", other.kind()))),
     }
 }
 
-fn vec3(v: &Value, what: &str) -> Result<DVec3, String> {
+fn vec3(v: &Value, what: &str) -> Result<DVec3, CaseInputError> {
     match v {
         Value::Array(xs) if xs.len() == 3 => {
             Ok(DVec3::new(number(&xs[0], what)?, number(&xs[1], what)?, number(&xs[2], what)?))
         }
-        Value::Array(xs) => Err(format!("{what} must have 3 components, not {}", xs.len())),
-        other => Err(format!("{what} must be an array [x, y, z], not {}", other.kind())),
+        Value::Array(xs) => Err(shape(format!("{what} must have 3 components, not {}", xs.len()))),
+        other => Err(shape(format!("{what} must be an array [x, y, z], not {}", other.kind()))),
     }
 }
 
-fn parse_case(item: &Value) -> Result<Case, String> {
+fn parse_case(item: &Value) -> Result<Case, CaseInputError> {
     if !matches!(item, Value::Object(_)) {
-        return Err(format!("must be an object with lambda, axis and vertices, not {}", item.kind()));
+        return Err(shape(format!("must be an object with lambda, axis and vertices, not {}", item.kind())));
     }
-    let field = |k: &str| item.get(k).ok_or_else(|| format!("missing field \"{k}\""));
+    let field = |k: &str| item.get(k).ok_or_else(|| shape(format!("missing field \"{k}\"")));
     let lambda = number(field("lambda")?, "lambda")?;
     let axis = vec3(field("axis")?, "axis")?;
     let vertices = match field("vertices")? {
         Value::Array(vs) => {
             vs.iter().enumerate().map(|(j, v)| vec3(v, &format!("vertex {j}"))).collect::<Result<Vec<_>, _>>()?
         }
-        other => return Err(format!("vertices must be an array of [x, y, z], not {}", other.kind())),
+        other => return Err(shape(format!("vertices must be an array of [x, y, z], not {}", other.kind()))),
     };
-    Case::new(lambda, axis, vertices).map_err(|e| e.to_string())
+    Ok(Case::new(lambda, axis, vertices)?)
 }

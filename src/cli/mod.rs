@@ -189,8 +189,11 @@ enum Command {
 }
 
 /// `--output` of `view`: a light output or `error`.
-fn view_output(s: &str) -> Result<ViewOutput, String> {
-    ViewOutput::parse(s).ok_or_else(|| format!("invalid value {s:?} (possible values: full, direct, indirect, error)"))
+fn view_output(s: &str) -> Result<ViewOutput, sgltc::app::AppError> {
+    ViewOutput::parse(s).ok_or_else(|| sgltc::app::AppError::Option {
+        option: "--output",
+        problem: format!("invalid value {s:?} (possible values: full, direct, indirect, error)"),
+    })
 }
 
 /// A failure, with the exit code it maps to: 2 for bad input, 1 for everything else.

@@ -5,8 +5,8 @@
 use super::render::{check_writable, load_scene, parse_size};
 use super::Failure;
 use sgltc::app::options::{Animate, ViewOutput, ViewerOptions};
-use sgltc::render::Mode;
 use sgltc::app::{wgpu_options, Outcome, ViewerApp};
+use sgltc::render::Mode;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
@@ -51,7 +51,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         animate: args.animate,
         cull: args.cull,
     };
-    options.validate().map_err(Failure::Input)?;
+    options.validate().map_err(|e| Failure::Input(e.to_string()))?;
     // Room for the panel beside the image at its pixel size.
     let inner = [(width as f32 + 370.0).max(900.0), (height as f32 + 40.0).max(720.0)];
     let native = eframe::NativeOptions {
@@ -73,7 +73,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         })?;
     let result = outcome.lock().ok().and_then(|mut o| o.take());
     match (frames, result) {
-        (_, Some(Err(e))) => Err(Failure::Runtime(e)),
+        (_, Some(Err(e))) => Err(Failure::Runtime(e.to_string())),
         (Some(_), None) => Err(Failure::Runtime("the viewer window closed before its frames were done".into())),
         _ => Ok(()),
     }

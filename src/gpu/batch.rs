@@ -19,13 +19,14 @@ pub const MAX_POLY_VERTS: usize = 16;
 
 /// The GGX LTC batch entry (`wgsl/ggx_batch.wgsl`) as `tests/ggx_ltc.rs` runs it: for
 /// triangles (the renderer's case) and for polygons of up to 8 vertices.
-pub const GGX_SHADERS: [ShaderSpec; 2] =
-    [ShaderSpec::with("ggx_batch", &[("MAX_POLY_VERTS", "3u")]), ShaderSpec::with("ggx_batch", &[("MAX_POLY_VERTS", "8u")])];
+pub const GGX_SHADERS: [ShaderSpec; 2] = [
+    ShaderSpec::with("ggx_batch", &[("MAX_POLY_VERTS", "3u")]),
+    ShaderSpec::with("ggx_batch", &[("MAX_POLY_VERTS", "8u")]),
+];
 
 /// The batch shaders: for triangles (the renderer's case, whose small polygon arrays stay in
 /// registers), and for polygons of up to [`MAX_POLY_VERTS`] vertices.
-pub const SHADERS: [ShaderSpec; 2] =
-    [ShaderSpec::with("batch", &[("MAX_POLY_VERTS", "3u")]), ShaderSpec::new("batch")];
+pub const SHADERS: [ShaderSpec; 2] = [ShaderSpec::with("batch", &[("MAX_POLY_VERTS", "3u")]), ShaderSpec::new("batch")];
 
 /// `BatchCase` of `wgsl/batch.wgsl`: one SG and where its polygon's vertices are.
 #[repr(C)]

@@ -84,7 +84,13 @@ impl GroupLayout {
         for name in dynamic {
             match bindings.iter().find(|b| b.name == *name) {
                 Some(b) if b.kind == BindingKind::Uniform => {}
-                _ => return Err(binding_error(label, name, "is not a uniform of this group, so it has no dynamic offset")),
+                _ => {
+                    return Err(binding_error(
+                        label,
+                        name,
+                        "is not a uniform of this group, so it has no dynamic offset",
+                    ))
+                }
             }
         }
         let entries: Vec<wgpu::BindGroupLayoutEntry> = bindings
@@ -96,7 +102,8 @@ impl GroupLayout {
                 count: None,
             })
             .collect();
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(label), entries: &entries });
+        let layout =
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(label), entries: &entries });
         Ok(GroupLayout {
             label: label.to_string(),
             group: bindings.first().map_or(OWN_GROUP, |b| b.group),
@@ -144,7 +151,8 @@ impl GroupLayout {
             if found.next().is_some() {
                 return Err(binding_error(&self.label, &b.name, "is supplied twice"));
             }
-            check(b, resource, self.dynamic.contains(&b.name)).map_err(|p| binding_error(&self.label, &b.name, &p))?;
+            check(b, resource, self.dynamic.contains(&b.name))
+                .map_err(|p| binding_error(&self.label, &b.name, &p.0))?;
             entries.push(wgpu::BindGroupEntry { binding: b.binding, resource: resource.clone() });
         }
         Ok(device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -196,8 +204,23 @@ fn layout_type(b: &Binding, dynamic: bool) -> wgpu::BindingType {
     }
 }
 
-/// Whether `resource` can be bound as `b`; the problem in words if not.
-fn check(b: &Binding, resource: &wgpu::BindingResource<'_>, dynamic: bool) -> Result<(), String> {
+/// Why a resource cannot be bound where it was offered, in words.
+struct Mismatch(String);
+
+impl From<String> for Mismatch {
+    fn from(s: String) -> Mismatch {
+        Mismatch(s)
+    }
+}
+
+impl From<&str> for Mismatch {
+    fn from(s: &str) -> Mismatch {
+        Mismatch(s.to_string())
+    }
+}
+
+/// Whether `resource` can be bound as `b`.
+fn check(b: &Binding, resource: &wgpu::BindingResource<'_>, dynamic: bool) -> Result<(), Mismatch> {
     use wgpu::BindingResource as R;
     match (b.kind, resource) {
         (BindingKind::Uniform | BindingKind::Storage { .. }, R::Buffer(buf)) => {
@@ -206,15 +229,21 @@ fn check(b: &Binding, resource: &wgpu::BindingResource<'_>, dynamic: bool) -> Re
                 _ => (wgpu::BufferUsages::STORAGE, "a storage buffer"),
             };
             if !buf.buffer.usage().contains(usage) {
-                return Err(format!("is {what} in the WGSL, but the buffer Rust binds has usage {:?}", buf.buffer.usage()));
+                return Err(format!(
+                    "is {what} in the WGSL, but the buffer Rust binds has usage {:?}",
+                    buf.buffer.usage()
+                )
+                .into());
             }
             if dynamic && buf.size.is_none() {
-                return Err("has a dynamic offset, so Rust must bind a window of it (GroupLayout::dynamic_window)".into());
+                return Err(
+                    "has a dynamic offset, so Rust must bind a window of it (GroupLayout::dynamic_window)".into()
+                );
             }
             let bound = buf.size.map_or(buf.buffer.size().saturating_sub(buf.offset), |s| s.get());
             match b.size {
                 Some(need) if bound < need => {
-                    Err(format!("its WGSL type needs {need} bytes, but Rust binds {bound} (a layout mismatch)"))
+                    Err(format!("its WGSL type needs {need} bytes, but Rust binds {bound} (a layout mismatch)").into())
                 }
                 _ => Ok(()),
             }
@@ -222,19 +251,20 @@ fn check(b: &Binding, resource: &wgpu::BindingResource<'_>, dynamic: bool) -> Re
         (BindingKind::Texture { depth, .. }, R::TextureView(view)) => {
             let t = view.texture();
             if !t.usage().contains(wgpu::TextureUsages::TEXTURE_BINDING) {
-                return Err(format!("the texture Rust binds has no TEXTURE_BINDING usage ({:?})", t.usage()));
+                return Err(format!("the texture Rust binds has no TEXTURE_BINDING usage ({:?})", t.usage()).into());
             }
             if t.format().is_depth_stencil_format() != depth {
                 return Err(format!(
                     "is a {} texture in the WGSL, but Rust binds a {:?} texture",
                     if depth { "depth" } else { "float" },
                     t.format()
-                ));
+                )
+                .into());
             }
             Ok(())
         }
         (BindingKind::Sampler { .. }, R::Sampler(_)) => Ok(()),
-        (kind, _) => Err(format!("is {kind:?} in the WGSL, but Rust binds another kind of resource")),
+        (kind, _) => Err(format!("is {kind:?} in the WGSL, but Rust binds another kind of resource").into()),
     }
 }
 
@@ -249,7 +279,11 @@ impl SetLayouts {
     /// Reads the bindings modules and makes their layouts.
     pub fn new(device: &wgpu::Device) -> Result<SetLayouts, GpuError> {
         Ok(SetLayouts {
-            sets: [GroupLayout::set(device, &TABLES)?, GroupLayout::set(device, &SCENE)?, GroupLayout::set(device, &DERIVED)?],
+            sets: [
+                GroupLayout::set(device, &TABLES)?,
+                GroupLayout::set(device, &SCENE)?,
+                GroupLayout::set(device, &DERIVED)?,
+            ],
         })
     }
 }
@@ -299,7 +333,12 @@ pub struct Shader {
 impl Shader {
     /// Composes `spec`, reads it, and makes its module and pipeline layout; `dynamic` names
     /// own-group uniforms bound at a dynamic offset.
-    pub fn new(device: &wgpu::Device, spec: &ShaderSpec, sets: &SetLayouts, dynamic: &[&str]) -> Result<Shader, GpuError> {
+    pub fn new(
+        device: &wgpu::Device,
+        spec: &ShaderSpec,
+        sets: &SetLayouts,
+        dynamic: &[&str],
+    ) -> Result<Shader, GpuError> {
         Shader::from_source(device, &spec.label(), &spec.source()?, sets, dynamic)
     }
 
@@ -335,7 +374,9 @@ impl Shader {
                     uses[OWN_GROUP as usize] = true;
                     own.push(b.clone());
                 }
-                g => return Err(binding_error(label, &b.name, &format!("is in @group({g}); sgltc uses groups 0 to 3"))),
+                g => {
+                    return Err(binding_error(label, &b.name, &format!("is in @group({g}); sgltc uses groups 0 to 3")))
+                }
             }
         }
         let own = if own.is_empty() {
@@ -383,15 +424,20 @@ impl Shader {
 
     /// Workgroups of compute entry `entry` that cover `invocations` (at least one per axis).
     pub fn workgroups(&self, entry: &str, invocations: [u32; 3]) -> Result<[u32; 3], GpuError> {
-        let size = self
-            .reflection
-            .workgroup_size(entry)
-            .ok_or_else(|| GpuError::Shader(ShaderError::UnknownModule(format!("{}: compute entry {entry}", self.label))))?;
+        let size = self.reflection.workgroup_size(entry).ok_or_else(|| {
+            GpuError::Shader(ShaderError::UnknownModule(format!("{}: compute entry {entry}", self.label)))
+        })?;
         Ok([0, 1, 2].map(|i| invocations[i].div_ceil(size[i].max(1)).max(1)))
     }
 
     /// Sets the set groups this pipeline uses, and its own group at `offsets`.
-    pub fn bind(&self, pass: &mut impl BindTarget, sets: &SetGroups<'_>, own: Option<&wgpu::BindGroup>, offsets: &[u32]) {
+    pub fn bind(
+        &self,
+        pass: &mut impl BindTarget,
+        sets: &SetGroups<'_>,
+        own: Option<&wgpu::BindGroup>,
+        offsets: &[u32],
+    ) {
         for g in 0..3 {
             if let (true, Some(group)) = (self.uses[g], sets.groups[g]) {
                 pass.set_group(g as u32, group, &[]);

@@ -141,7 +141,10 @@ impl Reflection {
 
     /// The workgroup size of compute entry point `entry`.
     pub fn workgroup_size(&self, entry: &str) -> Option<[u32; 3]> {
-        self.entry_points.iter().find(|e| e.name == entry && e.stage == wgpu::ShaderStages::COMPUTE).map(|e| e.workgroup_size)
+        self.entry_points
+            .iter()
+            .find(|e| e.name == entry && e.stage == wgpu::ShaderStages::COMPUTE)
+            .map(|e| e.workgroup_size)
     }
 
     /// The value of a scalar `const` (u32, i32, f32 or bool, as f64), for the tests that

@@ -28,4 +28,3 @@ pub fn pack(table: &SgTable) -> Result<Vec<[f32; 4]>, GpuError> {
     }
     Ok(rows)
 }
-

@@ -71,7 +71,9 @@ pub enum ShaderError {
     #[error("WGSL import cycle through {0:?}")]
     ImportCycle(String),
     /// A specialisation names a constant that the composed tree declares not once.
-    #[error("{shader}: `const {name}` is declared {count} times in the composed tree (a specialisation needs exactly one)")]
+    #[error(
+        "{shader}: `const {name}` is declared {count} times in the composed tree (a specialisation needs exactly one)"
+    )]
     Constant {
         /// The entry module.
         shader: String,
@@ -145,7 +147,8 @@ thread_local! {
 /// thread: for trying a shader change without rebuilding, and for the tests that alter a
 /// binding to show the mismatch is caught (`tests/bindings.rs`).
 pub fn with_module_source<T>(name: &str, source: &str, f: impl FnOnce() -> T) -> Result<T, ShaderError> {
-    let (name, _) = MODULES.iter().find(|(n, _)| *n == name).copied().ok_or_else(|| ShaderError::UnknownModule(name.into()))?;
+    let (name, _) =
+        MODULES.iter().find(|(n, _)| *n == name).copied().ok_or_else(|| ShaderError::UnknownModule(name.into()))?;
     OVERRIDES.with(|o| o.borrow_mut().push((name, source.to_string())));
     let out = f();
     OVERRIDES.with(|o| o.borrow_mut().retain(|(n, _)| *n != name));
@@ -153,8 +156,11 @@ pub fn with_module_source<T>(name: &str, source: &str, f: impl FnOnce() -> T) ->
 }
 
 fn module(name: &str) -> Result<(&'static str, Cow<'static, str>), ShaderError> {
-    let (name, embedded) =
-        MODULES.iter().find(|(n, _)| *n == name).copied().ok_or_else(|| ShaderError::UnknownModule(name.to_string()))?;
+    let (name, embedded) = MODULES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .copied()
+        .ok_or_else(|| ShaderError::UnknownModule(name.to_string()))?;
     let replaced = OVERRIDES.with(|o| o.borrow().iter().rev().find(|(n, _)| *n == name).map(|(_, s)| s.clone()));
     Ok((name, replaced.map_or(Cow::Borrowed(embedded), Cow::Owned)))
 }

@@ -35,7 +35,6 @@ pub fn smith_g1(n_v: f64, alpha: f64) -> f64 {
     2.0 * c / (c + (a2 + (1.0 - a2) * c * c).sqrt())
 }
 
-
 /// Separable Smith masking–shadowing `G1(l) G1(v)` (`brdf_smith_g2`).
 pub fn smith_g2(n_l: f64, n_v: f64, alpha: f64) -> f64 {
     smith_g1(n_l, alpha) * smith_g1(n_v, alpha)
@@ -96,4 +95,3 @@ pub fn eval_cos(n: DVec3, l: DVec3, v: DVec3, albedo: DVec3, f0: DVec3, alpha: f
     let spec = ggx_d(n.dot(h).max(0.0), alpha) * smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
     albedo * (n_l / PI) + schlick(f0, h.dot(v)) * spec
 }
-

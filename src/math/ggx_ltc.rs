@@ -96,7 +96,6 @@ pub fn minv_matrix(minv: [f64; 4]) -> DMat3 {
     DMat3::from_cols(DVec3::new(minv[0], 0.0, minv[2]), DVec3::Y, DVec3::new(minv[1], 0.0, minv[3]))
 }
 
-
 /// The normalised LTC density `D_M(ω)` for unit `ω` (zero where `M⁻¹ω` is below the
 /// horizon): `D_o(M⁻¹ω / |M⁻¹ω|) · det M⁻¹ / |M⁻¹ω|³`.
 pub fn ltc_density(minv: [f64; 4], w: DVec3) -> f64 {
@@ -342,4 +341,3 @@ mod tests {
         assert_eq!(polygon_integral(&below, DVec3::Z, 0.3, DVec3::ONE), DVec3::ZERO);
     }
 }
-

@@ -202,7 +202,6 @@ impl GgxTable {
     }
 }
 
-
 /// `α_i` of a grid of `count` rows from `alpha_min` to 1, uniform in `√α`.
 pub fn alpha_grid(alpha_min: f64, count: usize, i: usize) -> f64 {
     let r0 = alpha_min.sqrt();

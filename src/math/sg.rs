@@ -1,6 +1,6 @@
 //! Spherical Gaussians: `G(v; μ, λ, c) = c · exp(λ (μ·v − 1))`.
 //!
-//! The closed forms of DESIGN.md §2 that the interreflection chain is built from: products,
+//! The closed forms of docs/method.md §1 that the interreflection chain is built from: products,
 //! sphere integrals, and SG stand-ins for the clamped cosine and the GGX distribution.
 
 use glam::DVec3;

@@ -219,7 +219,8 @@ impl Renderer {
     /// frame made it, so an exposure change costs one cheap pass instead of a frame.
     pub fn retonemap(&mut self, exposure: f32) -> Result<(), RenderError> {
         self.checked(|r| {
-            let mut encoder = r.res.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tonemap") });
+            let mut encoder =
+                r.res.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tonemap") });
             r.res.tonemap.encode(&r.res.queue, &mut encoder, &r.res.targets, exposure);
             r.res.queue.submit([encoder.finish()]);
             Ok(())

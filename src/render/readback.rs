@@ -51,7 +51,11 @@ fn read_texture(
 }
 
 /// An `Rgba32Float` texture as linear RGB.
-pub fn read_hdr_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<HdrImage, GpuError> {
+pub fn read_hdr_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+) -> Result<HdrImage, GpuError> {
     let bytes = read_texture(device, queue, texture, 16)?;
     let rgb = bytemuck::cast_slice::<u8, f32>(&bytes).chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect();
     Ok(HdrImage { width: texture.width(), height: texture.height(), rgb })

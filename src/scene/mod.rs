@@ -12,7 +12,6 @@ pub mod subdivide;
 pub mod synthetic;
 
 use glam::Vec3;
-use std::fmt;
 
 /// A surface's BRDF parameters: Lambert plus GGX with Smith masking and Schlick Fresnel.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,34 +64,51 @@ pub struct Scene {
 }
 
 /// Why a scene could not be loaded; every message names the file and the problem.
-#[derive(Debug, PartialEq)]
+#[derive(Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SceneError {
-    Read { path: String, cause: String },
-    Obj { path: String, cause: String },
-    Mtl { path: String, cause: String },
-    SceneFile { path: String, cause: String },
+    /// A file could not be read.
+    #[error("cannot read {path}: {cause}")]
+    Read {
+        /// The file.
+        path: String,
+        /// Why.
+        cause: String,
+    },
+    /// tobj rejected the OBJ.
+    #[error("malformed OBJ {path}: {cause}")]
+    Obj {
+        /// The OBJ.
+        path: String,
+        /// tobj's reason.
+        cause: String,
+    },
+    /// An MTL file is missing or malformed.
+    #[error("malformed or missing MTL for {path}: {cause}")]
+    Mtl {
+        /// The OBJ naming it.
+        path: String,
+        /// Why.
+        cause: String,
+    },
+    /// The scene file is not what the format says.
+    #[error("malformed scene file {path}: {cause}")]
+    SceneFile {
+        /// The scene file.
+        path: String,
+        /// Why.
+        cause: String,
+    },
+    /// Values no renderer can use (NaN vertices, a zero-size camera, …).
+    #[error("invalid scene: {0}")]
     Invalid(String),
+    /// No mesh is a reflector.
+    #[error(
+        "scene {0} has no reflectors: a mesh is a reflector when its material's name starts \
+         with \"reflector\" or the scene file lists its object or material name in \"reflectors\""
+    )]
     NoReflectors(String),
 }
-
-impl fmt::Display for SceneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SceneError::Read { path, cause } => write!(f, "cannot read {path}: {cause}"),
-            SceneError::Obj { path, cause } => write!(f, "malformed OBJ {path}: {cause}"),
-            SceneError::Mtl { path, cause } => write!(f, "malformed or missing MTL for {path}: {cause}"),
-            SceneError::SceneFile { path, cause } => write!(f, "malformed scene file {path}: {cause}"),
-            SceneError::Invalid(msg) => write!(f, "invalid scene: {msg}"),
-            SceneError::NoReflectors(path) => write!(
-                f,
-                "scene {path} has no reflectors: a mesh is a reflector when its material's name starts \
-                 with \"reflector\" or the scene file lists its object or material name in \"reflectors\""
-            ),
-        }
-    }
-}
-
-impl std::error::Error for SceneError {}
 
 impl Scene {
     /// Axis-aligned bounds of all meshes.

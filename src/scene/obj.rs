@@ -22,14 +22,14 @@ pub fn load_file(path: &Path, reflectors: &[String]) -> Result<(Vec<Mesh>, Vec<M
     let text =
         std::fs::read_to_string(path).map_err(|e| SceneError::Read { path: label.clone(), cause: e.to_string() })?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    load_text(&label, &text, &|name| std::fs::read_to_string(dir.join(name)).map_err(|e| e.to_string()), reflectors)
+    load_text(&label, &text, &|name| std::fs::read_to_string(dir.join(name)), reflectors)
 }
 
 /// Loads OBJ text whose MTL files come from `mtl(name)`; `label` names it in errors.
 pub fn load_text(
     label: &str,
     obj_text: &str,
-    mtl: &dyn Fn(&str) -> Result<String, String>,
+    mtl: &dyn Fn(&str) -> std::io::Result<String>,
     reflectors: &[String],
 ) -> Result<(Vec<Mesh>, Vec<Material>), SceneError> {
     let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
@@ -144,7 +144,7 @@ mod tests {
         let e = load_text(
             "m.obj",
             "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
-            &|_| Err("No such file".into()),
+            &|_| Err(std::io::Error::new(std::io::ErrorKind::NotFound, "No such file")),
             &[],
         )
         .unwrap_err();

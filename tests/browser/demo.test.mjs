@@ -31,7 +31,7 @@ const FRAME_TIMEOUT_MS = 180_000;
 const TOLERANCE = { mean: 0.5, over: 3, fractionOver: 0.01 };
 
 /**
- * The flags of TOOLCHAIN.md (WebGPU on SwiftShader, canvas screenshots work), but for
+ * The flags of docs/toolchain.md (WebGPU on SwiftShader, canvas screenshots work), but for
  * --user-data-dir=<fresh dir>: Playwright refuses it in `args` and passes the fresh directory
  * given to launchPersistentContext as exactly that flag.
  */

@@ -3,14 +3,14 @@
 //! the shader and for looking into single pixels.
 
 use super::radiance::Radiance;
-use crate::render::gpu_scene::{reflector_triangles, GpuReflector};
 use crate::math::brdf::{schlick, smith_g2};
 use crate::math::frame;
-use crate::math::polygon::clip_upper;
 use crate::math::method::{integrate, Method};
+use crate::math::polygon::clip_upper;
 use crate::math::polygon::Case;
 use crate::math::sg::Sg;
 use crate::math::sg_table::SgTable;
+use crate::render::gpu_scene::{reflector_triangles, GpuReflector};
 use glam::{DVec3, Vec3};
 use std::f64::consts::PI;
 

@@ -73,8 +73,9 @@ pub fn all(scene: &Scene) -> Vec<Radiance> {
     let tris = reflector_triangles(scene);
     all_with(scene, |t, l| {
         let tri = &tris[t];
-        let c = [tri.v0, tri.v1, tri.v2].iter().map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).sum::<DVec3>()
-            / 3.0;
+        let c =
+            [tri.v0, tri.v1, tri.v2].iter().map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).sum::<DVec3>()
+                / 3.0;
         if occluded(&blockers, c, scene.lights[l].position.as_dvec3(), eps) {
             0.0
         } else {
@@ -90,7 +91,13 @@ pub fn all(scene: &Scene) -> Vec<Radiance> {
 /// disagree (their texels against a thin occluder); every formula after it is the mirror's.
 pub fn gpu_visibility(scene: &Scene, gpu: &[Radiance]) -> Vec<[f64; MAX_LIGHTS]> {
     let lit = all_with(scene, |_, _| 1.0);
-    let ratio = |a: DVec3, b: DVec3| if b.max_element() > 0.0 { (a.max_element() / b.max_element()).clamp(0.0, 1.0) } else { 1.0 };
+    let ratio = |a: DVec3, b: DVec3| {
+        if b.max_element() > 0.0 {
+            (a.max_element() / b.max_element()).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    };
     gpu.iter()
         .zip(&lit)
         .map(|(g, m)| {

@@ -87,8 +87,8 @@ impl CullPass {
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
         let [x, _, _] = self.shader.workgroups("main", [tiles.count(), 1, 1])?;
-        let mut pass =
-            encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("cull"), timestamp_writes: timestamps });
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("cull"), timestamp_writes: timestamps });
         pass.set_pipeline(&self.pipeline);
         self.shader.bind(&mut pass, sets, self.own.as_ref(), &[]);
         pass.dispatch_workgroups(x, 1, 1);

@@ -29,7 +29,13 @@ impl GBufferPass {
     }
 
     /// Draws every mesh; background keeps position `w = -1`.
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, sets: &SetGroups<'_>, targets: &Targets, scene: &GpuScene) {
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        sets: &SetGroups<'_>,
+        targets: &Targets,
+        scene: &GpuScene,
+    ) {
         let clear = |c: wgpu::Color| wgpu::Operations { load: wgpu::LoadOp::Clear(c), store: wgpu::StoreOp::Store };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("gbuffer"),

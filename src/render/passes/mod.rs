@@ -87,7 +87,11 @@ pub(crate) fn mesh_pipeline(
 
 /// A pipeline shading every pixel once (`vs` of `wgsl/fullscreen.wgsl`, fragment entry `fs`)
 /// into one colour target.
-pub fn fullscreen_pipeline(device: &wgpu::Device, shader: &Shader, target: wgpu::ColorTargetState) -> wgpu::RenderPipeline {
+pub fn fullscreen_pipeline(
+    device: &wgpu::Device,
+    shader: &Shader,
+    target: wgpu::ColorTargetState,
+) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(&shader.label),
         layout: Some(&shader.pipeline_layout),

@@ -32,9 +32,15 @@ impl RadiancePass {
     }
 
     /// One invocation per reflector triangle.
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, sets: &SetGroups<'_>, reflectors: u32) -> Result<(), GpuError> {
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        sets: &SetGroups<'_>,
+        reflectors: u32,
+    ) -> Result<(), GpuError> {
         let [x, _, _] = self.shader.workgroups("main", [reflectors, 1, 1])?;
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("radiance"), timestamp_writes: None });
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("radiance"), timestamp_writes: None });
         pass.set_pipeline(&self.pipeline);
         self.shader.bind(&mut pass, sets, self.own.as_ref(), &[]);
         pass.dispatch_workgroups(x, 1, 1);

@@ -45,8 +45,10 @@ impl ReferencePass {
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
         let [x, y, _] = self.shader.workgroups("main", [size.0, size.1, 1])?;
-        let mut pass = encoder
-            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("reference"), timestamp_writes: timestamps });
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("reference"),
+            timestamp_writes: timestamps,
+        });
         pass.set_pipeline(&self.pipeline);
         self.shader.bind(&mut pass, sets, Some(&self.own), &[]);
         pass.dispatch_workgroups(x, y, 1);
