@@ -14,10 +14,12 @@ pub const BANDS: [(f64, f64); 4] = [(0.5, 2.0), (2.0, 10.0), (10.0, 100.0), (100
 pub struct Rng(u64);
 
 impl Rng {
+    /// A generator whose state starts at `seed`: the same seed gives the same sequence.
     pub fn new(seed: u64) -> Rng {
         Rng(seed)
     }
 
+    /// The next 64 uniformly distributed bits.
     pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
@@ -31,19 +33,23 @@ impl Rng {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 
+    /// Uniform in [lo, hi).
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.uniform()
     }
 
+    /// Log-uniform in [lo, hi): uniform in `ln x`; both bounds must be positive.
     pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
         self.range(lo.ln(), hi.ln()).exp()
     }
 
+    /// A standard normal sample (Box–Muller).
     pub fn normal(&mut self) -> f64 {
         let u = 1.0 - self.uniform();
         (-2.0 * u.ln()).sqrt() * (2.0 * PI * self.uniform()).cos()
     }
 
+    /// A direction uniformly distributed on the unit sphere.
     pub fn unit_vector(&mut self) -> DVec3 {
         let z = self.range(-1.0, 1.0);
         let phi = self.range(0.0, 2.0 * PI);

@@ -15,7 +15,7 @@ use wasm_bindgen::prelude::*;
 pub async fn start(canvas: web_sys::HtmlCanvasElement, options: String) -> Result<(), JsValue> {
     // Warnings and errors reach the console (and so fail the browser test); nothing below.
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
-    let options = ViewerOptions::from_json(&options).map_err(|e| JsValue::from_str(&e))?;
+    let options = ViewerOptions::from_json(&options).map_err(|e| JsValue::from_str(&e.to_string()))?;
     let web_options = eframe::WebOptions { wgpu_options: wgpu_options(), ..Default::default() };
     let outcome: Outcome = Arc::new(Mutex::new(None));
     eframe::WebRunner::new()

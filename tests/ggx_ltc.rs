@@ -120,7 +120,7 @@ fn compare(table: &GgxTable, cases: &[Case], results: &[[f32; 4]]) -> ((f64, usi
     let mut worst = (0.0f64, 0usize);
     let mut nonzero = 0;
     for (i, c) in cases.iter().enumerate() {
-        let cpu = polygon_integral_with(&table, &c.vertices, c.o, c.alpha, c.f0);
+        let cpu = polygon_integral_with(table, &c.vertices, c.o, c.alpha, c.f0);
         let g = DVec3::new(results[i][0] as f64, results[i][1] as f64, results[i][2] as f64);
         assert!(g.is_finite(), "case {i}: GPU gave {g}");
         let n1 = table.lookup(c.alpha, c.o.z.max(0.0)).n1;

@@ -52,27 +52,37 @@ fn wgsl_integrators_agree_with_rust() {
     eprintln!("adapter: {}", gpu.describe());
     let table = SgTable::embedded().unwrap();
     let batch = BatchIntegrator::new(&gpu, &table).unwrap();
-    let cases = cases();
-    for method in Method::ALL {
-        let run = batch.run(&gpu, method, &cases).unwrap();
-        let mut worst = (0.0, 0);
-        for (i, c) in cases.iter().enumerate() {
-            let cpu = integrate(method, c, &table);
-            let err = (run.values[i] - cpu).abs() / lobe_total(c.lambda);
-            assert!(run.values[i].is_finite(), "{} case {i}: GPU gave {}", method.name(), run.values[i]);
-            if err > worst.0 {
-                worst = (err, i);
+    let all = cases();
+    let triangles: Vec<Case> = all.iter().filter(|c| c.vertices.len() == 3).cloned().collect();
+    // The polygon pipeline (the pentagon is in the batch), then the triangle-specialised one.
+    for (cases, triangle_pipeline) in [(&all, false), (&triangles, true)] {
+        for method in Method::ALL {
+            let run = batch.run(&gpu, method, cases).unwrap();
+            assert_eq!(run.triangle_pipeline, triangle_pipeline);
+            let mut worst = (0.0, 0);
+            for (i, c) in cases.iter().enumerate() {
+                let cpu = integrate(method, c, &table);
+                let err = (run.values[i] - cpu).abs() / lobe_total(c.lambda);
+                assert!(run.values[i].is_finite(), "{} case {i}: GPU gave {}", method.name(), run.values[i]);
+                if err > worst.0 {
+                    worst = (err, i);
+                }
             }
+            let (err, i) = worst;
+            let which = if triangle_pipeline { "triangle pipeline" } else { "polygon pipeline" };
+            eprintln!(
+                "{} ({which}): max |GPU − Rust| / total = {err:.2e} (case {i}, λ = {})",
+                method.name(),
+                cases[i].lambda
+            );
+            assert!(
+                err <= 1e-4,
+                "{}: case {i} {:?}: GPU {} vs Rust {}",
+                method.name(),
+                cases[i],
+                run.values[i],
+                integrate(method, &cases[i], &table)
+            );
         }
-        let (err, i) = worst;
-        eprintln!("{}: max |GPU − Rust| / total = {err:.2e} (case {i}, λ = {})", method.name(), cases[i].lambda);
-        assert!(
-            err <= 1e-4,
-            "{}: case {i} {:?}: GPU {} vs Rust {}",
-            method.name(),
-            cases[i],
-            run.values[i],
-            integrate(method, &cases[i], &table)
-        );
     }
 }

@@ -7,22 +7,32 @@ use super::orbit::Orbit;
 use crate::render::{Mode, Output, Settings};
 use crate::scene::{Material, PointLight, Scene};
 
+/// Everything the panel edits; the viewport turns each change into the renderer calls it needs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Controls {
+    /// How the interreflection is computed (image A of the error view).
     pub mode: Mode,
+    /// What the image panel shows.
     pub output: ViewOutput,
     /// The second image of the error view.
     pub error_reference: Mode,
     /// The error mapped to the top of the colour map (linear radiance).
     pub error_scale: f32,
+    /// Multiplies linear radiance before the display transform.
     pub exposure: f32,
+    /// The scene's point lights, as edited.
     pub lights: Vec<PointLight>,
+    /// The scene's materials, as edited (indexed like [`Scene::materials`]).
     pub materials: Vec<Material>,
     /// Which materials belong to reflector meshes (for the panel's labels).
     pub reflector_material: Vec<bool>,
+    /// Largest reflector edge after subdivision (scene units); a change subdivides anew.
     pub reflector_edge: f32,
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
+    /// The camera, as an orbit about a target.
     pub orbit: Orbit,
     /// Reference samples per pixel added per frame.
     pub samples_per_frame: u32,
@@ -35,6 +45,7 @@ pub struct Controls {
 }
 
 impl Controls {
+    /// The start state for `scene`: view settings from `options`; lights, materials and camera from the scene.
     pub fn new(scene: &Scene, options: &ViewerOptions) -> Controls {
         let mut c = Controls {
             mode: options.mode,

@@ -20,12 +20,16 @@ pub enum Slot {
     B,
 }
 
+/// Two HDR copies of the renderer's image and the pass that colour-maps their difference.
 pub struct ErrorView {
+    /// Image width in pixels; the renderer's images must have this size.
     pub width: u32,
+    /// Image height in pixels; the renderer's images must have this size.
     pub height: u32,
     a: wgpu::Texture,
     b: wgpu::Texture,
     out: wgpu::Texture,
+    /// View of the colour-mapped output (an `LDR_FORMAT` texture), which egui shows.
     pub out_view: wgpu::TextureView,
     params: wgpu::Buffer,
     bind: wgpu::BindGroup,
@@ -37,6 +41,7 @@ pub struct ErrorView {
 pub const SHADER: ShaderSpec = ShaderSpec::new("error_view");
 
 impl ErrorView {
+    /// Creates the copies, the output and the pass for `width × height` images; `Err` if the shader does not build.
     pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<ErrorView, AppError> {
         let device = &gpu.device;
         let texture = |label, format, usage| {

@@ -8,8 +8,11 @@ use crate::math::sg_table::SgTable;
 
 /// The three curves at `n` angles over θ ∈ [0, θ_max]: `(θ in degrees, value)`.
 pub struct LobeCurves {
+    /// The SG `exp(λ(cos θ − 1))`, 1 on the axis.
     pub sg: Vec<[f64; 2]>,
+    /// The paper's single LTC lobe, scaled to the SG's total.
     pub paper: Vec<[f64; 2]>,
+    /// The `taylor` method's radial profile, in the same units.
     pub taylor: Vec<[f64; 2]>,
 }
 
@@ -19,6 +22,7 @@ pub fn theta_max(lambda: f64) -> f64 {
     (6.0 / lambda.max(1e-6).sqrt()).min(std::f64::consts::PI * 0.75)
 }
 
+/// The curves for `lambda` from `table`, at `n` evenly spaced angles from 0 to [`theta_max`].
 pub fn curves(table: &SgTable, lambda: f64, n: usize) -> LobeCurves {
     let total = lobe_total(lambda);
     let a = table.paper_a(lambda);

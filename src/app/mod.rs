@@ -7,7 +7,7 @@
 //! - [`viewport`]: the GPU side (renderer, shown texture, error view, timing);
 //! - [`error_view`]: `|a − b|` of two modes, colour-mapped on the GPU;
 //! - [`orbit`]: the orbit/pan/zoom camera;
-//! - [`panel`]: the side panel;
+//! - `panel`: the side panel;
 //! - [`lobe_plot`]: the SG and its LTC fits;
 //! - [`scene_input`]: scenes from dialogs, paths and dropped files;
 //! - [`shot`]: screenshots of the image as shown;
@@ -44,7 +44,9 @@ pub struct FrameSignal {
     pub fatal: Option<String>,
     /// The last message of the panel (scene loaded, bad OBJ, …).
     pub message: String,
+    /// Where the scene came from (a path, a dropped file's name, or "default scene").
     pub scene: String,
+    /// The adapter in one line ([`adapter_label`]); empty until the renderer has started.
     pub adapter: String,
 }
 
@@ -63,6 +65,7 @@ enum CaptureUse {
     Exit,
 }
 
+/// The eframe app of the viewer: its renderer, the panel's state and the `--frames` bookkeeping.
 pub struct ViewerApp {
     viewport: Option<Viewport>,
     fatal: Option<String>,
@@ -114,6 +117,8 @@ pub fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
 }
 
 impl ViewerApp {
+    /// Loads the options' scene (or the built-in room) and starts the renderer on eframe's device; a failure
+    /// is shown in the panel (and reported through `outcome` by a `--frames` run), not returned.
     pub fn new(cc: &eframe::CreationContext<'_>, mut options: ViewerOptions, outcome: Outcome) -> ViewerApp {
         // One look on every platform (the browser would follow the system's light theme).
         cc.egui_ctx.set_theme(egui::Theme::Dark);

@@ -16,6 +16,7 @@ pub enum ViewOutput {
 }
 
 impl ViewOutput {
+    /// Every choice, in the panel's order: full, direct, indirect, error.
     pub const ALL: [ViewOutput; 4] = [
         ViewOutput::Light(Output::Full),
         ViewOutput::Light(Output::Direct),
@@ -23,6 +24,7 @@ impl ViewOutput {
         ViewOutput::Error,
     ];
 
+    /// The name the options and the panel use: `full`, `direct`, `indirect` or `error`.
     pub fn name(self) -> &'static str {
         match self {
             ViewOutput::Light(o) => o.name(),
@@ -30,6 +32,7 @@ impl ViewOutput {
         }
     }
 
+    /// A name as [`ViewOutput::name`] gives it; `None` for any other.
     pub fn parse(s: &str) -> Option<ViewOutput> {
         match s {
             "error" => Some(ViewOutput::Error),
@@ -42,6 +45,7 @@ impl ViewOutput {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Animate {
+    /// Nothing changes; frames render only when something does.
     None,
     /// The camera turns: G-buffer and receiver pass each frame.
     Orbit,
@@ -52,6 +56,7 @@ pub enum Animate {
 }
 
 impl Animate {
+    /// An animation by name (`none`, `orbit`, `light`, `exposure`); `None` for any other.
     pub fn parse(s: &str) -> Option<Animate> {
         match s {
             "none" => Some(Animate::None),
@@ -63,18 +68,24 @@ impl Animate {
     }
 }
 
+/// What the viewer shows at start and how it runs; [`ViewerOptions::validate`] checks it.
 #[derive(Clone, Debug)]
 pub struct ViewerOptions {
     /// The scene; the built-in room when `None`.
     pub scene: Option<Scene>,
     /// Where the scene came from, for the panel.
     pub scene_label: String,
+    /// Image width in pixels, 1 to `render::MAX_SIZE`.
     pub width: u32,
+    /// Image height in pixels, 1 to `render::MAX_SIZE`.
     pub height: u32,
+    /// How the interreflection is computed.
     pub mode: Mode,
+    /// What the image panel shows.
     pub output: ViewOutput,
     /// The second mode of the error view.
     pub error_reference: Mode,
+    /// Multiplies linear radiance before the display transform; positive.
     pub exposure: f32,
     /// Stop after this many frames with an image on screen (tests and measurements); run
     /// until closed when `None`.
@@ -83,6 +94,7 @@ pub struct ViewerOptions {
     pub screenshot: Option<std::path::PathBuf>,
     /// With `frames`: the whole window, written as PNG before exiting (native).
     pub window_shot: Option<std::path::PathBuf>,
+    /// The change applied every frame, if any (frame-time measurements).
     pub animate: Animate,
     /// Per-tile culling budget ε (as `sgltc render --cull`), or none.
     pub cull: Option<f32>,

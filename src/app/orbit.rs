@@ -9,14 +9,18 @@ use glam::Vec3;
 /// Pitch stays this far from the poles, where `look_at` with up = +y degenerates.
 const MAX_PITCH: f32 = 1.5;
 
+/// The viewer's camera as target, yaw, pitch and distance; up is always +y.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Orbit {
+    /// The point orbited and looked at (scene units).
     pub target: Vec3,
     /// Rotation about +y, radians; 0 looks along −z.
     pub yaw: f32,
     /// Elevation of the eye above the target, radians.
     pub pitch: f32,
+    /// Distance from the target to the eye (scene units).
     pub distance: f32,
+    /// Vertical field of view in degrees.
     pub fov_y: f32,
 }
 
@@ -31,6 +35,7 @@ impl Orbit {
         Orbit { target: camera.target, yaw, pitch, distance, fov_y: camera.fov_y }
     }
 
+    /// The scene camera at this orbit: the eye `distance` from the target, up +y.
     pub fn camera(&self) -> Camera {
         let dir = Vec3::new(self.pitch.cos() * self.yaw.sin(), self.pitch.sin(), self.pitch.cos() * self.yaw.cos());
         Camera { eye: self.target + dir * self.distance, target: self.target, up: Vec3::Y, fov_y: self.fov_y }

@@ -67,10 +67,12 @@ pub struct Picker {
 
 #[cfg(not(target_arch = "wasm32"))]
 impl Picker {
+    /// A picker with no dialog open.
     pub fn new() -> Picker {
         Picker { rx: None }
     }
 
+    /// Opens the dialog on its own thread unless one is already open; [`Picker::poll`] gets the result.
     pub fn open(&mut self, ctx: &egui::Context) {
         if self.rx.is_some() {
             return;
@@ -88,6 +90,7 @@ impl Picker {
         self.rx = Some(rx);
     }
 
+    /// Whether a dialog is open (its result not yet polled).
     pub fn is_open(&self) -> bool {
         self.rx.is_some()
     }

@@ -8,9 +8,13 @@ use std::sync::{Arc, Mutex};
 /// The rectangle of the image in physical pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PixelRect {
+    /// Left edge, in pixels from the window's left.
     pub x: u32,
+    /// Top edge, in pixels from the window's top.
     pub y: u32,
+    /// Width in pixels.
     pub width: u32,
+    /// Height in pixels.
     pub height: u32,
 }
 
@@ -22,6 +26,7 @@ pub struct Capture {
 }
 
 impl Capture {
+    /// Asks egui for a capture of the whole window after the next frame; [`Capture::take`] collects it.
     pub fn request(&mut self, ctx: &egui::Context) {
         let slot = self.slot.clone();
         let repaint = ctx.clone();
@@ -34,6 +39,7 @@ impl Capture {
         self.pending = true;
     }
 
+    /// Whether a capture was requested and has not been taken yet.
     pub fn pending(&self) -> bool {
         self.pending
     }
@@ -81,6 +87,7 @@ pub fn save(img: &image::RgbImage, path: &std::path::Path) -> Result<String, App
     Ok(format!("saved {}", path.display()))
 }
 
+/// Saves natively (through a temporary file), downloads in the browser.
 #[cfg(target_arch = "wasm32")]
 pub fn save(img: &image::RgbImage, path: &std::path::Path) -> Result<String, AppError> {
     use wasm_bindgen::JsCast;

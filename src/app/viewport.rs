@@ -60,7 +60,9 @@ struct InFlight {
     done: Arc<Mutex<Option<f64>>>,
 }
 
+/// The GPU side of the viewer: the renderer on eframe's device, the texture egui shows and the error view.
 pub struct Viewport {
+    /// eframe's adapter, device and queue.
     pub gpu: Gpu,
     renderer: Renderer,
     table: SgTable,
@@ -87,6 +89,7 @@ pub struct Viewport {
 }
 
 impl Viewport {
+    /// A renderer for `scene` at `width × height` on eframe's device, its display image registered with egui.
     pub fn new(
         render_state: &egui_wgpu::RenderState,
         ctx: &egui::Context,
@@ -132,22 +135,27 @@ impl Viewport {
         &self.table
     }
 
+    /// The scene as the renderer has it.
     pub fn scene(&self) -> &Scene {
         self.renderer.scene()
     }
 
+    /// Image width and height in pixels.
     pub fn size(&self) -> (u32, u32) {
         self.renderer.size()
     }
 
+    /// How often each scene buffer was uploaded.
     pub fn uploads(&self) -> UploadCounts {
         self.renderer.uploads()
     }
 
+    /// Reflector triangles after subdivision.
     pub fn reflector_count(&self) -> u32 {
         self.renderer.reflector_count()
     }
 
+    /// Reference samples per pixel accumulated so far.
     pub fn reference_samples(&self) -> u32 {
         self.renderer.reference_samples()
     }

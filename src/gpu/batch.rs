@@ -53,11 +53,15 @@ pub struct BatchIntegrator {
 
 /// Results of one batch, and how long the GPU took.
 pub struct BatchRun {
+    /// The integral of each case, in the order given (f32 on the GPU, widened to f64).
     pub values: Vec<f64>,
     /// GPU time of the dispatch (timestamp queries) or, without them, wall time of
     /// submit-and-wait.
     pub elapsed: Duration,
+    /// Whether `elapsed` is GPU time.
     pub timed_on_gpu: bool,
+    /// Whether the triangle-specialised pipeline ran (every case a triangle).
+    pub triangle_pipeline: bool,
 }
 
 fn entry_point(method: Method) -> &'static str {
@@ -115,7 +119,12 @@ impl BatchIntegrator {
             }
         }
         if gpu_cases.is_empty() {
-            return Ok(BatchRun { values: Vec::new(), elapsed: Duration::ZERO, timed_on_gpu: false });
+            return Ok(BatchRun {
+                values: Vec::new(),
+                elapsed: Duration::ZERO,
+                timed_on_gpu: false,
+                triangle_pipeline: false,
+            });
         }
         let all_triangles = cases.iter().all(|c| c.vertices.len() == 3);
         let (shader, pipelines) = &self.shaders[if all_triangles { 0 } else { 1 }];
@@ -125,6 +134,6 @@ impl BatchIntegrator {
         let run = run_batch(gpu, shader, pipeline, entry, &self.tables, cases.len(), cases_bytes, verts_bytes, 4)?;
         let values = bytemuck::cast_slice::<u8, f32>(&run.bytes).iter().map(|&v| v as f64).collect();
         let (elapsed, timed_on_gpu) = (run.elapsed, run.timed_on_gpu);
-        Ok(BatchRun { values, elapsed, timed_on_gpu })
+        Ok(BatchRun { values, elapsed, timed_on_gpu, triangle_pipeline: all_triangles })
     }
 }

@@ -140,6 +140,7 @@ impl Timer {
         }
     }
 
+    /// Timestamps at the start and end of one compute pass.
     pub fn compute_writes(&self) -> wgpu::ComputePassTimestampWrites<'_> {
         wgpu::ComputePassTimestampWrites {
             query_set: &self.set,
@@ -175,6 +176,7 @@ impl Timer {
         }
     }
 
+    /// Timestamps at the start and end of one render pass.
     pub fn render_writes(&self) -> wgpu::RenderPassTimestampWrites<'_> {
         wgpu::RenderPassTimestampWrites {
             query_set: &self.set,
@@ -183,6 +185,7 @@ impl Timer {
         }
     }
 
+    /// Records resolving the two timestamps into the readback buffer, which `read` reads after submission.
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
         encoder.resolve_query_set(&self.set, 0..2, &self.resolve, 0);
         encoder.copy_buffer_to_buffer(&self.resolve, 0, &self.readback, 0, 16);

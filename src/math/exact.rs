@@ -96,7 +96,7 @@ fn arc_integral(a: DVec3, b: DVec3, tol: f64, kernel: impl Fn(f64, f64) -> f64 +
     cuts.windows(2).map(|w| adaptive(&integrand, w[0], w[1], tol, 0)).sum()
 }
 
-/// A great arc in the parametrisation of [`arc_integral`].
+/// A great arc in the parametrisation of `arc_integral`.
 #[derive(Clone, Copy)]
 pub struct Arc {
     /// `n_z` of the unit normal `a × b / |a × b|`.
@@ -105,10 +105,12 @@ pub struct Arc {
     pub m_z: f64,
     /// Parameter of `a`; `b` is at `tau_a + len`.
     pub tau_a: f64,
+    /// Arc length in radians, in (0, π).
     pub len: f64,
 }
 
 impl Arc {
+    /// The arc from `a` to `b` (any lengths); `None` when they are parallel, antiparallel or NaN.
     pub fn new(a: DVec3, b: DVec3) -> Option<Arc> {
         let a = a.normalize();
         let b = b.normalize();

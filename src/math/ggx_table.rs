@@ -35,27 +35,42 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::OnceLock;
 
+/// The `format` string every table file carries.
 pub const FORMAT: &str = "sgltc-ggx-ltc-table";
 
+/// The GGX LTC table as stored in `assets/ggx_table.json`; the format is in the module docs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GgxTable {
+    /// Always [`FORMAT`].
     pub format: String,
+    /// Format version; 1 is the only one.
     pub version: u32,
+    /// The first row's α (GGX roughness), in (0, 1); rows run uniformly in `√α` up to α = 1.
     pub alpha_min: f64,
+    /// Number of rows `N_α` in α (at least 2).
     pub alpha_count: usize,
+    /// Number of columns `N_v` in `v = √(1 − cos θ_o)`, `v_j = j / N_v` (at least 2).
     pub view_count: usize,
+    /// `N_α · N_v` cells, row-major: cell `(i, j)` at index `i · N_v + j`.
     pub cells: Vec<Cell>,
 }
 
+/// One grid cell's fit, at row `i` (`α_i`) and column `j` (`cos θ_o = 1 − v_j²`): the LTC and two moments.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Cell {
+    /// `α_i`, for readers; checked against the grid on load.
     pub alpha: f64,
+    /// `cos θ_o = 1 − v_j²`, for readers; checked against the grid on load.
     pub cos_theta: f64,
     /// `[m00, m02, m20, m22]` of `M⁻¹` (with `m11 = 1`).
     pub minv: [f64; 4],
+    /// `n1 = ∫_{H+} f_spec cos dω` with F = 1: the directional albedo, in (0, 1].
     pub n1: f64,
+    /// `n2 = ∫_{H+} f_spec cos (1 − cos θ_d)^5 dω`, the Schlick term's moment, `0 ≤ n2 ≤ n1`.
     pub n2: f64,
+    /// `u = ∫_{H+} D_M`, the fitted lobe's mass above the horizon; checked against `minv` on load.
     pub upper: f64,
+    /// The fit's estimate of `∫_{S²} |D_M − p| dω`; half of it bounds a polygon's error in units of `n1`.
     pub l1: f64,
 }
 
@@ -72,9 +87,12 @@ pub struct Lookup {
     pub n1: f64,
 }
 
+/// Why a GGX LTC table could not be loaded.
 #[derive(Debug)]
 pub enum GgxTableError {
+    /// The text is not JSON of the table's shape (serde's message).
     Parse(String),
+    /// The table parsed but is inconsistent: unknown format or version, a bad grid, or a bad cell.
     Invalid(String),
 }
 
@@ -102,16 +120,19 @@ pub fn embedded_table() -> &'static GgxTable {
 }
 
 impl GgxTable {
+    /// The table compiled into the binary, [`EMBEDDED_JSON`], parsed and validated.
     pub fn embedded() -> Result<GgxTable, GgxTableError> {
         Self::from_json(EMBEDDED_JSON)
     }
 
+    /// Parses a table from JSON and validates it (format, version, grid, cell values, `det M⁻¹ > 0`, `upper`).
     pub fn from_json(text: &str) -> Result<GgxTable, GgxTableError> {
         let t: GgxTable = serde_json::from_str(text).map_err(|e| GgxTableError::Parse(e.to_string()))?;
         t.validate()?;
         Ok(t)
     }
 
+    /// The table as pretty-printed JSON with a trailing newline, as `sgltc-fit` writes it.
     pub fn to_json(&self) -> String {
         let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
         s.push('\n');
@@ -167,6 +188,7 @@ impl GgxTable {
         cos_grid(self.view_count, j)
     }
 
+    /// Cell `(i, j)`: row `i` (α_i), column `j` (`cos θ_o`). Panics if `i · N_v + j` is out of range.
     pub fn cell(&self, i: usize, j: usize) -> &Cell {
         &self.cells[i * self.view_count + j]
     }

@@ -22,10 +22,12 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every method: [`Method::Exact`], [`Method::Ltc`], [`Method::Taylor`].
     pub const ALL: [Method; 3] = [Method::Exact, Method::Ltc, Method::Taylor];
     /// The recommended real-time method.
     pub const BEST: Method = Method::Taylor;
 
+    /// The method's command-line name: `exact`, `ltc` or `taylor`.
     pub fn name(self) -> &'static str {
         match self {
             Method::Exact => "exact",

@@ -1,7 +1,9 @@
-//! The mathematics of sgltc, in f64, with no GPU dependency.
+//! The mathematics of sgltc, in f64, with no GPU dependency (the crate builds this with no
+//! features at all).
 //!
 //! Everything the WGSL shaders compute has its mirror here, formula for formula, so the
-//! two can be tested against each other (`tests/wgsl_vs_rust.rs`). The pieces:
+//! two can be tested against each other (`tests/gpu_integrators.rs`, `tests/ggx_ltc.rs`,
+//! `tests/render_chain.rs`). The pieces, each beside the WGSL module of the same name:
 //!
 //! - [`sg`]: spherical Gaussians (evaluation, product, sphere integral, NDF warp);
 //! - [`frame`]: the orthonormal frame whose z axis is a lobe axis;
@@ -10,8 +12,12 @@
 //!   its Taylor expansion in the LTC parameter (the basis of the `best` method);
 //! - [`exact`]: the SG integral over a spherical polygon to rounding (edge integrals);
 //! - [`broad`]: solid angle and first moment of a polygon (broad-lobe terms);
-//! - [`table`]: the fitted SG→LTC tables and their interpolated lookup;
-//! - [`method`]: the integrators users call (`exact`, `ltc`, `best`, ...).
+//! - [`sg_table`]: the fitted SG→LTC table and its interpolated lookup;
+//! - [`method`]: the integrators users call (`exact`, `ltc`, `best`, ...);
+//! - [`brdf`]: Lambert + GGX with Smith masking and Schlick's Fresnel (the F90 rule);
+//! - [`ggx_table`] and [`ggx_ltc`]: the fitted GGX LTC table, and a glossy receiver's
+//!   integral over a uniform polygonal light through it;
+//! - [`jet`]: truncated Taylor series arithmetic, for the LTC expansion.
 
 pub mod brdf;
 pub mod broad;

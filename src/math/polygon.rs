@@ -13,21 +13,30 @@ use std::fmt;
 /// polygon `P` subtended by `vertices`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Case {
+    /// Lobe sharpness λ, finite and positive.
     pub lambda: f64,
     /// Unit lobe axis μ.
     pub axis: DVec3,
+    /// The polygon's points relative to the shading point (any distance, either winding): at least 3, none zero.
     pub vertices: Vec<DVec3>,
 }
 
 /// Why a case was rejected. Each message names the offending value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum CaseError {
+    /// λ is NaN or infinite.
     NonFiniteLambda(f64),
+    /// λ is zero or negative.
     NonPositiveLambda(f64),
+    /// The axis has a NaN or infinite component.
     NonFiniteAxis,
+    /// The axis is the zero vector (or its length is not finite).
     ZeroAxis,
+    /// Fewer than 3 vertices (the count given).
     TooFewVertices(usize),
+    /// Vertex `i` has a NaN or infinite component.
     NonFiniteVertex(usize),
+    /// Vertex `i` is at the shading point, where it has no direction.
     VertexAtOrigin(usize),
 }
 

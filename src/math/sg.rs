@@ -9,8 +9,11 @@ use std::f64::consts::PI;
 /// A spherical Gaussian lobe with unit `axis`, `sharpness` λ ≥ 0 and `amplitude` c.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sg {
+    /// Unit lobe axis μ.
     pub axis: DVec3,
+    /// Sharpness λ ≥ 0.
     pub sharpness: f64,
+    /// Amplitude c, the value on the axis.
     pub amplitude: f64,
 }
 
@@ -25,10 +28,12 @@ pub fn lobe_total(lambda: f64) -> f64 {
 }
 
 impl Sg {
+    /// The SG with these parameters, as given (the axis is not normalised).
     pub fn new(axis: DVec3, sharpness: f64, amplitude: f64) -> Self {
         Self { axis, sharpness, amplitude }
     }
 
+    /// The SG's value `c · exp(λ(μ·v − 1))` in direction `v` (unit).
     pub fn eval(&self, v: DVec3) -> f64 {
         self.amplitude * (self.sharpness * (self.axis.dot(v) - 1.0)).exp()
     }

@@ -20,33 +20,51 @@ use std::fmt;
 /// Number of Taylor lobes in the `taylor` method (orders 0 to 4).
 pub const TAYLOR_TERMS: usize = 5;
 
+/// The `format` string every table file carries.
 pub const FORMAT: &str = "sgltc-sg-ltc-table";
 
+/// The SG→LTC table as stored in `assets/sg_table.json`; the format is in the module docs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SgTable {
+    /// Always [`FORMAT`].
     pub format: String,
+    /// Format version; 1 is the only one.
     pub version: u32,
+    /// `log2 λ_0`, the base-2 logarithm of the first entry's sharpness.
     pub log2_lambda_min: f64,
+    /// Entries per doubling of λ (at least 1).
     pub samples_per_octave: u32,
+    /// One entry per `λ_i = 2^(log2_lambda_min + i / samples_per_octave)`, at least 2.
     pub entries: Vec<Entry>,
 }
 
+/// The fitted parameters at one `λ_i`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Entry {
+    /// `λ_i`, for readers; checked against the grid on load.
     pub lambda: f64,
+    /// The paper's `a(λ_i)`, the LTC `M = diag(a, a, 1)`; positive.
     pub paper_a: f64,
+    /// The `taylor` method's expansion point `u0` in the LTC parameter `u = 1/a²`; positive.
     pub taylor_u0: f64,
+    /// Weights `w_k` of the Taylor lobes `E_k(P)`, orders 0 to 4.
     pub taylor_w: [f64; TAYLOR_TERMS],
+    /// Weight of the solid-angle term `Ω(P)/4π`.
     pub solid_w: f64,
+    /// Weight of the first-moment term `Z(P)/π`, `Z(P) = ∫_P z dω`.
     pub moment_w: f64,
 }
 
 /// Parameters of the `taylor` method at one λ.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TaylorParams {
+    /// Expansion point `u0` of the Taylor lobes (`u = u0 (1 + t)`).
     pub u0: f64,
+    /// Weights `w_k` of the Taylor lobes `E_k(P)`, orders 0 to 4.
     pub w: [f64; TAYLOR_TERMS],
+    /// Weight of the solid-angle term `Ω(P)/4π`.
     pub solid_w: f64,
+    /// Weight of the first-moment term `Z(P)/π`.
     pub moment_w: f64,
 }
 
@@ -60,9 +78,12 @@ impl TaylorParams {
     }
 }
 
+/// Why an SG→LTC table could not be loaded.
 #[derive(Debug)]
 pub enum SgTableError {
+    /// The text is not JSON of the table's shape (serde's message).
     Parse(String),
+    /// The table parsed but is inconsistent: unknown format or version, under 2 entries, or a bad entry.
     Invalid(String),
 }
 
@@ -81,16 +102,19 @@ impl std::error::Error for SgTableError {}
 pub const EMBEDDED_JSON: &str = include_str!("../../assets/sg_table.json");
 
 impl SgTable {
+    /// The table compiled into the binary, [`EMBEDDED_JSON`], parsed and validated.
     pub fn embedded() -> Result<SgTable, SgTableError> {
         Self::from_json(EMBEDDED_JSON)
     }
 
+    /// Parses a table from JSON and validates it (format, version, grid and finite, positive entries).
     pub fn from_json(text: &str) -> Result<SgTable, SgTableError> {
         let t: SgTable = serde_json::from_str(text).map_err(|e| SgTableError::Parse(e.to_string()))?;
         t.validate()?;
         Ok(t)
     }
 
+    /// The table as pretty-printed JSON with a trailing newline, as `sgltc-fit` writes it.
     pub fn to_json(&self) -> String {
         let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
         s.push('\n');

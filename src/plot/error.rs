@@ -11,13 +11,33 @@ use std::path::PathBuf;
 #[derive(Debug)]
 pub enum PlotError {
     /// The directory that should contain `path` does not exist.
-    MissingDirectory { path: PathBuf, dir: PathBuf },
+    MissingDirectory {
+        /// The file that was to be written.
+        path: PathBuf,
+        /// The directory that should hold it (`.` for a bare file name).
+        dir: PathBuf,
+    },
     /// `path` does not name a file (e.g. it is empty or ends in `..`).
-    InvalidPath { path: PathBuf },
+    InvalidPath {
+        /// The path as given.
+        path: PathBuf,
+    },
     /// PNG encoding failed before anything was written.
-    Encode { path: PathBuf, source: image::ImageError },
+    Encode {
+        /// The file that was to be written.
+        path: PathBuf,
+        /// The encoder's error.
+        source: image::ImageError,
+    },
     /// A filesystem operation failed; `action` says which step.
-    Io { path: PathBuf, action: &'static str, source: io::Error },
+    Io {
+        /// The file being written (the final path, not the temporary one).
+        path: PathBuf,
+        /// The step that failed, e.g. `"renaming temporary file"`.
+        action: &'static str,
+        /// The operating system's error.
+        source: io::Error,
+    },
     /// Input data are inconsistent, e.g. a grid whose length is not w*h.
     InvalidInput(String),
 }

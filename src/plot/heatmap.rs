@@ -41,6 +41,7 @@ impl<'a> Heatmap<'a> {
         })
     }
 
+    /// The colormap; [`Colormap::Viridis`] by default.
     pub fn colormap(mut self, cm: Colormap) -> Self {
         self.colormap = cm;
         self
@@ -54,6 +55,7 @@ impl<'a> Heatmap<'a> {
         self
     }
 
+    /// Title above the grid; empty (the default) draws none.
     pub fn title(mut self, title: impl Into<String>) -> Self {
         self.title = title.into();
         self

@@ -16,9 +16,13 @@ pub enum LegendPos {
     /// The corner that overlaps the fewest drawn data pixels.
     #[default]
     Auto,
+    /// Top-left corner of the plot area.
     TopLeft,
+    /// Top-right corner of the plot area.
     TopRight,
+    /// Bottom-left corner of the plot area.
     BottomLeft,
+    /// Bottom-right corner of the plot area.
     BottomRight,
     /// No legend.
     Hidden,

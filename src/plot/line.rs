@@ -58,20 +58,24 @@ impl Series {
         Series::new(name, xs.iter().copied().zip(ys.iter().copied()).collect())
     }
 
+    /// Draws the series in `rgb` instead of its palette colour.
     pub fn color(mut self, rgb: [u8; 3]) -> Self {
         self.color = Some(rgb);
         self
     }
 
+    /// Sets how the series is drawn.
     pub fn style(mut self, style: SeriesStyle) -> Self {
         self.style = style;
         self
     }
 
+    /// Draws the series as a dashed line.
     pub fn dashed(self) -> Self {
         self.style(SeriesStyle::Dashed)
     }
 
+    /// Draws the series as unconnected markers.
     pub fn markers(self) -> Self {
         self.style(SeriesStyle::Markers)
     }
@@ -92,20 +96,24 @@ pub struct LinePlot {
 }
 
 impl LinePlot {
+    /// An empty plot: linear axes, automatic ranges, automatic legend placement.
     pub fn new() -> Self {
         LinePlot::default()
     }
 
+    /// Title above the plot; empty (the default) draws none.
     pub fn title(mut self, title: impl Into<String>) -> Self {
         self.title = title.into();
         self
     }
 
+    /// Label under the x axis; empty (the default) draws none.
     pub fn x_label(mut self, label: impl Into<String>) -> Self {
         self.x_label = label.into();
         self
     }
 
+    /// Label beside the y axis; empty (the default) draws none.
     pub fn y_label(mut self, label: impl Into<String>) -> Self {
         self.y_label = label.into();
         self
@@ -136,6 +144,7 @@ impl LinePlot {
         self
     }
 
+    /// Where the legend goes; [`LegendPos::Auto`] by default.
     pub fn legend(mut self, pos: LegendPos) -> Self {
         self.legend = pos;
         self

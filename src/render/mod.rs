@@ -293,7 +293,8 @@ impl Renderer {
                 self.reference_samples += settings.reference_samples_per_frame.max(1);
             } else {
                 let total = if settings.cull.is_some() { res.tiles.capacity } else { res.gpu_scene.reflector_count };
-                res.receiver.encode(&res.queue, &mut encoder, &sets, settings.mode, size, total, &mut begin)?;
+                let chunks = res.receiver.write_chunks(&res.queue, total);
+                res.receiver.encode(&mut encoder, &sets, settings.mode, size, chunks, &mut begin)?;
             }
         }
         let started = begin.is_none();

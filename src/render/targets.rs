@@ -1,12 +1,19 @@
 //! Render targets of one image size: the G-buffer, the linear HDR image, the display image.
 
+/// Format of the linear HDR image (RGB radiance, f32).
 pub const HDR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+/// Format of the G-buffer targets: world position and material index, or the shading normal (f32).
 pub const GBUFFER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+/// Format of the G-buffer pass's depth buffer.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Format of the display image: tone-mapped, sRGB-encoded values in a linear `Rgba8Unorm` texture.
 pub const LDR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
+/// A 2D texture with one mip level and its default view.
 pub struct Target {
+    /// The texture.
     pub texture: wgpu::Texture,
+    /// Its default view (the whole texture).
     pub view: wgpu::TextureView,
 }
 
@@ -34,17 +41,26 @@ impl Target {
     }
 }
 
+/// The render targets of one image size.
 pub struct Targets {
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
+    /// G-buffer: world position in `xyz`, the material index in `w` ([`GBUFFER_FORMAT`]).
     pub position: Target,
+    /// G-buffer: unit shading normal in `xyz`, flipped for back faces ([`GBUFFER_FORMAT`]).
     pub normal: Target,
+    /// Depth buffer of the G-buffer pass ([`DEPTH_FORMAT`]).
     pub depth: Target,
+    /// The linear HDR image the passes compose into ([`HDR_FORMAT`]).
     pub hdr: Target,
+    /// The display image, tone-mapped from `hdr` ([`LDR_FORMAT`]).
     pub ldr: Target,
 }
 
 impl Targets {
+    /// Creates every target at `width × height` on `device`; all but `depth` can be sampled and copied from.
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Targets {
         let sampled = wgpu::TextureUsages::TEXTURE_BINDING;
         let copy = wgpu::TextureUsages::COPY_SRC;

@@ -9,12 +9,18 @@ use glam::Vec3;
 use std::f32::consts::PI;
 use std::fmt::Write;
 
+/// File name of the generated OBJ.
 pub const OBJ_NAME: &str = "room.obj";
+/// File name of the generated MTL, which the OBJ's `mtllib` names.
 pub const MTL_NAME: &str = "room.mtl";
+/// File name of the generated scene file, which names the OBJ.
 pub const SCENE_NAME: &str = "scene.json";
 
+/// `assets/default_scene/room.obj`, compiled into the binary.
 pub const EMBEDDED_OBJ: &str = include_str!("../../assets/default_scene/room.obj");
+/// `assets/default_scene/room.mtl`, compiled into the binary.
 pub const EMBEDDED_MTL: &str = include_str!("../../assets/default_scene/room.mtl");
+/// `assets/default_scene/scene.json`, compiled into the binary.
 pub const EMBEDDED_SCENE: &str = include_str!("../../assets/default_scene/scene.json");
 
 /// The embedded default scene, loaded.

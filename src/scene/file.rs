@@ -21,34 +21,49 @@ use glam::Vec3;
 use serde::Deserialize;
 use std::path::Path;
 
+/// A scene file as parsed from JSON (see the module docs); unknown fields are errors.
 #[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
+    /// Path of the OBJ (a relative one is relative to the scene file); the one required field.
     pub obj: String,
+    /// The camera; `None` frames one on the scene's bounds.
     pub camera: Option<CameraDesc>,
+    /// Point lights; `None` puts one white light above the centre of the bounds.
     pub lights: Option<Vec<LightDesc>>,
+    /// Object or material names whose meshes are reflectors, besides the `reflector*` material rule.
     #[serde(default)]
     pub reflectors: Vec<String>,
+    /// Largest reflector edge after subdivision (scene units); `None`: an eighth of the bounds' diagonal.
     pub reflector_edge: Option<f32>,
 }
 
+/// The scene file's camera.
 #[derive(Deserialize, Clone, Copy)]
 #[serde(deny_unknown_fields)]
 pub struct CameraDesc {
+    /// Camera position (scene units).
     pub eye: [f32; 3],
+    /// The point looked at (scene units).
     pub target: [f32; 3],
+    /// Up direction; default `[0, 1, 0]`.
     #[serde(default = "default_up")]
     pub up: [f32; 3],
+    /// Vertical field of view in degrees; default 45.
     #[serde(default = "default_fov")]
     pub fov_y: f32,
 }
 
+/// The scene file's point light.
 #[derive(Deserialize, Clone, Copy)]
 #[serde(deny_unknown_fields)]
 pub struct LightDesc {
+    /// Position (scene units).
     pub position: [f32; 3],
+    /// Linear RGB colour; default white, `[1, 1, 1]`.
     #[serde(default = "default_color")]
     pub color: [f32; 3],
+    /// Intensity scale (W/sr per channel with `color`).
     pub intensity: f32,
 }
 

@@ -14,6 +14,8 @@ use std::f32::consts::PI;
 /// Panels per square metre (32 panels in the 3 m radius of the smallest field).
 const DENSITY: f32 = 32.0 / (PI * 9.0);
 
+/// The panel field with `max(n_triangles / 2, 1)` panels, two reflector triangles each, placed
+/// by a generator seeded with `seed` (the same seed gives the same scene).
 pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
     let mut rng = Rng::new(seed);
     let panels = (n_triangles / 2).max(1);

@@ -10,7 +10,7 @@ use crate::math::polygon::clip_upper;
 use crate::math::polygon::Case;
 use crate::math::sg::Sg;
 use crate::math::sg_table::SgTable;
-use crate::render::gpu_scene::{reflector_triangles, GpuReflector};
+use crate::render::gpu_scene::GpuReflector;
 use glam::{DVec3, Vec3};
 use std::f64::consts::PI;
 
@@ -129,5 +129,6 @@ pub fn pixel(
         f0: d(mat.f0),
         alpha: mat.roughness as f64,
     };
-    Ok(Some(indirect(&rec, &reflector_triangles(s), radiance, s.lights.len(), method, table)))
+    let reflectors = crate::render::gpu_scene::reflector_triangles(s);
+    Ok(Some(indirect(&rec, &reflectors, radiance, s.lights.len(), method, table)))
 }

@@ -9,7 +9,7 @@
 //! | [`radiance`] | `radiance.wgsl` | compute | each reflector triangle's outgoing radiance |
 //! | [`gbuffer`] | `gbuffer.wgsl` | render | position, material, normal |
 //! | [`cull`] | `cull.wgsl` | compute | per-tile lists of reflector triangles |
-//! | [`reference`] | `reference_accumulate.wgsl` | compute | Monte Carlo sums |
+//! | [`reference`](mod@reference) | `reference_accumulate.wgsl` | compute | Monte Carlo sums |
 //! | [`receiver`] | `receiver.wgsl` | compute | the interreflection sum, a chunk of triangles a dispatch |
 //! | [`compose`] | `compose.wgsl` | render | direct + indirect, linear HDR |
 //! | [`tonemap`] | `tonemap.wgsl` | render | the 8-bit display image |

@@ -100,20 +100,9 @@ impl ReceiverPass {
         Ok(())
     }
 
-    /// Clears the sum and adds `total` triangles (or list entries) in chunks; the first
-    /// dispatch takes `timestamps`.
-    pub fn encode(
-        &self,
-        queue: &wgpu::Queue,
-        encoder: &mut wgpu::CommandEncoder,
-        sets: &SetGroups<'_>,
-        mode: Mode,
-        size: (u32, u32),
-        total: u32,
-        timestamps: &mut Option<wgpu::ComputePassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
-        let Some(method) = mode.sg_method() else { return Ok(()) };
-        let (shader, pipeline) = &self.shaders[method as usize];
+    /// Writes the ranges of the chunks that cover `total` triangles (or tile-list entries)
+    /// and returns how many there are.
+    pub fn write_chunks(&self, queue: &wgpu::Queue, total: u32) -> u32 {
         let chunks = total.div_ceil(CHUNK);
         let mut bytes = vec![0u8; chunks as usize * CHUNK_STRIDE as usize];
         for k in 0..chunks as usize {
@@ -122,6 +111,22 @@ impl ReceiverPass {
             bytes[at..at + size_of::<ChunkRange>()].copy_from_slice(bytemuck::bytes_of(&range));
         }
         queue.write_buffer(&self.chunks, 0, &bytes);
+        chunks
+    }
+
+    /// Clears the sum and adds `chunks` chunks (from [`ReceiverPass::write_chunks`]) of a
+    /// `size` image, one dispatch each; the first dispatch takes `timestamps`.
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        sets: &SetGroups<'_>,
+        mode: Mode,
+        size: (u32, u32),
+        chunks: u32,
+        timestamps: &mut Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        let Some(method) = mode.sg_method() else { return Ok(()) };
+        let (shader, pipeline) = &self.shaders[method as usize];
         encoder.clear_buffer(&self.indirect_sum, 0, None);
         let [x, y, _] = shader.workgroups("main", [size.0, size.1, 1])?;
         for k in 0..chunks {
