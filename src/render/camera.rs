@@ -3,14 +3,13 @@
 use crate::scene::Camera;
 use glam::{Mat4, Vec3};
 
-/// `(view_proj, inverse)` for an image of aspect `width / height`; near and far planes
-/// bracket a scene of size `extent`.
-pub fn view_proj(camera: &Camera, aspect: f32, extent: f32) -> (Mat4, Mat4) {
+/// The view-projection for an image of aspect `width / height`; near and far planes bracket a
+/// scene of size `extent`.
+pub fn view_proj(camera: &Camera, aspect: f32, extent: f32) -> Mat4 {
     let view = glam::camera::rh::view::look_at_mat4(camera.eye, camera.target, camera.up);
     let near = (extent * 0.002).max(1e-4);
     let proj = glam::camera::rh::proj::directx::perspective(camera.fov_y.to_radians(), aspect, near, extent * 20.0);
-    let vp = proj * view;
-    (vp, vp.inverse())
+    proj * view
 }
 
 /// The six cube-face view-projections of a point light at `p` (+x, −x, +y, −y, +z, −z, as

@@ -181,7 +181,7 @@ impl Resources {
     /// Writes the frame uniform for `settings`.
     pub fn write_frame(&self, settings: &Settings, reference_frames: u32) {
         let (w, h) = (self.targets.width, self.targets.height);
-        let (view_proj, _) = camera::view_proj(&self.scene.camera, w as f32 / h as f32, self.extent);
+        let view_proj = camera::view_proj(&self.scene.camera, w as f32 / h as f32, self.extent);
         let inputs = FrameInputs {
             view_proj,
             eye: self.scene.camera.eye,
