@@ -54,6 +54,7 @@ let _texture = renderer.display_view(); // Rgba8Unorm holding sRGB-encoded value
 pub mod accuracy;
 #[cfg(feature = "app")]
 pub mod app;
+pub mod files;
 #[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod math;

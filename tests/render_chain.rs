@@ -31,6 +31,7 @@ fn check(name: &str, scene: sgltc::scene::Scene, visibility: Visibility, pixels:
     let (w, h) = (48, 36);
     let mut r = common::renderer(&gpu, scene.clone(), w, h);
     r.render(&common::settings(Mode::Taylor, Output::Direct)).unwrap();
+    let scene = r.gpu_units_scene();
     let radiance = match visibility {
         Visibility::RayCast => radiance::all(&scene),
         Visibility::FromShadowMaps => {
@@ -85,6 +86,7 @@ fn radiance_agrees(name: &str, scene: sgltc::scene::Scene, visibility: Visibilit
     let mut r = common::renderer(&gpu, scene.clone(), 16, 12);
     r.render(&common::settings(Mode::Taylor, Output::Direct)).unwrap();
     let shader = r.read_radiance().unwrap();
+    let scene = r.gpu_units_scene();
     let mirror = match visibility {
         Visibility::RayCast => radiance::all(&scene),
         Visibility::FromShadowMaps => {

@@ -8,6 +8,11 @@
 // `Specialisation`), which keeps the polygon arrays in registers.
 const MAX_POLY_VERTS: u32 = 16u;
 const MAX_CLIP_VERTS: u32 = 2u * MAX_POLY_VERTS;
+// Whether the caller gives polygons already oriented counter-clockwise, degenerate ones
+// dropped: the batch kernels, whose host decides both in f64 (src/math/polygon.rs
+// `oriented_directions`); f32 cannot tell the winding of a huge polygon whose plane passes
+// 1e-7 of its size from the shading point. The renderer's triangles are decided here.
+const POLYGON_HOST_ORIENTED: bool = false;
 
 struct Polygon {
     v: array<vec3f, MAX_CLIP_VERTS>,
@@ -27,6 +32,13 @@ fn polygon_local(world: ptr<function, Polygon>, axis: vec3f) -> Polygon {
     // the winding; relative to Σ |u_i - u0| |u_{i+1} - u0| it is the sine of the polygon's
     // flatness as seen from the origin, and below 1e-5 (f32 noise) the polygon is flat.
     let n = (*world).n;
+    if (POLYGON_HOST_ORIENTED) {
+        for (var i = 0u; i < n; i++) {
+            out.v[i] = frame_to_local(normalize((*world).v[i]), axis);
+        }
+        out.n = n;
+        return out;
+    }
     let u0 = normalize((*world).v[0]);
     var volume = 0.0;
     var scale = 0.0;

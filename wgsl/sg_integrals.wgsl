@@ -18,6 +18,13 @@ fn sg_lobe_total(lambda: f32) -> f32 {
     return 2.0 * PI * one_minus_exp / lambda;
 }
 
+// The integral of a positive function over part of the sphere lies in [0, total]; a model
+// (a fit, a quadrature in f32) may stray past either end by its error
+// (src/math/method.rs `integrate` clamps the same way).
+fn sg_clamp_to_lobe(v: f32, lambda: f32) -> f32 {
+    return clamp(v, 0.0, sg_lobe_total(lambda));
+}
+
 // The paper: one LTC diag(a, a, 1) with a from the table.
 fn sg_integral_ltc(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f32 {
     var local = polygon_local(world, axis);
@@ -26,7 +33,7 @@ fn sg_integral_ltc(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f
     }
     var up = polygon_clip(&local, true);
     let a = sg_table_paper_a(lambda);
-    return sg_lobe_total(lambda) * ltc_integral(&up, 1.0 / (a * a));
+    return sg_clamp_to_lobe(sg_lobe_total(lambda) * ltc_integral(&up, 1.0 / (a * a)), lambda);
 }
 
 // sgltc's method: five Taylor lobes, plus broad-lobe terms where the table has them.
@@ -42,7 +49,7 @@ fn sg_integral_taylor(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -
     if (p.solid_w != 0.0 || p.moment_w != 0.0) {
         v += p.solid_w * broad_solid_angle(&local) / (4.0 * PI) + p.moment_w * broad_first_moment(&local) / PI;
     }
-    return sg_lobe_total(lambda) * v;
+    return sg_clamp_to_lobe(sg_lobe_total(lambda) * v, lambda);
 }
 
 fn sg_integral_exact(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f32 {
@@ -50,5 +57,5 @@ fn sg_integral_exact(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) ->
     if (local.n == 0u) {
         return 0.0;
     }
-    return exact_integral(&local, lambda);
+    return sg_clamp_to_lobe(exact_integral(&local, lambda), lambda);
 }

@@ -259,7 +259,7 @@ impl Viewport {
         }
         let camera = c.orbit.camera();
         if camera != self.renderer.scene().camera {
-            self.renderer.set_camera(camera);
+            self.renderer.set_camera(camera)?;
             self.generation += 1;
         }
         Ok(())

@@ -231,7 +231,7 @@ fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(),
             plot = plot.series(if culled { s.dashed() } else { s });
         }
     }
-    write_png_atomic(path, &plot.render(820, 520)).map_err(|e| Failure::Input(e.to_string()))
+    write_png_atomic(path, &plot.render(820, 520)).map_err(Failure::from)
 }
 
 /// On the default scene: the error of `best` against a converged reference, and how long

@@ -13,10 +13,16 @@ pub fn rmse(a: &HdrImage, b: &HdrImage) -> (f64, f64) {
 
 fn load(path: &Path) -> Result<HdrImage, Failure> {
     let bytes = std::fs::read(path).map_err(|e| Failure::Input(format!("cannot read {}: {e}", path.display())))?;
-    HdrImage::from_pfm(&bytes, &path.display().to_string()).map_err(|e| Failure::Input(e.to_string()))
+    let img = HdrImage::from_pfm(&bytes, &path.display().to_string()).map_err(|e| Failure::Input(e.to_string()))?;
+    if let Some(i) = img.rgb.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
+        let (x, y) = (i as u32 % img.width, i as u32 / img.width);
+        return Err(Failure::Input(format!("{}: pixel ({x}, {y}) is NaN or infinite", path.display())));
+    }
+    Ok(img)
 }
 
 pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Failure> {
+    super::render::check_extension(out, "png", "--out")?;
     super::render::check_writable(out)?;
     let (ia, ib) = (load(a)?, load(b)?);
     if (ia.width, ia.height) != (ib.width, ib.height) {
@@ -31,7 +37,12 @@ pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Fai
         )));
     }
     let (rmse, rel) = rmse(&ia, &ib);
-    println!("{{\"rmse\": {rmse}, \"relative_rmse\": {rel}}}");
+    // A black reference has no relative error: JSON null (JSON has no infinity), said on stderr.
+    let rel_json = if rel.is_finite() { rel.to_string() } else { "null".into() };
+    if !rel.is_finite() {
+        eprintln!("sgltc: {} is black everywhere: the relative RMSE is undefined", b.display());
+    }
+    println!("{{\"rmse\": {rmse}, \"relative_rmse\": {rel_json}}}");
     // Per pixel, the mean over channels of |a − b|.
     let err: Vec<f64> = ia
         .rgb
@@ -40,8 +51,11 @@ pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Fai
         .map(|(p, q)| (0..3).map(|c| (p[c] as f64 - q[c] as f64).abs()).sum::<f64>() / 3.0)
         .collect();
     let hi = scale.unwrap_or_else(|| err.iter().fold(0.0f64, |m, e| m.max(*e))).max(1e-12);
-    let title =
-        format!("|a - b|, RMSE {}, relative {}", sgltc::plot::format_compact(rmse), sgltc::plot::format_compact(rel));
+    let title = format!(
+        "|a - b|, RMSE {}, relative {}",
+        sgltc::plot::format_compact(rmse),
+        if rel.is_finite() { sgltc::plot::format_compact(rel) } else { "undefined".into() }
+    );
     let upscale = (512 / ia.width.max(ia.height)).clamp(1, 8);
     let img = Heatmap::new(&err, ia.width as usize, ia.height as usize)
         .map_err(|e| Failure::Runtime(e.to_string()))?
@@ -50,7 +64,7 @@ pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Fai
         .title(title)
         .upscale(upscale)
         .render();
-    write_png_atomic(out, &img).map_err(|e| Failure::Input(e.to_string()))?;
+    write_png_atomic(out, &img).map_err(Failure::from)?;
     eprintln!("sgltc: wrote {}", out.display());
     Ok(())
 }

@@ -12,6 +12,9 @@ use std::path::Path;
 
 pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path>) -> Result<(), Failure> {
     let (w, h) = parse_size(size)?;
+    if x >= w || y >= h {
+        return Err(Failure::Input(format!("pixel ({x}, {y}) is outside the {w}x{h} image")));
+    }
     let scene = load_scene(scene)?;
     let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
@@ -32,7 +35,7 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     for (mode, v) in shader {
         println!("shader {:>6}: {:?}", mode.name(), v);
     }
-    let radiance = sgltc::render::mirror::radiance::all(r.scene());
+    let radiance = sgltc::render::mirror::radiance::all(&r.gpu_units_scene());
     let mut terms = Vec::new();
     for method in [Method::Ltc, Method::Taylor, Method::Exact] {
         if let Some((v, t)) = chain::pixel(&r, &radiance, x, y, method, &table).map_err(run)? {

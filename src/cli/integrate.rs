@@ -15,6 +15,9 @@ pub fn run(method: Method, backend: Backend, input: Option<&Path>) -> Result<(),
     let gpu = backend == Backend::Gpu;
     let text = read_input(input)?;
     let cases = parse_cases(&text)?;
+    if gpu {
+        check_gpu_range(&cases)?;
+    }
     let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let values: Vec<f64> = if gpu {
         let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
@@ -27,6 +30,41 @@ pub fn run(method: Method, backend: Backend, input: Option<&Path>) -> Result<(),
     let out: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
     println!("[{}]", out.join(", "));
     Ok(())
+}
+
+/// The GPU integrators' λ range and vertex limit, checked before any device is opened:
+/// every case outside them named, as bad input.
+fn check_gpu_range(cases: &[Case]) -> Result<(), Failure> {
+    let (lo, hi) = sgltc::gpu::batch::LAMBDA_RANGE;
+    let max = sgltc::gpu::batch::MAX_POLY_VERTS;
+    let errors: Vec<String> = cases
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| {
+            if !(lo..=hi).contains(&c.lambda) {
+                Some(format!("case {i}: lambda {:e} is outside the GPU integrators' range [{lo:e}, {hi:e}]", c.lambda))
+            } else if c.vertices.len() > max {
+                Some(format!("case {i}: {} vertices; the GPU backend takes at most {max}", c.vertices.len()))
+            } else {
+                None
+            }
+        })
+        .collect();
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(Failure::Input(summarise(&errors)))
+    }
+}
+
+/// The first 20 of `errors`, one per line, and how many more.
+fn summarise(errors: &[String]) -> String {
+    let shown = errors.len().min(20);
+    let mut msg = errors[..shown].join("\n");
+    if errors.len() > shown {
+        msg.push_str(&format!("\n... and {} more invalid cases", errors.len() - shown));
+    }
+    msg
 }
 
 fn read_input(input: Option<&Path>) -> Result<String, Failure> {
@@ -59,12 +97,7 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>, Failure> {
         }
     }
     if !errors.is_empty() {
-        let shown = errors.len().min(20);
-        let mut msg = errors[..shown].join("\n");
-        if errors.len() > shown {
-            msg.push_str(&format!("\n... and {} more invalid cases", errors.len() - shown));
-        }
-        return Err(Failure::Input(msg));
+        return Err(Failure::Input(summarise(&errors)));
     }
     Ok(cases)
 }

@@ -196,10 +196,35 @@ fn view_output(s: &str) -> Result<ViewOutput, sgltc::app::AppError> {
     })
 }
 
-/// A failure, with the exit code it maps to: 2 for bad input, 1 for everything else.
+/// A failure, with the exit code it maps to (documented in the README):
+/// 2 for bad input (flags, files, values), 3 for an output the system would not write
+/// (a full disk, no permission), 1 for everything else (no adapter, a GPU error).
 pub enum Failure {
+    /// Bad input: exit code 2.
     Input(String),
+    /// Writing an output failed: exit code 3.
+    Io(String),
+    /// Anything else: exit code 1.
     Runtime(String),
+}
+
+impl From<sgltc::files::WriteError> for Failure {
+    fn from(e: sgltc::files::WriteError) -> Failure {
+        if e.bad_path {
+            Failure::Input(e.to_string())
+        } else {
+            Failure::Io(e.to_string())
+        }
+    }
+}
+
+impl From<sgltc::plot::PlotError> for Failure {
+    fn from(e: sgltc::plot::PlotError) -> Failure {
+        match e {
+            sgltc::plot::PlotError::Write(w) => w.into(),
+            other => Failure::Runtime(other.to_string()),
+        }
+    }
 }
 
 pub fn main() -> ExitCode {
@@ -275,6 +300,10 @@ pub fn main() -> ExitCode {
             eprintln!("sgltc: {msg}");
             ExitCode::from(2)
         }
+        Err(Failure::Io(msg)) => {
+            eprintln!("sgltc: {msg}");
+            ExitCode::from(3)
+        }
         Err(Failure::Runtime(msg)) => {
             eprintln!("sgltc: {msg}");
             ExitCode::FAILURE
@@ -282,20 +311,7 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// Writes `bytes` to `path` through a temporary file, so a failure leaves no partial file.
+/// Writes `bytes` to `path` atomically (nothing partial, nothing left behind).
 pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), Failure> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
-    if !dir.is_dir() {
-        return Err(Failure::Input(format!(
-            "cannot write {}: directory {} does not exist",
-            path.display(),
-            dir.display()
-        )));
-    }
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path)).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        Failure::Input(format!("cannot write {}: {e}", path.display()))
-    })
+    Ok(sgltc::files::write_atomic(path, bytes)?)
 }

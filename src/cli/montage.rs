@@ -10,6 +10,7 @@ pub fn run(images: &[String], out: &Path) -> Result<(), Failure> {
     if images.is_empty() {
         return Err(Failure::Input("montage needs at least one image".into()));
     }
+    super::render::check_extension(out, "png", "--out")?;
     let mut loaded = Vec::new();
     for arg in images {
         let (file, caption) = arg.split_once('=').unwrap_or((arg, ""));
@@ -17,5 +18,5 @@ pub fn run(images: &[String], out: &Path) -> Result<(), Failure> {
         loaded.push((caption.to_string(), img));
     }
     let refs: Vec<(&str, &image::RgbImage)> = loaded.iter().map(|(c, i)| (c.as_str(), i)).collect();
-    write_png_atomic(out, &side_by_side(&refs, 12)).map_err(|e| Failure::Input(e.to_string()))
+    write_png_atomic(out, &side_by_side(&refs, 12)).map_err(Failure::from)
 }

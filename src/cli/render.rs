@@ -37,6 +37,10 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
 pub fn load_scene(path: Option<&Path>) -> Result<Scene, Failure> {
     if let Some(n) = path.and_then(|p| p.to_str()).and_then(|s| s.strip_prefix("synthetic:")) {
         let n: u32 = n.parse().map_err(|_| Failure::Input(format!("synthetic:N needs a triangle count, got {n:?}")))?;
+        let max = sgltc::scene::MAX_REFLECTORS;
+        if n as u64 > max {
+            return Err(Failure::Input(format!("synthetic:{n} has more reflector triangles than the {max} allowed")));
+        }
         return Ok(sgltc::scene::synthetic::panel_field(n.max(2), 7));
     }
     match path {
@@ -59,9 +63,22 @@ pub fn check_writable(path: &Path) -> Result<(), Failure> {
         return Err(Failure::Input(format!("cannot write {}: it is a directory", path.display())));
     }
     let probe = dir.join(format!(".sgltc-probe-{}", std::process::id()));
-    std::fs::write(&probe, b"").map_err(|e| Failure::Input(format!("cannot write {}: {e}", path.display()))).map(|_| {
+    std::fs::write(&probe, b"").map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display()))).map(|_| {
         let _ = std::fs::remove_file(&probe);
     })
+}
+
+/// `path` ends in `.ext` (any case): the file written is what its name says.
+pub fn check_extension(path: &Path, ext: &str, flag: &str) -> Result<(), Failure> {
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext)) {
+        Ok(())
+    } else {
+        Err(Failure::Input(format!(
+            "{flag} {} must end in .{ext} (it is written as {})",
+            path.display(),
+            ext.to_uppercase()
+        )))
+    }
 }
 
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
@@ -75,8 +92,10 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
             return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {e}")));
         }
     }
+    check_extension(args.out, "png", "--out")?;
     check_writable(args.out)?;
     if let Some(p) = args.hdr {
+        check_extension(p, "pfm", "--hdr")?;
         check_writable(p)?;
     }
     let scene = load_scene(args.scene)?;
@@ -114,11 +133,11 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let ldr = renderer.read_ldr().map_err(|e| Failure::Runtime(e.to_string()))?;
     eprintln!("sgltc: rendered in {:.2} s", start.elapsed().as_secs_f64());
     let rgb = image::DynamicImage::ImageRgba8(ldr).to_rgb8();
-    write_png_atomic(args.out, &rgb).map_err(|e| Failure::Input(e.to_string()))?;
+    write_png_atomic(args.out, &rgb).map_err(Failure::from)?;
     eprintln!("sgltc: wrote {}", args.out.display());
     if let Some(p) = args.hdr {
         let hdr = renderer.read_hdr().map_err(|e| Failure::Runtime(e.to_string()))?;
-        write_atomic(p, &hdr.to_pfm()).map_err(|e| Failure::Input(e.to_string()))?;
+        write_atomic(p, &hdr.to_pfm()).map_err(Failure::from)?;
         eprintln!("sgltc: wrote {}", p.display());
     }
     Ok(())

@@ -9,7 +9,7 @@ pub fn run(dir: &Path) -> Result<(), Failure> {
     std::fs::create_dir_all(dir).map_err(|e| Failure::Input(format!("cannot create {}: {e}", dir.display())))?;
     for (name, text) in default_scene::generate() {
         let path = dir.join(name);
-        write_atomic(&path, text.as_bytes()).map_err(|e| Failure::Input(e.to_string()))?;
+        write_atomic(&path, text.as_bytes()).map_err(Failure::from)?;
         eprintln!("wrote {}", path.display());
     }
     Ok(())

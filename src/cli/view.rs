@@ -29,8 +29,11 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     if (args.screenshot.is_some() || args.window_shot.is_some()) && args.frames.is_none() {
         return Err(Failure::Input("--screenshot and --window-shot need --frames N".into()));
     }
-    for p in [args.screenshot, args.window_shot].into_iter().flatten() {
-        check_writable(p)?;
+    for (p, flag) in [(args.screenshot, "--screenshot"), (args.window_shot, "--window-shot")] {
+        if let Some(p) = p {
+            super::render::check_extension(p, "png", flag)?;
+            check_writable(p)?;
+        }
     }
     let scene = match args.scene {
         Some(p) => Some(load_scene(Some(p))?),

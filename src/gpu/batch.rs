@@ -8,7 +8,7 @@ use super::tables::Tables;
 use super::{Gpu, GpuError};
 use crate::math::ggx_table::embedded_table;
 use crate::math::method::Method;
-use crate::math::polygon::Case;
+use crate::math::polygon::{oriented_directions, Case};
 use crate::math::sg_table::SgTable;
 use bytemuck::{Pod, Zeroable};
 use std::time::Duration;
@@ -26,7 +26,14 @@ pub const GGX_SHADERS: [ShaderSpec; 2] = [
 
 /// The batch shaders: for triangles (the renderer's case, whose small polygon arrays stay in
 /// registers), and for polygons of up to [`MAX_POLY_VERTS`] vertices.
-pub const SHADERS: [ShaderSpec; 2] = [ShaderSpec::with("batch", &[("MAX_POLY_VERTS", "3u")]), ShaderSpec::new("batch")];
+pub const SHADERS: [ShaderSpec; 2] = [
+    ShaderSpec::with("batch", &[("MAX_POLY_VERTS", "3u"), ("POLYGON_HOST_ORIENTED", "true")]),
+    ShaderSpec::with("batch", &[("POLYGON_HOST_ORIENTED", "true")]),
+];
+
+/// The λ the GPU integrators take: within it every method is finite and within 1e-4 of the
+/// lobe's total of the f64 one (`tests/fuzz_integrate.rs`); beyond it f32 under- or overflows.
+pub const LAMBDA_RANGE: (f64, f64) = (1e-6, 1e15);
 
 /// `BatchCase` of `wgsl/batch.wgsl`: one SG and where its polygon's vertices are.
 #[repr(C)]
@@ -90,8 +97,10 @@ impl BatchIntegrator {
 
     /// Evaluates every case with `method` on the GPU.
     ///
-    /// Vertices are sent as unit directions (computed in f64): the spherical polygon depends
-    /// on directions only, and this keeps points at any distance within f32 range.
+    /// Vertices are sent as unit directions, oriented counter-clockwise (both computed in
+    /// f64): the spherical polygon depends on directions only, this keeps points at any
+    /// distance within f32 range, and f32 need not decide a nearly flat polygon's winding.
+    /// A λ outside [`LAMBDA_RANGE`] is an error naming the case.
     pub fn run(&self, gpu: &Gpu, method: Method, cases: &[Case]) -> Result<BatchRun, GpuError> {
         let workgroup = self.shaders[0].0.reflection.workgroup_size(entry_point(method)).map_or(1, |w| w[0]);
         let max_cases = workgroup as usize * gpu.device.limits().max_compute_workgroups_per_dimension as usize;
@@ -107,16 +116,22 @@ impl BatchIntegrator {
                     c.vertices.len()
                 )));
             }
+            let (lo, hi) = LAMBDA_RANGE;
+            if !(lo..=hi).contains(&c.lambda) {
+                return Err(GpuError::Unsupported(format!(
+                    "case {i}: lambda {:e} is outside the GPU integrators' range [{lo:e}, {hi:e}]",
+                    c.lambda
+                )));
+            }
+            // Oriented in f64 (the shader trusts it: POLYGON_HOST_ORIENTED); none if degenerate.
+            let dirs = oriented_directions(&c.vertices);
             gpu_cases.push(GpuCase {
                 axis_lambda: [c.axis.x as f32, c.axis.y as f32, c.axis.z as f32, c.lambda as f32],
                 first_vertex: verts.len() as u32,
-                vertex_count: c.vertices.len() as u32,
+                vertex_count: dirs.len() as u32,
                 pad: [0; 2],
             });
-            for v in &c.vertices {
-                let u = (*v / v.abs().max_element()).normalize();
-                verts.push([u.x as f32, u.y as f32, u.z as f32, 0.0]);
-            }
+            verts.extend(dirs.iter().map(|u| [u.x as f32, u.y as f32, u.z as f32, 0.0]));
         }
         if gpu_cases.is_empty() {
             return Ok(BatchRun {

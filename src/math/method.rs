@@ -55,15 +55,25 @@ pub fn integrate(method: Method, case: &Case, table: &SgTable) -> f64 {
         return 0.0;
     }
     let lambda = case.lambda;
+    // The integral of a positive function over part of the sphere lies in [0, total]; the
+    // models (a fit, a quadrature) may stray past either end by their error.
+    raw(method, &poly, lambda, table).clamp(0.0, lobe_total(lambda))
+}
+
+/// The largest λ every method takes on the CPU: beyond it the edge series' `u0²` nears f64's
+/// range (and the lobe is narrower than 1e-50 rad anyway).
+pub const MAX_LAMBDA: f64 = 1e100;
+
+fn raw(method: Method, poly: &[glam::DVec3], lambda: f64, table: &SgTable) -> f64 {
     match method {
-        Method::Exact => exact::integral(&poly, lambda),
-        Method::Ltc => lobe_total(lambda) * ltc::clipped_integral(&poly, table.paper_a(lambda)),
+        Method::Exact => exact::integral(poly, lambda),
+        Method::Ltc => lobe_total(lambda) * ltc::clipped_integral(poly, table.paper_a(lambda)),
         Method::Taylor => {
             let p = table.taylor(lambda);
-            let e: [f64; TAYLOR_TERMS] = ltc::clipped_series(&poly, p.u0);
+            let e: [f64; TAYLOR_TERMS] = ltc::clipped_series(poly, p.u0);
             let mut v: f64 = (0..TAYLOR_TERMS).map(|k| p.w[k] * e[k]).sum();
             if p.solid_w != 0.0 || p.moment_w != 0.0 {
-                v += p.solid_w * broad::solid_angle(&poly) / (4.0 * PI) + p.moment_w * broad::first_moment(&poly) / PI;
+                v += p.solid_w * broad::solid_angle(poly) / (4.0 * PI) + p.moment_w * broad::first_moment(poly) / PI;
             }
             lobe_total(lambda) * v
         }

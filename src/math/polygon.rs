@@ -28,6 +28,8 @@ pub enum CaseError {
     NonFiniteLambda(f64),
     /// λ is zero or negative.
     NonPositiveLambda(f64),
+    /// λ is beyond [`super::method::MAX_LAMBDA`].
+    LambdaTooLarge(f64),
     /// The axis has a NaN or infinite component.
     NonFiniteAxis,
     /// The axis is the zero vector (or its length is not finite).
@@ -45,6 +47,9 @@ impl fmt::Display for CaseError {
         match self {
             CaseError::NonFiniteLambda(l) => write!(f, "lambda is not a finite number ({l})"),
             CaseError::NonPositiveLambda(l) => write!(f, "lambda must be > 0 (got {l})"),
+            CaseError::LambdaTooLarge(l) => {
+                write!(f, "lambda {l:e} is beyond {:e}, the largest the integrators take", super::method::MAX_LAMBDA)
+            }
             CaseError::NonFiniteAxis => write!(f, "axis has a NaN or infinite component"),
             CaseError::ZeroAxis => write!(f, "axis is the zero vector"),
             CaseError::TooFewVertices(n) => {
@@ -71,11 +76,15 @@ impl Case {
         if lambda <= 0.0 {
             return Err(CaseError::NonPositiveLambda(lambda));
         }
+        if lambda > super::method::MAX_LAMBDA {
+            return Err(CaseError::LambdaTooLarge(lambda));
+        }
         if !axis.is_finite() {
             return Err(CaseError::NonFiniteAxis);
         }
-        let len = axis.length();
-        if len == 0.0 || !len.is_finite() {
+        // Compared with zero, not by its length: |axis|² of 1e-170 underflows and of 1e308
+        // overflows, and both are valid axes.
+        if axis == DVec3::ZERO {
             return Err(CaseError::ZeroAxis);
         }
         if vertices.len() < 3 {
@@ -104,16 +113,22 @@ impl Case {
 
 /// See [`Case::local_polygon`].
 pub fn local_polygon(axis: DVec3, vertices: &[DVec3]) -> Vec<DVec3> {
-    let units: Vec<DVec3> = vertices.iter().map(|v| (*v / v.abs().max_element()).normalize()).collect();
+    oriented_directions(vertices).iter().map(|&u| frame::to_local(u, axis)).collect()
+}
+
+/// The polygon's unit directions in its own frame, counter-clockwise seen from outside the
+/// sphere, or none when its plane contains the shading point: decided in f64, so that the
+/// GPU batch, which gets these directions, need not decide it again in f32.
+pub fn oriented_directions(vertices: &[DVec3]) -> Vec<DVec3> {
+    // Each scaled by its largest component first, so that no length under- or overflows.
+    let mut units: Vec<DVec3> = vertices.iter().map(|v| (*v / v.abs().max_element()).normalize()).collect();
     match orientation(&units) {
         Orientation::Degenerate => Vec::new(),
-        o => {
-            let mut local: Vec<DVec3> = units.iter().map(|&u| frame::to_local(u, axis)).collect();
-            if o == Orientation::Clockwise {
-                local.reverse();
-            }
-            local
+        Orientation::Clockwise => {
+            units.reverse();
+            units
         }
+        Orientation::CounterClockwise => units,
     }
 }
 

@@ -20,6 +20,16 @@ pub enum RenderError {
         /// The largest side.
         max: u32,
     },
+    /// A buffer the request needs is larger than the device binds.
+    #[error("{what} would take {bytes} bytes; this device binds at most {limit} in one buffer")]
+    Budget {
+        /// Which buffer.
+        what: &'static str,
+        /// What it needs.
+        bytes: u64,
+        /// The device's limit.
+        limit: u64,
+    },
     /// More point lights than the shaders hold.
     #[error("the scene has {count} lights; the renderer takes at most {max}")]
     TooManyLights {
@@ -51,6 +61,9 @@ pub enum RenderError {
         /// Image height.
         height: u32,
     },
+    /// The scene (or a change to it) is not one the renderer can draw.
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
     /// One of the embedded tables does not load.
     #[error("embedded table: {0}")]
     Table(String),

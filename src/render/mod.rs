@@ -22,6 +22,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod budget;
 pub mod camera;
 pub mod error;
 pub mod frame;
@@ -31,7 +32,7 @@ pub mod output;
 pub mod passes;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod readback;
-mod resources;
+pub mod resources;
 pub mod settings;
 pub mod targets;
 
@@ -47,8 +48,7 @@ use crate::scene::{Camera, Material, PointLight, Scene};
 use gpu_scene::{UploadCounts, MAX_LIGHTS};
 use resources::Resources;
 
-/// Largest image side the renderer accepts.
-pub const MAX_SIZE: u32 = 8192;
+pub use budget::MAX_SIZE;
 
 /// What must be redone before the next image.
 #[derive(Clone, Copy, Debug)]
@@ -77,7 +77,8 @@ impl Renderer {
     /// `options.width` × `options.height`, with the embedded tables unless the options name
     /// others.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, options: RendererOptions) -> Result<Renderer, RenderError> {
-        check_size(device, options.width, options.height)?;
+        let pieces = options.scene.reflector_pieces() as u64;
+        budget::check(&device.limits(), options.width, options.height, pieces)?;
         let log = crate::gpu::errors::ErrorLog::default();
         let res = checked(device, &log, || Resources::new(device, queue, log.clone(), options))?;
         Ok(Renderer {
@@ -90,9 +91,15 @@ impl Renderer {
         })
     }
 
-    /// The scene as the renderer has it.
+    /// The scene as the renderer has it, in the caller's units.
     pub fn scene(&self) -> &Scene {
         &self.res.scene
+    }
+
+    /// The scene in the units the GPU works in ([`resources::unit_scale`]): what the f64
+    /// mirrors take, so that they see the numbers the shaders see.
+    pub fn gpu_units_scene(&self) -> Scene {
+        self.res.scene.scaled(self.res.unit)
     }
 
     /// Image width and height.
@@ -117,7 +124,7 @@ impl Renderer {
 
     /// New targets for another image size.
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
-        check_size(&self.res.device, width, height)?;
+        budget::check(&self.res.device.limits(), width, height, self.reflector_count() as u64)?;
         if (width, height) == self.size() {
             return Ok(());
         }
@@ -127,13 +134,15 @@ impl Renderer {
         Ok(())
     }
 
-    /// A new camera: the next frame redraws the G-buffer.
-    pub fn set_camera(&mut self, camera: Camera) {
+    /// A new camera (checked like a scene file's): the next frame redraws the G-buffer.
+    pub fn set_camera(&mut self, camera: Camera) -> Result<(), RenderError> {
         if camera != self.res.scene.camera {
+            self.res.scene.check_camera(&camera)?;
             self.res.scene.camera = camera;
             self.dirty.gbuffer = true;
             self.dirty.reference = true;
         }
+        Ok(())
     }
 
     /// New lights: uploads the light buffer only (no geometry).
@@ -141,8 +150,7 @@ impl Renderer {
         if lights.len() > MAX_LIGHTS {
             return Err(RenderError::TooManyLights { count: lights.len(), max: MAX_LIGHTS });
         }
-        self.res.gpu_scene.set_lights(&self.res.queue, &lights)?;
-        self.res.scene.lights = lights;
+        self.res.set_lights(lights)?;
         self.dirty.shadows = true;
         self.dirty.radiance = true;
         self.dirty.reference = true;
@@ -155,6 +163,7 @@ impl Renderer {
         if materials.len() != expected {
             return Err(RenderError::MaterialCount { expected, got: materials.len() });
         }
+        self.res.scene.check_materials(&materials)?;
         self.res.gpu_scene.set_materials(&self.res.queue, &materials);
         self.res.scene.materials = materials;
         self.dirty.radiance = true;
@@ -167,7 +176,18 @@ impl Renderer {
         if !(edge.is_finite() && edge > 0.0) {
             return Err(RenderError::ReflectorEdge(edge));
         }
-        self.res.scene.reflector_edge = edge;
+        let previous = std::mem::replace(&mut self.res.scene.reflector_edge, edge);
+        let (w, h) = self.size();
+        let fits = self
+            .res
+            .scene
+            .check_reflector_edge()
+            .map_err(RenderError::from)
+            .and_then(|_| budget::check(&self.res.device.limits(), w, h, self.res.scene.reflector_pieces() as u64));
+        if let Err(e) = fits {
+            self.res.scene.reflector_edge = previous;
+            return Err(e);
+        }
         self.checked(|r| r.res.set_reflectors())?;
         self.dirty.radiance = true;
         self.dirty.reference = true;
@@ -264,8 +284,7 @@ impl Renderer {
         // Culling bounds depend on the reflectors' radiance and on the G-buffer.
         self.dirty.cull |= self.dirty.radiance || self.dirty.gbuffer;
         if self.dirty.shadows {
-            let faces: Vec<_> = res.scene.lights.iter().map(|l| camera::cube_faces(l.position, res.extent)).collect();
-            res.shadow.encode(&res.queue, &mut encoder, &res.gpu_scene, &faces);
+            res.shadow.encode(&res.queue, &mut encoder, &res.gpu_scene, &res.shadow_faces());
             self.dirty.shadows = false;
         }
         if self.dirty.radiance {
@@ -307,12 +326,4 @@ impl Renderer {
         res.queue.submit([encoder.finish()]);
         Ok(())
     }
-}
-
-fn check_size(device: &wgpu::Device, width: u32, height: u32) -> Result<(), RenderError> {
-    let max = device.limits().max_texture_dimension_2d.min(MAX_SIZE);
-    if width == 0 || height == 0 || width > max || height > max {
-        return Err(RenderError::Size { width, height, max });
-    }
-    Ok(())
 }

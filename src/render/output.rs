@@ -2,20 +2,7 @@
 //! figures, and files written through a temporary file, so a failure never leaves a partial
 //! file. No GPU here (reading images back is `Renderer::read_hdr` and friends).
 
-use std::path::Path;
 use thiserror::Error;
-
-/// A file could not be written.
-#[derive(Debug, Error)]
-#[error("cannot write {path}: {cause}")]
-pub struct WriteError {
-    /// The file.
-    pub path: String,
-    /// Why, in words.
-    pub cause: String,
-    /// Whether the path itself is the problem (a missing directory), not the system.
-    pub bad_path: bool,
-}
 
 /// A PFM file could not be read.
 #[derive(Debug, Error, PartialEq)]
@@ -38,23 +25,7 @@ pub struct HdrImage {
     pub rgb: Vec<[f32; 3]>,
 }
 
-/// Writes `bytes` to `path` via a temporary file in the same directory.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    if !dir.is_dir() {
-        return Err(WriteError {
-            path: path.display().to_string(),
-            cause: format!("directory {} does not exist", dir.display()),
-            bad_path: true,
-        });
-    }
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path)).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        WriteError { path: path.display().to_string(), cause: e.to_string(), bad_path: false }
-    })
-}
+pub use crate::files::{write_atomic, WriteError};
 
 /// RMSE of `a − b` over every pixel and channel, and that RMSE relative to the RMS of `b`
 /// (the reference): the error figures of `sgltc compare`, the viewer and the tests.
@@ -113,8 +84,16 @@ impl HdrImage {
         if width == 0 || height == 0 {
             return Err(bad("zero size"));
         }
-        let n = width as usize * height as usize * 3;
-        let data = bytes.get(pos..pos + n * 4).ok_or_else(|| bad("fewer pixels than the header says"))?;
+        if !(scale.is_finite() && scale != 0.0) {
+            return Err(bad("the scale is zero or not finite"));
+        }
+        // Checked: a header may claim more pixels than any address space holds, and nothing
+        // is allocated before the file is known to hold them.
+        let n = (width as usize).checked_mul(height as usize).and_then(|p| p.checked_mul(3));
+        let data = n
+            .and_then(|n| n.checked_mul(4))
+            .and_then(|len| bytes.get(pos..pos.checked_add(len)?))
+            .ok_or_else(|| bad(&format!("the header says {width}x{height}, more pixels than the file holds")))?;
         let value = |i: usize| {
             let b = [data[4 * i], data[4 * i + 1], data[4 * i + 2], data[4 * i + 3]];
             if scale < 0.0 {

@@ -91,8 +91,8 @@ impl Renderer {
             .ok_or_else(|| GpuError::Readback("the display image has the wrong size".into()).into())
     }
 
-    /// The G-buffer at pixel `(x, y)`: world position, material index and normal, or `None`
-    /// for background.
+    /// The G-buffer at pixel `(x, y)`: world position (in GPU units, see
+    /// [`Renderer::gpu_units_scene`]), material index and normal, or `None` for background.
     pub fn read_gbuffer_pixel(&self, x: u32, y: u32) -> Result<Option<(glam::Vec3, usize, glam::Vec3)>, RenderError> {
         let (width, height) = self.size();
         if x >= width || y >= height {

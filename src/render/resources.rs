@@ -22,6 +22,14 @@ use crate::math::ggx_table::GgxTable;
 use crate::math::sg_table::SgTable;
 use crate::scene::Scene;
 
+/// The power of two `k` that brings a scene of diagonal `extent` to a diagonal in [1, 2):
+/// the renderer draws the scene scaled by `k` (lights by `k²`), so its image does not depend
+/// on the unit of length — a scene in millimetres or in light years draws the same — and every
+/// length is scaled exactly.
+pub fn unit_scale(extent: f32) -> f32 {
+    2f32.powi(-(extent.log2().floor() as i32))
+}
+
 /// What a [`super::Renderer`] is made of.
 #[derive(Clone, Debug)]
 pub struct RendererOptions {
@@ -50,8 +58,12 @@ pub(super) struct Resources {
     pub queue: wgpu::Queue,
     pub errors: ErrorLog,
     pub timestamps: bool,
+    /// The scene in the caller's units.
     pub scene: Scene,
-    /// Diagonal of the scene's bounds: sets near planes and the shadow bias.
+    /// GPU lengths are the scene's times this power of two ([`unit_scale`]).
+    pub unit: f32,
+    /// Diagonal of the scene's bounds in GPU units, in [1, 2): sets near planes and the
+    /// shadow bias.
     pub extent: f32,
     sets: SetLayouts,
     tables: Tables,
@@ -86,15 +98,17 @@ impl Resources {
         };
         let ggx = ggx_table.as_ref().unwrap_or_else(|| crate::math::ggx_table::embedded_table());
         let tables = Tables::new(device, &sets, &sg, ggx)?;
-        let gpu_scene = GpuScene::new(device, &scene)?;
-        let (lo, hi) = scene.bounds();
+        scene.validate("the scene")?;
+        let unit = unit_scale(scene.extent());
+        let gpu_scene = GpuScene::new(device, &scene.scaled(unit))?;
         let reflectors = gpu_scene.reflector_count;
         let mut res = Resources {
             device: device.clone(),
             queue: queue.clone(),
             errors,
             timestamps: device.features().contains(wgpu::Features::TIMESTAMP_QUERY),
-            extent: (hi - lo).length().max(1e-3),
+            extent: scene.extent() * unit,
+            unit,
             scene,
             frame: device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("frame"),
@@ -133,7 +147,8 @@ impl Resources {
 
     /// Re-subdivides and uploads the reflectors (after `scene.reflector_edge` changed).
     pub fn set_reflectors(&mut self) -> Result<(), RenderError> {
-        self.gpu_scene.set_reflectors(&self.device, &self.scene);
+        self.scene.check_reflector_edge()?;
+        self.gpu_scene.set_reflectors(&self.device, &self.scene.scaled(self.unit));
         let n = self.gpu_scene.reflector_count;
         self.tiles = Tiles::new(&self.device, self.targets.width, self.targets.height, n);
         self.receiver.set_reflector_count(&self.device, n);
@@ -173,6 +188,30 @@ impl Resources {
         Ok(())
     }
 
+    /// The camera in GPU units.
+    pub fn gpu_camera(&self) -> crate::scene::Camera {
+        let c = self.scene.camera;
+        crate::scene::Camera { eye: c.eye * self.unit, target: c.target * self.unit, ..c }
+    }
+
+    /// New lights, checked, uploaded in GPU units.
+    pub fn set_lights(&mut self, lights: Vec<crate::scene::PointLight>) -> Result<(), RenderError> {
+        self.scene.check_lights(&lights)?;
+        let k = self.unit;
+        let gpu: Vec<_> = lights
+            .iter()
+            .map(|l| crate::scene::PointLight { position: l.position * k, intensity: l.intensity * k * k, ..*l })
+            .collect();
+        self.gpu_scene.set_lights(&self.queue, &gpu)?;
+        self.scene.lights = lights;
+        Ok(())
+    }
+
+    /// The cube-map faces of every light, in GPU units.
+    pub fn shadow_faces(&self) -> Vec<[glam::Mat4; 6]> {
+        self.scene.lights.iter().map(|l| camera::cube_faces(l.position * self.unit, self.extent)).collect()
+    }
+
     /// The three sets' bind groups.
     pub fn set_groups(&self) -> SetGroups<'_> {
         SetGroups { groups: [Some(&self.tables.group), self.scene_group.as_ref(), self.derived_group.as_ref()] }
@@ -181,10 +220,11 @@ impl Resources {
     /// Writes the frame uniform for `settings`.
     pub fn write_frame(&self, settings: &Settings, reference_frames: u32) {
         let (w, h) = (self.targets.width, self.targets.height);
-        let view_proj = camera::view_proj(&self.scene.camera, w as f32 / h as f32, self.extent);
+        let cam = self.gpu_camera();
+        let view_proj = camera::view_proj(&cam, w as f32 / h as f32, self.extent);
         let inputs = FrameInputs {
             view_proj,
-            eye: self.scene.camera.eye,
+            eye: cam.eye,
             size: (w, h),
             light_count: self.gpu_scene.light_count,
             reflector_count: self.gpu_scene.reflector_count,

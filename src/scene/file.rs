@@ -116,7 +116,7 @@ pub fn assemble(
         return Err(SceneError::Invalid(format!("{label} contains no finite vertices")));
     }
     let centre = 0.5 * (lo + hi);
-    let diagonal = (hi - lo).length().max(1e-6);
+    let diagonal = (hi - lo).length();
     scene.camera = match desc.camera {
         Some(c) => Camera { eye: c.eye.into(), target: c.target.into(), up: c.up.into(), fov_y: c.fov_y },
         None => Camera { eye: centre + Vec3::new(0.0, 0.15, 1.2) * diagonal, target: centre, up: Vec3::Y, fov_y: 45.0 },

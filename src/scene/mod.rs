@@ -10,6 +10,7 @@ pub mod file;
 pub mod obj;
 pub mod subdivide;
 pub mod synthetic;
+pub mod triangulate;
 
 use glam::Vec3;
 
@@ -129,7 +130,50 @@ pub enum SceneError {
     NoReflectors(String),
 }
 
+/// Most reflector triangles a scene may have after subdivision: the radiance records
+/// (144 bytes each) then fill 72 MiB, within a 128 MiB storage binding.
+pub const MAX_REFLECTORS: u64 = 1 << 19;
+/// Largest `I · colour / extent²` of a light (radiance scale, unit-free): beyond it f32
+/// radiance sums could overflow.
+pub const MAX_LIGHT_SCALE: f32 = 1e20;
+
 impl Scene {
+    /// Reflector triangles after subdivision to `reflector_edge`, counted without subdividing.
+    pub fn reflector_pieces(&self) -> f64 {
+        let mut total = 0.0;
+        for mesh in self.meshes.iter().filter(|m| m.reflector) {
+            for t in mesh.indices.chunks_exact(3) {
+                let p = [0, 1, 2].map(|k| mesh.positions.get(t[k] as usize).copied().unwrap_or(Vec3::ZERO));
+                total += subdivide::pieces_per_side(p[0], p[1], p[2], self.reflector_edge).powi(2);
+            }
+        }
+        total
+    }
+
+    /// The diagonal of the bounds.
+    pub fn extent(&self) -> f32 {
+        let (lo, hi) = self.bounds();
+        (hi - lo).length()
+    }
+
+    /// The same scene with every length multiplied by `k` and light intensities by `k²`, so
+    /// that every radiance is unchanged: what the renderer draws is independent of the unit
+    /// of length. With `k` a power of two every length scales exactly.
+    pub fn scaled(&self, k: f32) -> Scene {
+        let mut s = self.clone();
+        for m in &mut s.meshes {
+            m.positions.iter_mut().for_each(|p| *p *= k);
+        }
+        s.camera.eye *= k;
+        s.camera.target *= k;
+        for l in &mut s.lights {
+            l.position *= k;
+            l.intensity *= k * k;
+        }
+        s.reflector_edge *= k;
+        s
+    }
+
     /// Axis-aligned bounds of all meshes.
     pub fn bounds(&self) -> (Vec3, Vec3) {
         let mut lo = Vec3::splat(f32::INFINITY);
@@ -155,41 +199,106 @@ impl Scene {
                     m.name
                 )));
             }
-            if let Some(i) = m.normals.iter().position(|p| !p.is_finite()) {
-                return Err(SceneError::Invalid(format!("mesh {:?}: normal {i} is NaN or infinite", m.name)));
+            if let Some(i) = m.normals.iter().position(|n| !n.is_finite() || n.length_squared() == 0.0) {
+                return Err(SceneError::Invalid(format!("mesh {:?}: normal {i} is zero, NaN or infinite", m.name)));
             }
             if m.indices.len() % 3 != 0 || m.indices.iter().any(|&i| i as usize >= m.positions.len()) {
                 return Err(SceneError::Invalid(format!("mesh {:?} has out-of-range triangle indices", m.name)));
             }
         }
-        for (i, mat) in self.materials.iter().enumerate() {
-            let ok = mat.albedo.is_finite() && mat.f0.is_finite() && mat.roughness.is_finite() && mat.roughness > 0.0;
-            if !ok {
-                return Err(SceneError::Invalid(format!(
-                    "material {i} ({:?}) has non-finite or zero-roughness values",
-                    mat.name
-                )));
-            }
-        }
+        self.check_materials(&self.materials)?;
         if self.meshes.iter().all(|m| m.indices.is_empty()) {
             return Err(SceneError::Invalid(format!("{source} contains no triangles")));
         }
         if !self.meshes.iter().any(|m| m.reflector && !m.indices.is_empty()) {
             return Err(SceneError::NoReflectors(source.to_string()));
         }
-        let c = &self.camera;
+        let extent = self.extent();
+        if !(extent.is_finite() && extent > 0.0) {
+            return Err(SceneError::Invalid(format!("{source}: the vertices span no space (extent {extent})")));
+        }
+        self.check_camera(&self.camera)?;
+        self.check_lights(&self.lights)?;
+        self.check_reflector_edge()
+    }
+
+    /// Materials as the renderer takes them: `Kd` and `Ks` in [0, 1], a positive roughness.
+    pub fn check_materials(&self, materials: &[Material]) -> Result<(), SceneError> {
+        for (i, mat) in materials.iter().enumerate() {
+            let unit = |v: Vec3| v.is_finite() && v.min_element() >= 0.0 && v.max_element() <= 1.0;
+            if !(unit(mat.albedo) && unit(mat.f0)) {
+                return Err(SceneError::Invalid(format!(
+                    "material {i} ({:?}): Kd {} and Ks {} must lie in [0, 1] (they are reflectances)",
+                    mat.name, mat.albedo, mat.f0
+                )));
+            }
+            if !(mat.roughness.is_finite() && mat.roughness > 0.0) {
+                return Err(SceneError::Invalid(format!(
+                    "material {i} ({:?}): roughness {} must be a positive number",
+                    mat.name, mat.roughness
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// A camera that can orient an image: finite, eye ≠ target, an `up` that is neither zero
+    /// nor parallel to the view, 0 < fov_y < 180.
+    pub fn check_camera(&self, c: &Camera) -> Result<(), SceneError> {
         if !(c.eye.is_finite() && c.target.is_finite() && c.up.is_finite() && c.fov_y > 0.0 && c.fov_y < 180.0)
             || (c.target - c.eye).length() == 0.0
         {
             return Err(SceneError::Invalid("camera needs finite eye/target/up, eye ≠ target, 0 < fov_y < 180".into()));
         }
-        for (i, l) in self.lights.iter().enumerate() {
-            if !(l.position.is_finite() && l.color.is_finite() && l.intensity.is_finite() && l.intensity >= 0.0) {
-                return Err(SceneError::Invalid(format!("light {i} has non-finite values or negative intensity")));
+        let view = (c.target - c.eye).as_dvec3().normalize();
+        let up = c.up.as_dvec3();
+        if up == glam::DVec3::ZERO || view.cross(up.normalize()).length() < 1e-6 {
+            return Err(SceneError::Invalid(format!(
+                "camera up {} is zero or parallel to the view direction {}: it cannot orient the image",
+                c.up, view
+            )));
+        }
+        Ok(())
+    }
+
+    /// Lights as the renderer takes them: finite, not negative, and within f32 radiance
+    /// ([`MAX_LIGHT_SCALE`] for `I · colour / extent²`, a unit-free scale).
+    pub fn check_lights(&self, lights: &[PointLight]) -> Result<(), SceneError> {
+        let extent = self.extent();
+        for (i, l) in lights.iter().enumerate() {
+            if !(l.position.is_finite() && l.color.is_finite() && l.intensity.is_finite()) {
+                return Err(SceneError::Invalid(format!("light {i} has non-finite values")));
+            }
+            if l.intensity < 0.0 || l.color.min_element() < 0.0 {
+                return Err(SceneError::Invalid(format!(
+                    "light {i}: intensity {} and colour {} must not be negative",
+                    l.intensity, l.color
+                )));
+            }
+            let scale = l.intensity as f64 * l.color.max_element() as f64 / (extent as f64).powi(2);
+            if scale > MAX_LIGHT_SCALE as f64 {
+                return Err(SceneError::Invalid(format!(
+                    "light {i}: intensity × colour / extent² = {scale:.3e} is beyond {MAX_LIGHT_SCALE:e} (f32 radiance)"
+                )));
             }
         }
-        if !(self.reflector_edge.is_finite() && self.reflector_edge > 0.0) {
-            return Err(SceneError::Invalid("reflector_edge must be a positive number".into()));
+        Ok(())
+    }
+
+    /// `reflector_edge` is a positive length that keeps the reflector count within
+    /// [`MAX_REFLECTORS`].
+    pub fn check_reflector_edge(&self) -> Result<(), SceneError> {
+        let e = self.reflector_edge;
+        if !(e.is_finite() && e > 0.0) {
+            return Err(SceneError::Invalid(format!("reflector_edge must be a positive number, got {e}")));
+        }
+        let pieces = self.reflector_pieces();
+        if pieces > MAX_REFLECTORS as f64 {
+            return Err(SceneError::Invalid(format!(
+                "reflector_edge {e} would split the reflectors into {pieces:.0} triangles; at most \
+                 {MAX_REFLECTORS} are allowed (a larger edge, about {:.3e}, fits)",
+                e as f64 * (pieces / MAX_REFLECTORS as f64).sqrt()
+            )));
         }
         Ok(())
     }

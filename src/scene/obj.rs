@@ -16,13 +16,18 @@ fn default_material() -> Material {
     Material { name: "default".into(), albedo: Vec3::splat(0.5), f0: Vec3::ZERO, roughness: 1.0 }
 }
 
+/// A text file; bytes that are not UTF-8 (a Latin-1 comment, a name from an old exporter)
+/// become U+FFFD instead of failing the whole file.
+pub fn read_text(path: &Path) -> std::io::Result<String> {
+    std::fs::read(path).map(|b| String::from_utf8_lossy(&b).into_owned())
+}
+
 /// Loads an OBJ file; its MTL files are read relative to it.
 pub fn load_file(path: &Path, reflectors: &[String]) -> Result<(Vec<Mesh>, Vec<Material>), SceneError> {
     let label = path.display().to_string();
-    let text =
-        std::fs::read_to_string(path).map_err(|e| SceneError::Read { path: label.clone(), cause: e.to_string() })?;
+    let text = read_text(path).map_err(|e| SceneError::Read { path: label.clone(), cause: e.to_string() })?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    load_text(&label, &text, &|name| std::fs::read_to_string(dir.join(name)), reflectors)
+    load_text(&label, &text, &|name| read_text(&dir.join(name)), reflectors)
 }
 
 /// Loads OBJ text whose MTL files come from `mtl(name)`; `label` names it in errors.
@@ -32,7 +37,8 @@ pub fn load_text(
     mtl: &dyn Fn(&str) -> std::io::Result<String>,
     reflectors: &[String],
 ) -> Result<(Vec<Mesh>, Vec<Material>), SceneError> {
-    let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+    // Faces as written: concave ones are triangulated here (tobj's fan would be wrong).
+    let options = tobj::LoadOptions { triangulate: false, single_index: true, ..Default::default() };
     let mtl_error = std::cell::RefCell::new(None);
     let (models, materials) = tobj::load_obj_buf(&mut BufReader::new(obj_text.as_bytes()), &options, |p| {
         let name = p.to_string_lossy().into_owned();
@@ -53,6 +59,17 @@ pub fn load_text(
     let default_index = out_materials.len();
     out_materials.push(default_material());
     let listed = |name: &str| reflectors.iter().any(|r| r == name);
+    for r in reflectors {
+        if !models.iter().any(|m| &m.name == r) && !out_materials.iter().any(|m| &m.name == r) {
+            let objects: Vec<&str> = models.iter().map(|m| m.name.as_str()).collect();
+            let names: Vec<&str> = out_materials.iter().map(|m| m.name.as_str()).filter(|n| *n != "default").collect();
+            return Err(SceneError::Invalid(format!(
+                "{label}: reflector {r:?} names no object or material (objects: {}; materials: {})",
+                objects.join(", "),
+                names.join(", ")
+            )));
+        }
+    }
     let mut meshes = Vec::new();
     for model in models {
         let m = &model.mesh;
@@ -64,18 +81,63 @@ pub fn load_text(
             });
         }
         let positions: Vec<Vec3> = m.positions.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])).collect();
+        let indices = triangles(&positions, &m.indices, &m.face_arities);
         let mat_name = out_materials[material].name.clone();
         let reflector =
             mat_name.to_ascii_lowercase().starts_with("reflector") || listed(&mat_name) || listed(&model.name);
         let mesh = if m.normals.len() == m.positions.len() && !m.normals.is_empty() {
             let normals = m.normals.chunks_exact(3).map(|n| Vec3::new(n[0], n[1], n[2]).normalize_or_zero()).collect();
-            Mesh { name: model.name.clone(), material, positions, normals, indices: m.indices.clone(), reflector }
+            let mut mesh = Mesh { name: model.name.clone(), material, positions, normals, indices, reflector };
+            repair_normals(&mut mesh);
+            mesh
         } else {
-            flat_mesh(&model.name, material, &positions, &m.indices, reflector)
+            flat_mesh(&model.name, material, &positions, &indices, reflector)
         };
         meshes.push(mesh);
     }
     Ok((meshes, out_materials))
+}
+
+/// Triangle indices of faces `indices` with `arities` vertices each (all triangles when
+/// `arities` is empty), polygons by ear clipping.
+fn triangles(positions: &[Vec3], indices: &[u32], arities: &[u32]) -> Vec<u32> {
+    if arities.is_empty() {
+        return indices.to_vec();
+    }
+    let mut out = Vec::with_capacity(indices.len() * 2);
+    let mut at = 0;
+    for &k in arities {
+        let face = &indices[at..(at + k as usize).min(indices.len())];
+        at += k as usize;
+        let points: Vec<Vec3> = face.iter().map(|&i| positions.get(i as usize).copied().unwrap_or(Vec3::NAN)).collect();
+        for t in super::triangulate::ear_clip(&points) {
+            out.extend(t.map(|j| face[j]));
+        }
+    }
+    out
+}
+
+/// Vertex normals the file gave as zero (or that normalise to nothing) become the area-weighted
+/// normal of the faces around the vertex, so that no pixel shades with a NaN normal.
+fn repair_normals(mesh: &mut Mesh) {
+    if mesh.normals.iter().all(|n| n.length_squared() > 0.0) {
+        return;
+    }
+    let mut face_normals = vec![Vec3::ZERO; mesh.normals.len()];
+    for t in mesh.indices.chunks_exact(3) {
+        let p = [0, 1, 2].map(|k| mesh.positions.get(t[k] as usize).copied().unwrap_or(Vec3::ZERO));
+        let n = (p[1] - p[0]).cross(p[2] - p[0]);
+        for &i in t {
+            if let Some(f) = face_normals.get_mut(i as usize) {
+                *f += n;
+            }
+        }
+    }
+    for (n, f) in mesh.normals.iter_mut().zip(face_normals) {
+        if n.length_squared() == 0.0 || !n.is_finite() {
+            *n = f.try_normalize().unwrap_or(Vec3::Z);
+        }
+    }
 }
 
 /// Without normals in the file, faces are flat: each triangle gets its own vertices.
@@ -120,6 +182,37 @@ fn convert_material(m: &tobj::Material) -> Result<Material, SceneError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn zero_normals_concave_faces_latin1_and_unknown_reflectors() {
+        // A zero `vn` becomes the face's normal.
+        let obj = "mtllib a.mtl\no wall\nusemtl reflector_red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn 0 0 1\nvn 0 0 1\nf 1//1 2//2 3//3\n";
+        let (meshes, _) = load_text("n.obj", obj, &|_| Ok(MTL.to_string()), &[]).unwrap();
+        assert!(meshes[0].normals.iter().all(|n| (*n - Vec3::Z).length() < 1e-6), "{:?}", meshes[0].normals);
+        // A concave hexagon (an L of area 3) is triangulated inside its outline.
+        let l = "o l\nusemtl reflector_red\nv 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 3 4 5 6 1 2\n";
+        let (meshes, _) = load_text("l.obj", l, &|_| Ok(MTL.to_string()), &[]).unwrap();
+        let m = &meshes[0];
+        let covered: f32 = m
+            .indices
+            .chunks_exact(3)
+            .map(|t| {
+                let p = [0, 1, 2].map(|k| m.positions[t[k] as usize]);
+                0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length()
+            })
+            .sum();
+        assert!((covered - 3.0).abs() < 1e-5, "covered {covered}");
+        // Bytes that are not UTF-8 in a comment do not fail the file.
+        let dir = std::env::temp_dir().join(format!("sgltc-latin1-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut bytes = b"# caf\xe9\no w\nusemtl reflector_x\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n".to_vec();
+        bytes.extend_from_slice(b"# \xff\n");
+        std::fs::write(dir.join("a.obj"), &bytes).unwrap();
+        assert!(load_file(&dir.join("a.obj"), &[]).is_ok());
+        // A reflector name that matches nothing is an error listing what there is.
+        let e = load_text("t.obj", obj, &|_| Ok(MTL.to_string()), &["walll".to_string()]).unwrap_err().to_string();
+        assert!(e.contains("\"walll\"") && e.contains("wall") && e.contains("reflector_red"), "{e}");
+    }
 
     const MTL: &str =
         "newmtl reflector_red\nKd 0.6 0.1 0.1\nKs 0.3 0.3 0.3\nPr 0.2\nnewmtl white\nKd 0.8 0.8 0.8\nNs 198\n";

@@ -3,11 +3,18 @@
 
 use glam::Vec3;
 
+/// Pieces per side, `n = ⌈longest edge / target⌉` (at least 1), in f64 so that a huge ratio
+/// is counted rather than wrapped; `subdivide` makes `n²` pieces.
+pub fn pieces_per_side(a: Vec3, b: Vec3, c: Vec3, target: f32) -> f64 {
+    let longest = (b - a).length().max((c - b).length()).max((a - c).length()) as f64;
+    (longest / target as f64).ceil().max(1.0)
+}
+
 /// Splits triangle `(a, b, c)` into `n²` similar triangles on a barycentric grid, with
-/// `n = ⌈longest edge / target⌉`: every piece keeps the original's shape.
+/// `n = ⌈longest edge / target⌉`: every piece keeps the original's shape. Callers check the
+/// count first ([`crate::scene::Scene::reflector_pieces`]).
 pub fn subdivide(a: Vec3, b: Vec3, c: Vec3, target: f32) -> Vec<[Vec3; 3]> {
-    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
-    let n = ((longest / target).ceil() as usize).clamp(1, 256);
+    let n = pieces_per_side(a, b, c, target) as usize;
     let p = |i: usize, j: usize| a + (b - a) * (i as f32 / n as f32) + (c - a) * (j as f32 / n as f32);
     let mut out = Vec::with_capacity(n * n);
     for j in 0..n {

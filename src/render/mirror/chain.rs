@@ -107,8 +107,8 @@ pub fn d(v: Vec3) -> DVec3 {
 }
 
 /// The mirror's indirect light at pixel `(px, py)` of what `renderer` last drew (its G-buffer
-/// read back) from the reflectors' `radiance` (e.g. [`super::radiance::all`]), or `None` on
-/// background.
+/// read back) from the reflectors' `radiance` (e.g. [`super::radiance::all`] of
+/// `renderer.gpu_units_scene()`), or `None` on background. Works in the renderer's GPU units.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn pixel(
     renderer: &crate::render::Renderer,
@@ -119,7 +119,7 @@ pub fn pixel(
     table: &SgTable,
 ) -> Result<Option<(DVec3, Vec<Term>)>, crate::render::RenderError> {
     let Some((p, m, n)) = renderer.read_gbuffer_pixel(px, py)? else { return Ok(None) };
-    let s = renderer.scene();
+    let s = &renderer.gpu_units_scene();
     let mat = &s.materials[m];
     let rec = Receiver {
         x: d(p),

@@ -1,0 +1,32 @@
+//! What a request costs on the GPU, checked against the device's limits before anything is
+//! allocated, so that a too-large image or scene is an error with the numbers in it rather
+//! than an allocation failure (or a wgpu validation error) halfway through.
+
+use super::gpu_scene::RADIANCE_STRIDE;
+use super::RenderError;
+
+/// Largest image side the renderer accepts.
+pub const MAX_SIZE: u32 = 8192;
+/// Bytes per pixel of the per-pixel storage buffers (each one `vec4f`: the receiver passes'
+/// sum, the reference's sum).
+const PIXEL_SUM_BYTES: u64 = 16;
+
+/// Checks an image of `width` × `height` and `reflectors` reflector triangles against
+/// `limits`: the texture size, and every storage buffer against the largest binding.
+pub fn check(limits: &wgpu::Limits, width: u32, height: u32, reflectors: u64) -> Result<(), RenderError> {
+    let max = limits.max_texture_dimension_2d.min(MAX_SIZE);
+    if width == 0 || height == 0 || width > max || height > max {
+        return Err(RenderError::Size { width, height, max });
+    }
+    let binding = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+    let pixels = width as u64 * height as u64;
+    let need = |what: &'static str, bytes: u64| {
+        if bytes > binding {
+            Err(RenderError::Budget { what, bytes, limit: binding })
+        } else {
+            Ok(())
+        }
+    };
+    need("the per-pixel sums (16 bytes a pixel)", pixels * PIXEL_SUM_BYTES)?;
+    need("the reflectors' radiance (144 bytes a triangle)", reflectors * RADIANCE_STRIDE)
+}

@@ -1,0 +1,57 @@
+//! The image does not depend on the unit of length: the default scene with every length
+//! multiplied by s and every light's intensity by s² (the same radiance) renders the same,
+//! from s = 1e-8 to 1e12. Before the renderer normalised lengths, 1e±8 drew black and 1e12
+//! NaN (fixed thresholds in scene units, f32 overflow).
+//!
+//! Tolerance: the golden images' (at most 0.5% of 8-bit pixels differ, none by more than 2
+//! levels), and relative RMSE ≤ 1e-4 of the linear image.
+
+mod common;
+use sgltc::render::{Mode, Output, Settings};
+use sgltc::scene::{default_scene, Scene};
+
+/// `scene` in another unit of length (written out here, not with `Scene::scaled`, so that the
+/// test does not lean on the code it checks).
+fn in_units(scene: &Scene, s: f32) -> Scene {
+    let mut out = scene.clone();
+    for m in &mut out.meshes {
+        for p in &mut m.positions {
+            *p *= s;
+        }
+    }
+    out.camera.eye *= s;
+    out.camera.target *= s;
+    for l in &mut out.lights {
+        l.position *= s;
+        l.intensity *= s * s;
+    }
+    out.reflector_edge *= s;
+    out
+}
+
+#[test]
+fn the_image_does_not_depend_on_the_unit_of_length() {
+    let gpu = common::gpu();
+    let base = default_scene::load().unwrap();
+    let (w, h) = (64, 48);
+    let render = |scene: Scene| {
+        let mut r = common::renderer(&gpu, scene, w, h);
+        let settings = Settings { mode: Mode::Taylor, output: Output::Full, ..Default::default() };
+        r.render(&settings).unwrap();
+        (r.read_hdr().unwrap(), image::DynamicImage::ImageRgba8(r.read_ldr().unwrap()).to_rgb8())
+    };
+    let (hdr0, ldr0) = render(base.clone());
+    for s in [1e-8f32, 1e-6, 1e6, 1e8, 1e12] {
+        let (hdr, ldr) = render(in_units(&base, s));
+        let rel = sgltc::render::output::rmse(&hdr.rgb, &hdr0.rgb).1;
+        let (mut differ, mut worst) = (0, 0);
+        for (p, q) in ldr.pixels().zip(ldr0.pixels()) {
+            let d = (0..3).map(|c| (p[c] as i32 - q[c] as i32).abs()).max().unwrap_or(0);
+            differ += (d > 0) as u32;
+            worst = worst.max(d);
+        }
+        eprintln!("scale {s:e}: relative RMSE {rel:.2e}, {differ} pixels differ, worst by {worst} levels");
+        assert!(rel <= 1e-4, "scale {s:e}: relative RMSE {rel}");
+        assert!(differ as f64 <= 0.005 * (w * h) as f64 && worst <= 2, "scale {s:e}: {differ} pixels, {worst} levels");
+    }
+}
