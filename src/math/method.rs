@@ -63,6 +63,9 @@ pub fn integrate(method: Method, case: &Case, table: &SgTable) -> f64 {
 /// The largest λ every method takes on the CPU: beyond it the edge series' `u0²` nears f64's
 /// range (and the lobe is narrower than 1e-50 rad anyway).
 pub const MAX_LAMBDA: f64 = 1e100;
+/// The smallest: below it the `taylor` series' recurrences overflow f64 (and the lobe is
+/// constant over the sphere to 1e-9 anyway).
+pub const MIN_LAMBDA: f64 = 1e-9;
 
 fn raw(method: Method, poly: &[glam::DVec3], lambda: f64, table: &SgTable) -> f64 {
     match method {

@@ -30,6 +30,8 @@ pub enum CaseError {
     NonPositiveLambda(f64),
     /// λ is beyond [`super::method::MAX_LAMBDA`].
     LambdaTooLarge(f64),
+    /// λ is below [`super::method::MIN_LAMBDA`].
+    LambdaTooSmall(f64),
     /// The axis has a NaN or infinite component.
     NonFiniteAxis,
     /// The axis is the zero vector (or its length is not finite).
@@ -49,6 +51,9 @@ impl fmt::Display for CaseError {
             CaseError::NonPositiveLambda(l) => write!(f, "lambda must be > 0 (got {l})"),
             CaseError::LambdaTooLarge(l) => {
                 write!(f, "lambda {l:e} is beyond {:e}, the largest the integrators take", super::method::MAX_LAMBDA)
+            }
+            CaseError::LambdaTooSmall(l) => {
+                write!(f, "lambda {l:e} is below {:e}, the smallest the integrators take", super::method::MIN_LAMBDA)
             }
             CaseError::NonFiniteAxis => write!(f, "axis has a NaN or infinite component"),
             CaseError::ZeroAxis => write!(f, "axis is the zero vector"),
@@ -78,6 +83,9 @@ impl Case {
         }
         if lambda > super::method::MAX_LAMBDA {
             return Err(CaseError::LambdaTooLarge(lambda));
+        }
+        if lambda < super::method::MIN_LAMBDA {
+            return Err(CaseError::LambdaTooSmall(lambda));
         }
         if !axis.is_finite() {
             return Err(CaseError::NonFiniteAxis);

@@ -43,7 +43,14 @@ pub fn load_text(
     let (models, materials) = tobj::load_obj_buf(&mut BufReader::new(obj_text.as_bytes()), &options, |p| {
         let name = p.to_string_lossy().into_owned();
         match mtl(&name) {
-            Ok(text) => tobj::load_mtl_buf(&mut BufReader::new(text.as_bytes())),
+            Ok(text) => match mtl_problem(&text) {
+                // tobj 4 panics on a colour line with fewer than three numbers.
+                Some(problem) => {
+                    *mtl_error.borrow_mut() = Some(format!("{name}: {problem}"));
+                    Err(tobj::LoadError::MaterialParseError)
+                }
+                None => tobj::load_mtl_buf(&mut BufReader::new(text.as_bytes())),
+            },
             Err(e) => {
                 *mtl_error.borrow_mut() = Some(format!("{name}: {e}"));
                 Err(tobj::LoadError::OpenFileFailed)
@@ -96,6 +103,17 @@ pub fn load_text(
         meshes.push(mesh);
     }
     Ok((meshes, out_materials))
+}
+
+/// The first colour line (`Ka`, `Kd`, `Ks`, `Ke`) without three numbers, if any.
+fn mtl_problem(text: &str) -> Option<String> {
+    text.lines().enumerate().find_map(|(i, line)| {
+        let mut words = line.split_whitespace();
+        let key = words.next()?;
+        let numbers = words.take(3).filter(|w| w.parse::<f32>().is_ok()).count();
+        (["Ka", "Kd", "Ks", "Ke"].contains(&key) && numbers < 3)
+            .then(|| format!("line {}: {key} needs three numbers ({line:?})", i + 1))
+    })
 }
 
 /// Triangle indices of faces `indices` with `arities` vertices each (all triangles when

@@ -1,0 +1,203 @@
+//! Property tests of the loaders (proptest, fixed seed, bounded counts): OBJ + MTL text and
+//! scene files built from their grammar with every kind of bad token mixed in, and PFM
+//! files from valid ones bent out of shape. No input may panic; every scene a loader accepts
+//! passes the renderer's validation, and a sample of them renders to finite pixels.
+//!
+//! Counts: `SGLTC_FUZZ_SCENES` (default 1000) scenes and as many PFM files; the maintainers'
+//! long run sets `SGLTC_FUZZ_SCENES=10000` (README).
+
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use sgltc::render::output::HdrImage;
+use sgltc::render::{Mode, Output, Settings};
+use sgltc::scene::{file, obj, Scene};
+
+mod common;
+
+fn count(default: u32) -> u32 {
+    std::env::var("SGLTC_FUZZ_SCENES").ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+}
+
+fn runner(cases: u32, seed: u8) -> TestRunner {
+    let config = Config { cases, failure_persistence: None, ..Config::default() };
+    TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]))
+}
+
+/// A number as an OBJ/MTL/JSON writer might put it, now and then a broken one.
+fn number() -> impl Strategy<Value = String> {
+    prop_oneof![
+        12 => (-2.0f64..2.0).prop_map(|x| format!("{x:.3}")),
+        12 => (0.0f64..1.0).prop_map(|x| format!("{x:.3}")),
+        2 => (-40.0f64..40.0).prop_map(|e| format!("{:e}", 10f64.powf(e))),
+        1 => Just("nan".to_string()),
+        1 => Just("inf".to_string()),
+        1 => Just("-1e39".to_string()),
+        1 => Just("1,5".to_string()),
+        1 => Just("".to_string()),
+    ]
+}
+
+fn obj_line() -> impl Strategy<Value = String> {
+    let idx = prop_oneof![8 => (1i32..9).prop_map(|i| i.to_string()), 1 => (-9i32..0).prop_map(|i| i.to_string()), 1 => Just("0".to_string()), 1 => Just("x".to_string())];
+    let corner = (idx.clone(), prop::option::of(idx.clone())).prop_map(|(v, n)| match n {
+        Some(n) => format!("{v}//{n}"),
+        None => v,
+    });
+    prop_oneof![
+        6 => (number(), number(), number()).prop_map(|(a, b, c)| format!("v {a} {b} {c}")),
+        2 => (number(), number(), number()).prop_map(|(a, b, c)| format!("vn {a} {b} {c}")),
+        5 => proptest::collection::vec(corner, 1..8).prop_map(|c| format!("f {}", c.join(" "))),
+        1 => prop_oneof![Just("reflector_a"), Just("plain"), Just("missing"), Just("")].prop_map(|m| format!("usemtl {m}")),
+        1 => prop_oneof![Just("o wall"), Just("g box"), Just("o")].prop_map(str::to_string),
+        1 => Just("mtllib m.mtl".to_string()),
+        1 => Just("mtllib gone.mtl".to_string()),
+        1 => proptest::collection::vec(any::<u8>(), 0..12).prop_map(|b| format!("# {}", String::from_utf8_lossy(&b))),
+        1 => "[ -~]{0,16}".prop_map(|s| s),
+    ]
+}
+
+fn mtl_text() -> impl Strategy<Value = String> {
+    let line = prop_oneof![
+        2 => (number(), number(), number()).prop_map(|(a, b, c)| format!("Kd {a} {b} {c}")),
+        2 => (number(), number(), number()).prop_map(|(a, b, c)| format!("Ks {a} {b} {c}")),
+        1 => number().prop_map(|n| format!("Ns {n}")),
+        1 => number().prop_map(|n| format!("Pr {n}")),
+        1 => (number(), number(), number()).prop_map(|(a, b, c)| format!("Ke {a} {b} {c}")),
+        1 => prop_oneof![Just("newmtl reflector_a"), Just("newmtl plain")].prop_map(str::to_string),
+    ];
+    proptest::collection::vec(line, 0..4)
+        .prop_map(|lines| format!("newmtl reflector_a\nKd 0.5 0.5 0.5\nKs 0.3 0.3 0.3\n{}\n", lines.join("\n")))
+}
+
+/// A plausible scene (a lit, glossy room corner) that the random lines then bend.
+const BASE_OBJ: &str =
+    "mtllib m.mtl\no wall\nusemtl reflector_a\nv -1 0 -1\nv 1 0 -1\nv 1 2 -1\nv -1 2 -1\nf 1 2 3 4\n\
+                        o floor\nusemtl plain\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 5 8 7 6\n";
+
+fn vec3() -> impl Strategy<Value = String> {
+    (number(), number(), number()).prop_map(|(a, b, c)| format!("[{a}, {b}, {c}]"))
+}
+
+fn scene_json() -> impl Strategy<Value = String> {
+    let light = (vec3(), vec3(), number())
+        .prop_map(|(p, c, i)| format!(r#"{{"position": {p}, "color": {c}, "intensity": {i}}}"#));
+    let parts = (
+        prop::option::weighted(
+            0.3,
+            (vec3(), vec3(), vec3(), number()).prop_map(|(e, t, u, f)| {
+                format!(r#""camera": {{"eye": {e}, "target": {t}, "up": {u}, "fov_y": {f}}}"#)
+            }),
+        ),
+        prop::option::weighted(
+            0.4,
+            proptest::collection::vec(light, 0..6).prop_map(|l| format!(r#""lights": [{}]"#, l.join(", "))),
+        ),
+        prop::option::weighted(0.3, number().prop_map(|e| format!(r#""reflector_edge": {e}"#))),
+        prop::option::weighted(
+            0.2,
+            prop_oneof![Just(r#""reflectors": ["wall"]"#), Just(r#""reflectors": ["nothing"]"#), Just(r#""extra": 1"#)],
+        ),
+    );
+    parts.prop_map(|(c, l, e, r)| {
+        let mut fields = vec![r#""obj": "room.obj""#.to_string()];
+        fields.extend([c, l, e, r.map(str::to_string)].into_iter().flatten());
+        format!("{{{}}}", fields.join(", "))
+    })
+}
+
+/// Loads like `sgltc render --scene room.json` does, from memory.
+fn load(obj_text: &str, mtl: &str, json: &str) -> Result<Scene, String> {
+    let desc: file::SceneFile = serde_json::from_str(json).map_err(|e| e.to_string())?;
+    let (meshes, materials) = obj::load_text(
+        "room.obj",
+        obj_text,
+        &|name| if name == "m.mtl" { Ok(mtl.to_string()) } else { Err(std::io::ErrorKind::NotFound.into()) },
+        &desc.reflectors,
+    )
+    .map_err(|e| e.to_string())?;
+    file::assemble("room.json", desc, meshes, materials).map_err(|e| e.to_string())
+}
+
+#[test]
+fn scene_files_never_panic_and_accepted_ones_render_finite_pixels() {
+    let strategy = (proptest::collection::vec(obj_line(), 0..8), mtl_text(), scene_json(), any::<bool>());
+    let (accepted, rejected) = (std::cell::Cell::new(0u32), std::cell::Cell::new(0u32));
+    let to_render: std::cell::RefCell<Vec<Scene>> = Default::default();
+    runner(count(1000), 31)
+        .run(&strategy, |(lines, mtl, json, keep_base)| {
+            let obj_text = if keep_base { format!("{BASE_OBJ}{}\n", lines.join("\n")) } else { lines.join("\n") };
+            match std::panic::catch_unwind(|| load(&obj_text, &mtl, &json)) {
+                Err(_) => return Err(TestCaseError::fail(format!("panicked on\n{obj_text}\n---\n{mtl}\n---\n{json}"))),
+                Ok(Err(message)) => {
+                    rejected.set(rejected.get() + 1);
+                    prop_assert!(!message.is_empty());
+                }
+                Ok(Ok(scene)) => {
+                    accepted.set(accepted.get() + 1);
+                    prop_assert!(
+                        scene.validate("again").is_ok(),
+                        "accepted but invalid: {:?}",
+                        scene.validate("again")
+                    );
+                    if to_render.borrow().len() < 12 {
+                        to_render.borrow_mut().push(scene);
+                    }
+                }
+            }
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (accepted, rejected) = (accepted.get(), rejected.get());
+    eprintln!("{accepted} scenes accepted, {rejected} rejected");
+    assert!(accepted >= 12 && rejected >= 12, "{accepted} accepted, {rejected} rejected: the generator is lopsided");
+    // Accepted scenes draw finite images: no NaN or infinite pixel in any mode.
+    let gpu = common::gpu();
+    for (k, scene) in to_render.into_inner().into_iter().enumerate() {
+        let mut r = common::renderer(&gpu, scene, 8, 6);
+        for mode in [Mode::Taylor, Mode::Exact, Mode::Reference] {
+            r.render_converged(&Settings { mode, output: Output::Full, ..Default::default() }, 16).unwrap();
+            let img = r.read_hdr().unwrap();
+            assert!(
+                img.rgb.iter().flatten().all(|c| c.is_finite() && *c >= 0.0),
+                "scene {k} {mode:?}: non-finite pixels"
+            );
+        }
+    }
+}
+
+#[test]
+fn pfm_files_never_panic() {
+    let base = {
+        let img = HdrImage { width: 3, height: 2, rgb: (0..6).map(|i| [i as f32, 0.5, 1.0]).collect() };
+        img.to_pfm()
+    };
+    let header = prop_oneof![
+        Just("PF\n3 2\n-1.0\n".to_string()),
+        ("[0-9]{1,11}", "[0-9]{1,11}").prop_map(|(w, h)| format!("PF\n{w} {h}\n-1.0\n")),
+        "(PF|Pf|P6)[ \n][0-9 x\n.-]{0,20}\n",
+        Just("PF\n2147483648 2147483648\n1.0\n".to_string()),
+        Just("PF\n3 2\nnan\n".to_string()),
+    ];
+    let strategy = (header, proptest::collection::vec(any::<u8>(), 0..64), 0usize..100, any::<u8>());
+    let ok = std::cell::Cell::new(0u32);
+    runner(count(1000), 41)
+        .run(&strategy, |(head, tail, flip_at, flip)| {
+            let mut bytes = head.into_bytes();
+            bytes.extend_from_slice(&base[base.len().min(12)..]);
+            bytes.extend_from_slice(&tail);
+            if let Some(b) = bytes.get_mut(flip_at) {
+                *b ^= flip;
+            }
+            match std::panic::catch_unwind(|| HdrImage::from_pfm(&bytes, "fuzz.pfm")) {
+                Err(_) => return Err(TestCaseError::fail(format!("panicked on {bytes:?}"))),
+                Ok(Ok(img)) => {
+                    ok.set(ok.get() + 1);
+                    prop_assert_eq!(img.rgb.len(), img.width as usize * img.height as usize);
+                }
+                Ok(Err(e)) => prop_assert!(e.to_string().contains("fuzz.pfm")),
+            }
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(ok.get() > 0, "no PFM was accepted: the generator never keeps a valid one");
+}
