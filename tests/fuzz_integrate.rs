@@ -110,7 +110,7 @@ fn valid_cases_are_finite_bounded_and_agree_across_backends() {
             let batch_index = seen.get() / cases.len().max(1);
             let json = cases_json(&cases);
             for backend in ["cpu", "gpu"] {
-                if backend == "gpu" && batch_index % 32 != 0 {
+                if backend == "gpu" && !batch_index.is_multiple_of(32) {
                     continue;
                 }
                 let (code, stdout, stderr) = run(backend, &json);
