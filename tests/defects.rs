@@ -64,14 +64,16 @@ fn integrate_never_prints_nan_and_says_what_each_backend_takes() {
     for m in ["exact", "ltc", "taylor"] {
         rejected(&["integrate", "--method", m], &case("1e160", "[0,0,1]", TRI), "case 0: lambda 1e160 is beyond", None);
     }
-    // The GPU printed NaN for λ ≥ 1e30 or ≤ 1e-39, and 0 from `exact` for λ ≤ 1e-15.
-    for l in ["1e-39", "1e-15", "1e30"] {
-        rejected(
-            &["integrate", "--method", "exact", "--backend", "gpu"],
-            &case(l, "[0,0,1]", TRI),
-            "outside the GPU integrators' range",
-            None,
-        );
+    // The GPU printed NaN for λ ≥ 1e30 or ≤ 1e-39, and 0 from `exact` for λ ≤ 1e-15: below
+    // 1e-9 no backend takes λ (taylor's series overflow f64 there), and the GPU's own range
+    // is narrower still.
+    for (l, why) in [
+        ("1e-39", "is below 1e-9"),
+        ("1e-15", "is below 1e-9"),
+        ("1e-7", "outside the GPU"),
+        ("1e30", "outside the GPU"),
+    ] {
+        rejected(&["integrate", "--method", "exact", "--backend", "gpu"], &case(l, "[0,0,1]", TRI), why, None);
     }
     // Within the ranges: finite on both backends, and the CPU is right at tiny λ.
     for l in ["1e-6", "1e15"] {
