@@ -8,7 +8,7 @@ WASM_BINDGEN_VERSION=0.2.130 # = the wasm-bindgen crate pinned in Cargo.toml
 target_dir="${CARGO_TARGET_DIR:-target}"
 
 if ! command -v wasm-bindgen >/dev/null; then
-  echo "build_web: wasm-bindgen not found; cargo install wasm-bindgen-cli --version $WASM_BINDGEN_VERSION (or bash scripts/setup.sh)" >&2
+  echo "build_web: wasm-bindgen not found; cargo install wasm-bindgen-cli --version $WASM_BINDGEN_VERSION (or bash scripts/setup.sh test)" >&2
   exit 1
 fi
 if ! wasm-bindgen --version | grep -q " $WASM_BINDGEN_VERSION"; then
@@ -16,7 +16,7 @@ if ! wasm-bindgen --version | grep -q " $WASM_BINDGEN_VERSION"; then
   exit 1
 fi
 if command -v rustup >/dev/null && ! rustup target list --installed | grep -q wasm32-unknown-unknown; then
-  echo "build_web: rustup target add wasm32-unknown-unknown (or bash scripts/setup.sh)" >&2
+  echo "build_web: rustup target add wasm32-unknown-unknown (or bash scripts/setup.sh test)" >&2
   exit 1
 fi
 

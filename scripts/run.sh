@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sgltc-xdg}"
 mkdir -p "$XDG_RUNTIME_DIR"
-bash scripts/setup.sh
+bash scripts/setup.sh main
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${SGLTC_HEADLESS:-}" ]; then
   cargo run --release -- view "$@"
 else

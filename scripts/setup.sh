@@ -1,19 +1,30 @@
 #!/usr/bin/env bash
-# Installs what sgltc needs on a fresh Debian/Ubuntu machine; safe to run again.
-# - lavapipe (software Vulkan) and EGL/GLES for llvmpipe: the adapter the tests run on;
-# - Xvfb for the native viewer test; rustfmt and clippy for the code checks;
-# - for the browser demo and its test: Chromium (Debian's), Node with npm, the wasm32 target,
-#   wasm-bindgen-cli 0.2.130 (= the wasm-bindgen crate in Cargo.lock), playwright-core (npm ci).
+# Installs what a job needs on a fresh Debian/Ubuntu machine; safe to run again.
+#   bash scripts/setup.sh main   the main job (scripts/run.sh): lavapipe (software Vulkan) and
+#                                EGL/GLES for llvmpipe, the adapter when there is no GPU; the
+#                                viewer uses the display it is started on.
+#   bash scripts/setup.sh test   the tests (scripts/test.sh): that, and Xvfb for the viewer test,
+#                                rustfmt and clippy for the code checks, and for the browser demo
+#                                Chromium (Debian's), Node with npm, the wasm32 target,
+#                                wasm-bindgen-cli 0.2.130 (= the wasm-bindgen crate in
+#                                Cargo.lock) and playwright-core.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+job="${1:-test}"
 
+packages=(mesa-vulkan-drivers libvulkan1 libegl1 libgles2 libegl-mesa0)
+if [ "$job" = test ]; then
+  packages+=(xvfb xauth)
+fi
 need=()
-for pkg in mesa-vulkan-drivers libvulkan1 libegl1 libgles2 libegl-mesa0 xvfb xauth; do
+for pkg in "${packages[@]}"; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
 done
-[ -x /usr/bin/chromium ] || need+=(chromium)
-command -v node >/dev/null || need+=(nodejs)
-command -v npm >/dev/null || need+=(npm)
+if [ "$job" = test ]; then
+  [ -x /usr/bin/chromium ] || need+=(chromium)
+  command -v node >/dev/null || need+=(nodejs)
+  command -v npm >/dev/null || need+=(npm)
+fi
 if [ ${#need[@]} -gt 0 ]; then
   SUDO=""
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
@@ -23,6 +34,7 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 
 command -v cargo >/dev/null || { echo "setup: cargo not found; install Rust from https://rustup.rs" >&2; exit 1; }
+[ "$job" = test ] || { echo "setup: done ($job)"; exit 0; }
 
 if command -v rustup >/dev/null; then
   for c in rustfmt clippy; do
@@ -43,4 +55,4 @@ if [ ! -f node_modules/playwright-core/package.json ]; then
   echo "setup: npm ci (playwright-core; it drives /usr/bin/chromium and downloads no browser)"
   npm ci --no-audit --no-fund
 fi
-echo "setup: done"
+echo "setup: done ($job)"

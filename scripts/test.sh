@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sgltc-xdg}"
 mkdir -p "$XDG_RUNTIME_DIR"
-bash scripts/setup.sh
+bash scripts/setup.sh test
 echo "test: cargo fmt --check"
 cargo fmt --all -- --check
 echo "test: clippy (warnings are errors)"

@@ -91,3 +91,30 @@ fn bad_input_is_reported_without_output() {
     fails(&["compare", &pfm, &pfm, "--out", o], "not a colour PFM", &png);
     fails(&["montage", "/no/such.png", "--out", o], "cannot read /no/such.png", &png);
 }
+
+#[test]
+fn hdr_output_as_openexr_holds_the_pfm_values() {
+    let dir = scratch("exr");
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    let (exr, pfm, png) = (dir.join("a.exr"), dir.join("a.pfm"), dir.join("a.png"));
+    for hdr in [&exr, &pfm] {
+        let out = sgltc(&["render", "--size", "24x18", "--output", "indirect", "--hdr", &s(hdr), "--out", &s(&png)]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    }
+    // Read with the exr crate itself, not with sgltc's reader.
+    let image = exr::prelude::read_first_rgba_layer_from_file(
+        &exr,
+        |size, _| (size.width(), vec![[0f32; 3]; size.width() * size.height()]),
+        |(w, px): &mut (usize, Vec<[f32; 3]>), at, (r, g, b, _a): (f32, f32, f32, f32)| px[at.y() * *w + at.x()] = [r, g, b],
+    )
+    .unwrap();
+    let (w, values) = image.layer_data.channel_data.pixels;
+    let reference = sgltc::render::output::HdrImage::from_pfm(&std::fs::read(&pfm).unwrap(), "a.pfm").unwrap();
+    assert_eq!((w as u32, values.len()), (reference.width, reference.rgb.len()));
+    assert_eq!(values, reference.rgb, "the EXR holds exactly the PFM's values");
+    assert!(values.iter().any(|p| p[0] > 0.0));
+    // `compare` reads both formats.
+    let out = sgltc(&["compare", &s(&exr), &s(&pfm), "--out", &s(&dir.join("e.png"))]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["rmse"], 0.0, "{v}");
+}

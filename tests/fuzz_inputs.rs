@@ -201,3 +201,27 @@ fn pfm_files_never_panic() {
         .unwrap_or_else(|e| panic!("{e}"));
     assert!(ok.get() > 0, "no PFM was accepted: the generator never keeps a valid one");
 }
+
+#[test]
+fn exr_files_never_panic() {
+    let img = HdrImage { width: 5, height: 3, rgb: (0..15).map(|i| [i as f32, 0.25, -1.0]).collect() };
+    let base = img.to_exr("base").unwrap();
+    assert_eq!(HdrImage::from_exr(&base, "base").unwrap(), img, "round trip");
+    let strategy = (proptest::collection::vec((0usize..base.len(), any::<u8>()), 0..8), 0usize..=base.len());
+    runner(count(1000), 51)
+        .run(&strategy, |(flips, cut)| {
+            let mut bytes = base[..cut].to_vec();
+            for (at, x) in flips {
+                if let Some(b) = bytes.get_mut(at) {
+                    *b ^= x;
+                }
+            }
+            match std::panic::catch_unwind(|| HdrImage::from_exr(&bytes, "fuzz.exr")) {
+                Err(_) => return Err(TestCaseError::fail(format!("panicked on {} bytes", bytes.len()))),
+                Ok(Ok(img)) => prop_assert_eq!(img.rgb.len(), img.width as usize * img.height as usize),
+                Ok(Err(e)) => prop_assert!(e.to_string().contains("fuzz.exr")),
+            }
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
+}

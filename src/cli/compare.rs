@@ -1,5 +1,5 @@
-//! `sgltc compare A.pfm B.pfm --out err.png`: the error image |a − b| with a colour map and
-//! a scale bar, and RMSE and relative RMSE (against B, the reference).
+//! `sgltc compare A B --out err.png` (each a PFM or an OpenEXR file): the error image |a − b|
+//! with a colour map and a scale bar, and RMSE and relative RMSE (against B, the reference).
 
 use super::Failure;
 use sgltc::plot::{write_png_atomic, Colormap, Heatmap};
@@ -13,7 +13,13 @@ pub fn rmse(a: &HdrImage, b: &HdrImage) -> (f64, f64) {
 
 fn load(path: &Path) -> Result<HdrImage, Failure> {
     let bytes = std::fs::read(path).map_err(|e| Failure::Input(format!("cannot read {}: {e}", path.display())))?;
-    let img = HdrImage::from_pfm(&bytes, &path.display().to_string()).map_err(|e| Failure::Input(e.to_string()))?;
+    let label = path.display().to_string();
+    // OpenEXR by its magic number, PFM otherwise.
+    let img = if bytes.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
+        HdrImage::from_exr(&bytes, &label).map_err(|e| Failure::Input(e.to_string()))?
+    } else {
+        HdrImage::from_pfm(&bytes, &label).map_err(|e| Failure::Input(e.to_string()))?
+    };
     if let Some(i) = img.rgb.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
         let (x, y) = (i as u32 % img.width, i as u32 / img.width);
         return Err(Failure::Input(format!("{}: pixel ({x}, {y}) is NaN or infinite", path.display())));

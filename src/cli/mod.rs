@@ -83,7 +83,7 @@ enum Command {
         spp: u32,
         #[arg(long, default_value_t = 1.0)]
         exposure: f32,
-        /// Also write linear radiance as PFM
+        /// Also write linear radiance: FILE.exr (OpenEXR, 32-bit float RGB) or FILE.pfm
         #[arg(long)]
         hdr: Option<PathBuf>,
         /// Per-tile culling of reflector triangles with budget ε (e.g. 0.001); off by default
@@ -93,7 +93,7 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// Error image |a − b| of two linear (PFM) renders, and their RMSE and relative RMSE
+    /// Error image |a − b| of two linear renders (PFM or OpenEXR), and their RMSE and relative RMSE
     Compare {
         a: PathBuf,
         /// The reference

@@ -68,9 +68,14 @@ pub fn check_writable(path: &Path) -> Result<(), Failure> {
     })
 }
 
+/// Whether `path` ends in `.ext` (any case).
+pub fn has_extension(path: &Path, ext: &str) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext))
+}
+
 /// `path` ends in `.ext` (any case): the file written is what its name says.
 pub fn check_extension(path: &Path, ext: &str, flag: &str) -> Result<(), Failure> {
-    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext)) {
+    if has_extension(path, ext) {
         Ok(())
     } else {
         Err(Failure::Input(format!(
@@ -95,7 +100,9 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     check_extension(args.out, "png", "--out")?;
     check_writable(args.out)?;
     if let Some(p) = args.hdr {
-        check_extension(p, "pfm", "--hdr")?;
+        if !has_extension(p, "exr") {
+            check_extension(p, "pfm", "--hdr")?;
+        }
         check_writable(p)?;
     }
     let scene = load_scene(args.scene)?;
@@ -137,7 +144,12 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     eprintln!("sgltc: wrote {}", args.out.display());
     if let Some(p) = args.hdr {
         let hdr = renderer.read_hdr().map_err(|e| Failure::Runtime(e.to_string()))?;
-        write_atomic(p, &hdr.to_pfm()).map_err(Failure::from)?;
+        let bytes = if has_extension(p, "exr") {
+            hdr.to_exr(&p.display().to_string()).map_err(|e| Failure::Runtime(e.to_string()))?
+        } else {
+            hdr.to_pfm()
+        };
+        write_atomic(p, &bytes).map_err(Failure::from)?;
         eprintln!("sgltc: wrote {}", p.display());
     }
     Ok(())

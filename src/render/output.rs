@@ -4,6 +4,22 @@
 
 use thiserror::Error;
 
+/// The most pixels an image file may have to be read (4096²): no render is larger (the
+/// renderer's per-pixel buffers stop well before), and a header claiming more is refused
+/// before anything is allocated.
+pub const MAX_READ_PIXELS: u64 = 1 << 24;
+
+/// An OpenEXR file could not be written or read.
+#[cfg(feature = "exr")]
+#[derive(Debug, Error)]
+#[error("{label}: OpenEXR: {cause}")]
+pub struct ExrError {
+    /// The file's name.
+    pub label: String,
+    /// The exr crate's reason.
+    pub cause: String,
+}
+
 /// A PFM file could not be read.
 #[derive(Debug, Error, PartialEq)]
 #[error("{label} is not a colour PFM file: {why}")]
@@ -40,6 +56,59 @@ pub fn rmse(a: &[[f32; 3]], b: &[[f32; 3]]) -> (f64, f64) {
     }
     let rmse = (se / n).sqrt();
     (rmse, if ss > 0.0 { rmse / (ss / n).sqrt() } else { f64::INFINITY })
+}
+
+#[cfg(feature = "exr")]
+impl HdrImage {
+    /// OpenEXR bytes: one layer of 32-bit float R, G, B, top row first.
+    pub fn to_exr(&self, label: &str) -> Result<Vec<u8>, ExrError> {
+        use exr::prelude::*;
+        let w = self.width as usize;
+        let channels = SpecificChannels::rgb(|Vec2(x, y): Vec2<usize>| {
+            let p = self.rgb[y * w + x];
+            (p[0], p[1], p[2])
+        });
+        let mut out = std::io::Cursor::new(Vec::new());
+        Image::from_channels((w, self.height as usize), channels)
+            .write()
+            .to_buffered(&mut out)
+            .map_err(|e| ExrError { label: label.to_string(), cause: e.to_string() })?;
+        Ok(out.into_inner())
+    }
+
+    /// Reads the first RGB(A) layer of an OpenEXR file (alpha ignored); `label` names it in
+    /// errors.
+    pub fn from_exr(bytes: &[u8], label: &str) -> Result<HdrImage, ExrError> {
+        use exr::prelude::*;
+        let fail = |e: exr::error::Error| ExrError { label: label.to_string(), cause: e.to_string() };
+        // The header first: a corrupt or hostile one may claim any size, and the pixels are
+        // allocated from it.
+        let meta = exr::meta::MetaData::read_from_buffered(bytes, false).map_err(fail)?;
+        for h in &meta.headers {
+            let pixels = h.layer_size.width() as u64 * h.layer_size.height() as u64;
+            if pixels > MAX_READ_PIXELS {
+                return Err(ExrError {
+                    label: label.to_string(),
+                    cause: format!("a layer of {}x{} pixels is more than the {MAX_READ_PIXELS} read", h.layer_size.width(), h.layer_size.height()),
+                });
+            }
+        }
+        let image = read()
+            .no_deep_data()
+            .largest_resolution_level()
+            .rgb_channels(
+                |size: Vec2<usize>, _: &RgbChannels| (size, vec![[0f32; 3]; size.width() * size.height()]),
+                |(size, px): &mut (Vec2<usize>, Vec<[f32; 3]>), at: Vec2<usize>, (r, g, b): (f32, f32, f32)| {
+                    px[at.y() * size.width() + at.x()] = [r, g, b];
+                },
+            )
+            .first_valid_layer()
+            .all_attributes()
+            .from_buffered(std::io::Cursor::new(bytes))
+            .map_err(fail)?;
+        let (size, rgb) = image.layer_data.channel_data.pixels;
+        Ok(HdrImage { width: size.width() as u32, height: size.height() as u32, rgb })
+    }
 }
 
 impl HdrImage {
