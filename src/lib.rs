@@ -60,6 +60,8 @@ pub mod gpu;
 pub mod math;
 #[cfg(feature = "plot")]
 pub mod plot;
+#[cfg(all(feature = "progress", not(target_arch = "wasm32")))]
+pub mod progress;
 #[cfg(feature = "gpu")]
 pub mod render;
 #[cfg(feature = "scene")]

@@ -105,7 +105,9 @@ fn hdr_output_as_openexr_holds_the_pfm_values() {
     let image = exr::prelude::read_first_rgba_layer_from_file(
         &exr,
         |size, _| (size.width(), vec![[0f32; 3]; size.width() * size.height()]),
-        |(w, px): &mut (usize, Vec<[f32; 3]>), at, (r, g, b, _a): (f32, f32, f32, f32)| px[at.y() * *w + at.x()] = [r, g, b],
+        |(w, px): &mut (usize, Vec<[f32; 3]>), at, (r, g, b, _a): (f32, f32, f32, f32)| {
+            px[at.y() * *w + at.x()] = [r, g, b]
+        },
     )
     .unwrap();
     let (w, values) = image.layer_data.channel_data.pixels;

@@ -4,6 +4,7 @@
 
 use sgltc::math::ggx_table::GgxTable;
 use sgltc::math::sg_table::SgTable;
+use sgltc::progress::Progress;
 use sgltc_fit::{ggx, paper, report, taylor};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -33,20 +34,29 @@ fn run(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("fit") => {
             let out = PathBuf::from(flag(args, "--out")?.unwrap_or_else(|| DEFAULT_TABLE.into()));
+            let bar = Progress::new(0, "λ samples");
             let table = sgltc_fit::fit_table(|done, total| {
-                if done % 16 == 0 || done == total {
-                    eprintln!("fit: {done}/{total} λ samples");
+                bar.set(done as u64, total as u64);
+                if done == 1 {
+                    bar.note(&format!("fit: {total} λ samples"));
                 }
             });
+            bar.finish();
             write_atomic(&out, table.to_json().as_bytes())?;
             eprintln!("fit: wrote {}", out.display());
             let ggx_out = PathBuf::from(flag(args, "--ggx-out")?.unwrap_or_else(|| DEFAULT_GGX_TABLE.into()));
             let start = std::time::Instant::now();
+            let bar = Progress::new(0, "GGX roughness rows");
             let ggx_table = ggx::fit_table(|done, total| {
-                if done % 4 == 0 || done == total {
-                    eprintln!("fit: {done}/{total} GGX roughness rows ({:.1} s)", start.elapsed().as_secs_f64());
+                bar.set(done as u64, total as u64);
+                if done % 8 == 0 || done == total {
+                    bar.note(&format!(
+                        "fit: {done}/{total} GGX roughness rows ({:.1} s)",
+                        start.elapsed().as_secs_f64()
+                    ));
                 }
             });
+            bar.finish();
             write_atomic(&ggx_out, ggx_table.to_json().as_bytes())?;
             eprintln!("fit: wrote {} in {:.1} s", ggx_out.display(), start.elapsed().as_secs_f64());
             Ok(())
@@ -138,7 +148,5 @@ fn ggx_report(table: &GgxTable, plots: Option<&std::path::Path>) -> Result<serde
 }
 
 fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), String> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, bytes).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, path).map_err(|e| format!("cannot rename to {}: {e}", path.display()))
+    sgltc::files::write_atomic(path, bytes).map_err(|e| e.to_string())
 }

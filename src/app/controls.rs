@@ -40,6 +40,9 @@ pub struct Controls {
     pub reference_cap: u32,
     /// λ of the lobe plot.
     pub plot_lambda: f64,
+    /// Show the image scaled to the viewport (else at one texel per physical pixel, smaller
+    /// only if it does not fit).
+    pub fit_to_view: bool,
     /// Per-tile culling of reflector triangles with this budget ε, or none.
     pub cull: Option<f32>,
 }
@@ -63,6 +66,7 @@ impl Controls {
             samples_per_frame: 16,
             reference_cap: 1024,
             plot_lambda: 10.0,
+            fit_to_view: false,
             cull: options.cull,
         };
         c.take_scene(scene);

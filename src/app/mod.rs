@@ -289,8 +289,9 @@ impl ViewerApp {
         scene_input::from_files(files)
     }
 
-    /// The image at its pixel size (smaller only if it does not fit), aligned to physical
-    /// pixels so that the screen shows exactly the rendered pixels; drags move the camera.
+    /// The image at its pixel size (smaller only if it does not fit) or, when asked, scaled to
+    /// the viewport; aligned to physical pixels so that at its size the screen shows exactly
+    /// the rendered pixels; drags move the camera.
     fn image(&mut self, ui: &mut egui::Ui) {
         self.status(ui);
         let Some(vp) = &mut self.viewport else {
@@ -303,7 +304,8 @@ impl ViewerApp {
         let ppp = ui.ctx().pixels_per_point();
         let (w, h) = vp.size();
         let full = egui::vec2(w as f32, h as f32) / ppp;
-        let scale = (avail.width() / full.x).min(avail.height() / full.y).clamp(0.05, 1.0);
+        let fits = (avail.width() / full.x).min(avail.height() / full.y);
+        let scale = if self.controls.fit_to_view { fits.max(0.05) } else { fits.clamp(0.05, 1.0) };
         let size = full * scale;
         let snap = |v: f32| (v * ppp).round() / ppp;
         let min = egui::pos2(

@@ -126,6 +126,9 @@ impl ViewerApp {
                 }
             });
             ui.end_row();
+            ui.label("");
+            ui.checkbox(&mut c.fit_to_view, "scale the image to the window");
+            ui.end_row();
             ui.label("culling");
             ui.horizontal(|ui| {
                 let mut on = c.cull.is_some();
@@ -167,7 +170,7 @@ impl ViewerApp {
                 let gpu = match t.gpu {
                     Some(g) => format!(" · GPU {:.1} ms", g * 1e3),
                     None if cfg!(target_arch = "wasm32") => " (submit → done)".to_string(),
-                    None => " (no GPU timestamps)".to_string(),
+                    None => " · GPU n/a (no timestamps)".to_string(),
                 };
                 let renders = if t.renders > 1 { format!(" ({} renders)", t.renders) } else { String::new() };
                 ui.label(format!("frame {:.1} ms{gpu}{renders}", t.wall * 1e3));

@@ -375,7 +375,8 @@ impl Viewport {
         let t = self.renderer.render_timed(settings)?;
         stats.renders += 1;
         stats.wall += t.wall.as_secs_f64();
-        if let Some(g) = t.gpu {
+        // A zero reading means the adapter's timestamps do not tick: shown as n/a.
+        if let Some(g) = t.gpu.filter(|g| !g.is_zero()) {
             stats.gpu = Some(stats.gpu.unwrap_or(0.0) + g.as_secs_f64());
         }
         Ok(())

@@ -10,6 +10,7 @@ use super::render::parse_size;
 use super::Failure;
 use sgltc::gpu::Gpu;
 use sgltc::plot::{write_png_atomic, LinePlot, Series};
+use sgltc::progress::Progress;
 use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
 use sgltc::scene::{default_scene, synthetic, Scene};
 use std::path::Path;
@@ -64,17 +65,20 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         sizes.push((1920, 1080));
     }
     let mut rows = Vec::new();
+    let counts: Vec<u32> = COUNTS.iter().copied().filter(|&n| n <= max_triangles).collect();
+    let bar = Progress::new((sizes.len() * (counts.len() + 1) * modes.len()) as u64, "scene × mode measurements");
     for &(w, h) in &sizes {
         let mut scenes: Vec<(String, Scene)> = vec![("default".into(), default_scene::load().map_err(fail)?)];
-        for &n in COUNTS.iter().filter(|&&n| n <= max_triangles) {
+        for &n in &counts {
             scenes.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7)));
         }
         for (name, scene) in scenes {
-            eprintln!("bench: {name} at {w}x{h} ...");
+            bar.note(&format!("bench: {name} at {w}x{h} ..."));
             let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h)).map_err(fail)?;
-            rows.extend(bench_scene(&gpu, &mut r, &name, frames, &modes, cull)?);
+            rows.extend(bench_scene(&gpu, &mut r, &name, frames, &modes, cull, &bar)?);
         }
     }
+    bar.finish();
     print_rows(&rows);
     let reference =
         if reference { reference_equal_error(&gpu, w.min(256), h.min(256))? } else { serde_json::Value::Null };
@@ -135,6 +139,7 @@ fn bench_scene(
     frames: usize,
     modes: &[Mode],
     eps: f32,
+    bar: &Progress,
 ) -> Result<Vec<Row>, Failure> {
     let n = r.reflector_count();
     let (w, h) = r.size();
@@ -147,7 +152,11 @@ fn bench_scene(
         let (culled_ms, culled) = timed_indirect(gpu, r, mode, Some(eps), frames)?;
         let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let error = super::compare::rmse(&culled, &full).1;
-        eprintln!("bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {error:.2e})", mode.name());
+        bar.note(&format!(
+            "bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {error:.2e})",
+            mode.name()
+        ));
+        bar.step();
         let all = (w * h) as f64 * n as f64;
         rows.push(Row {
             scene: name.into(),

@@ -127,16 +127,25 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     };
     renderer.render(&settings).map_err(|e| Failure::Runtime(e.to_string()))?;
     gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
-    while mode == Mode::Reference && output != Output::Direct && renderer.reference_samples() < args.spp {
-        eprintln!(
-            "sgltc: reference {}/{} samples per pixel ({:.1} s)",
-            renderer.reference_samples(),
-            args.spp,
-            start.elapsed().as_secs_f64()
-        );
+    let converging = mode == Mode::Reference && output != Output::Direct;
+    let bar = sgltc::progress::Progress::new(args.spp as u64, "samples per pixel");
+    let mut next_note = 1;
+    while converging && renderer.reference_samples() < args.spp {
+        let done = renderer.reference_samples();
+        bar.set(done as u64, args.spp as u64);
+        // A line at each doubling, for logs (the bar shows the rest).
+        if done >= next_note {
+            bar.note(&format!(
+                "sgltc: reference {done}/{} samples per pixel ({:.1} s)",
+                args.spp,
+                start.elapsed().as_secs_f64()
+            ));
+            next_note = done * 2;
+        }
         renderer.render(&settings).map_err(|e| Failure::Runtime(e.to_string()))?;
         gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
     }
+    bar.finish();
     let ldr = renderer.read_ldr().map_err(|e| Failure::Runtime(e.to_string()))?;
     eprintln!("sgltc: rendered in {:.2} s", start.elapsed().as_secs_f64());
     let rgb = image::DynamicImage::ImageRgba8(ldr).to_rgb8();

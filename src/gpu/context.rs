@@ -113,6 +113,8 @@ pub struct Timer {
     set: wgpu::QuerySet,
     resolve: wgpu::Buffer,
     readback: wgpu::Buffer,
+    // Read back natively only (the browser cannot block on the readback).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     period_ns: f64,
 }
 

@@ -89,7 +89,11 @@ impl HdrImage {
             if pixels > MAX_READ_PIXELS {
                 return Err(ExrError {
                     label: label.to_string(),
-                    cause: format!("a layer of {}x{} pixels is more than the {MAX_READ_PIXELS} read", h.layer_size.width(), h.layer_size.height()),
+                    cause: format!(
+                        "a layer of {}x{} pixels is more than the {MAX_READ_PIXELS} read",
+                        h.layer_size.width(),
+                        h.layer_size.height()
+                    ),
                 });
             }
         }

@@ -57,6 +57,8 @@ pub(super) struct Resources {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub errors: ErrorLog,
+    /// Whether the device has timestamp queries (timed frames are native only).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     pub timestamps: bool,
     /// The scene in the caller's units.
     pub scene: Scene,
