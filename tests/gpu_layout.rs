@@ -5,7 +5,7 @@
 use sgltc::gpu::reflect::Reflection;
 use sgltc::gpu::shader::ShaderSpec;
 use sgltc::render::frame::FrameUniform;
-use sgltc::render::gpu_scene::{GpuLight, GpuLobe, GpuMaterial, GpuRadiance, GpuReflector};
+use sgltc::render::gpu_scene::{GpuEmitterTriangle, GpuLight, GpuLobe, GpuMaterial, GpuRadiance, GpuReflector};
 
 /// `(size, [(field, offset)])` of a Rust struct.
 macro_rules! rust_layout {
@@ -60,9 +60,10 @@ fn host_structs_match_wgsl_layouts() {
             _pad
         }),
     );
-    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0 }));
+    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0, emission }));
     check(&scene, "Reflector", rust_layout!(GpuReflector { v0, v1, v2, normal_area }));
-    check(&scene, "Light", rust_layout!(GpuLight { position, intensity }));
+    check(&scene, "Light", rust_layout!(GpuLight { position, intensity, area }));
+    check(&scene, "EmitterTriangle", rust_layout!(GpuEmitterTriangle { v0, v1, v2 }));
     check(&scene, "Lobe", rust_layout!(GpuLobe { axis_sharpness, amplitude }));
     check(&scene, "ReflectorRadiance", rust_layout!(GpuRadiance { diffuse, lobes }));
     check(&scene, "Chunk", rust_layout!(sgltc::render::passes::receiver::ChunkRange { first, last }));

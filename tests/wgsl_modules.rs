@@ -71,7 +71,7 @@ fn every_module_is_used_by_some_shader() {
 fn constants_agree_with_rust() {
     use sgltc::render::{passes, Mode, Output};
     let receiver = Reflection::new(&passes::receiver::SHADERS[1].source().unwrap(), "receiver").unwrap();
-    let compose = Reflection::new(&ShaderSpec::new("compose").source().unwrap(), "compose").unwrap();
+    let compose = Reflection::new(&passes::compose::SHADER.source().unwrap(), "compose").unwrap();
     let batch = Reflection::new(&ShaderSpec::new("batch").source().unwrap(), "batch").unwrap();
     let mut checked = 0;
     let mut check = |r: &Reflection, name: &str, rust: f64| {
@@ -80,6 +80,7 @@ fn constants_agree_with_rust() {
     };
     check(&receiver, "MAX_LIGHTS", sgltc::render::gpu_scene::MAX_LIGHTS as f64);
     check(&receiver, "SHADOW_LAYERS", passes::shadow::SHADOW_LAYERS as f64);
+    check(&receiver, "MAX_EMITTER_TRIANGLES", sgltc::scene::MAX_EMITTER_TRIANGLES as f64);
     check(&receiver, "CULL_TILE", sgltc::render::CULL_TILE as f64);
     check(&receiver, "SG_TABLE_MAX_ENTRIES", sgltc::gpu::sg_table::MAX_ENTRIES as f64);
     check(&receiver, "GGX_TABLE_MAX_CELLS", sgltc::gpu::ggx_table::MAX_CELLS as f64);
@@ -97,7 +98,7 @@ fn constants_agree_with_rust() {
     }
     check(&compose, "INDIRECT_REFERENCE", 1.0);
     check(&batch, "MAX_POLY_VERTS", sgltc::gpu::batch::MAX_POLY_VERTS as f64);
-    assert_eq!(checked, 15);
+    assert_eq!(checked, 16);
 }
 
 #[test]

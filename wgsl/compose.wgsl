@@ -2,7 +2,7 @@
 // #import surface
 // #import direct
 //
-// The compose pass: direct lighting plus the interreflection — the receiver passes' sum, or
+// The compose pass: emission and direct lighting plus the interreflection — the receiver passes' sum, or
 // in reference mode the Monte Carlo running mean of reference_accumulate.wgsl — as linear
 // HDR radiance, by `frame.output`.
 
@@ -18,7 +18,7 @@ fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
     }
     var direct = vec3f(0.0);
     if (frame.output != OUTPUT_INDIRECT) {
-        direct = direct_light(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
+        direct = s.emission + direct_light(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
     }
     var indirect = vec3f(0.0);
     if (frame.output != OUTPUT_DIRECT) {

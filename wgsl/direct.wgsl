@@ -1,13 +1,21 @@
 // #import bindings/scene
 // #import brdf
 // #import shadow
+// #import frame
+// #import polygon_light
 //
-// Direct lighting of a surface point by the point lights, with shadows.
+// Direct lighting of a surface point by the lights, with shadows: point lights through the
+// true BRDF; area lights (emitting meshes) as uniform polygonal lights, exactly (the form
+// factor, the GGX LTC), shadowed by the cube map drawn from their centroid.
 
 fn direct_light(x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> vec3f {
     var sum = vec3f(0.0);
     for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
+        if (lights[i].area.x != 0u) {
+            sum += area_light(i, x, n, v, albedo, f0, alpha);
+            continue;
+        }
         let d = lp - x;
         let dist2 = max(dot(d, d), 1e-8);
         let l = d * inverseSqrt(dist2);
@@ -18,4 +26,23 @@ fn direct_light(x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f
         sum += vis * lights[i].intensity.rgb / dist2 * brdf_eval_cos(n, l, v, albedo, f0, alpha);
     }
     return sum;
+}
+
+// Area light i: Σ over its triangles of the uniform polygonal light they are.
+fn area_light(i: u32, x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> vec3f {
+    let light = lights[i];
+    let vis = shadow_visibility(i, light.position.xyz, x, n, frame.shadow_bias);
+    if (vis <= 0.0) {
+        return vec3f(0.0);
+    }
+    let o_local = frame_to_local(v, n);
+    let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    var sum = vec3f(0.0);
+    for (var t = light.area.y; t < light.area.y + light.area.z; t++) {
+        var q = emitter_polygon(t, x, n);
+        if (q.n >= 3u) {
+            sum += polygon_light(light.intensity.rgb, &q, o_local, albedo, f0, alpha, glossy);
+        }
+    }
+    return vis * sum;
 }

@@ -6,6 +6,7 @@
 // #import sg
 // #import sg_integrals
 // #import ggx_ltc
+// #import polygon_light
 // #import consts
 //
 // One-bounce interreflection at a receiver point from one reflector triangle: the SG chain
@@ -13,9 +14,9 @@
 // Mirrored in f64 by src/render/mirror/chain.rs.
 //
 // Per triangle T, the polygon T subtends is clipped to the receiver's hemisphere, then:
-// - T's diffuse radiance L_d is a uniform polygonal light: for the diffuse receiver, the
-//   exact Lambert form factor; for the glossy receiver, the GGX BRDF through its fitted LTC
-//   (Heitz et al. 2016, wgsl/ggx_ltc.wgsl) — no SG on this path;
+// - T's diffuse radiance L_d is a uniform polygonal light (polygon_light.wgsl): for the
+//   diffuse receiver, the exact Lambert form factor; for the glossy receiver, the GGX BRDF
+//   through its fitted LTC (Heitz et al. 2016, wgsl/ggx_ltc.wgsl) — no SG on this path;
 // - T's glossy radiance, one SG per light, times the receiver's lobe: for the diffuse
 //   receiver the clamped-cosine SG, for the glossy one the warped GGX lobe, whose smooth
 //   factor F G / (4 n·o) is taken at the lobe's axis. Each product is one SG, integrated
@@ -95,12 +96,8 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         return vec3f(0.0);
     }
     let rad = radiance[t];
-    // Diffuse part of T: exact form factor for the Lambert receiver, the GGX LTC for the
-    // glossy one.
-    var c = r.albedo * rad.diffuse.rgb * ltc_integral(&q, 1.0);
-    if (r.glossy) {
-        c += rad.diffuse.rgb * ggx_ltc_integral(&q, r.o_local, r.alpha, r.f0);
-    }
+    // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl).
+    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, r.albedo, r.f0, r.alpha, r.glossy);
     // Glossy part of T: light arriving along ω left T along -ω.
     for (var l = 0u; l < frame.light_count; l++) {
         let lobe = rad.lobes[l];

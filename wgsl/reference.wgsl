@@ -53,10 +53,14 @@ fn ref_sample_spherical_triangle(a: vec3f, b: vec3f, c: vec3f, area: f32, u1: f3
 
 // Radiance leaving reflector point y (normal nt, material m) toward direction -w:
 // its direct lighting through its true BRDF.
-fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material) -> vec3f {
+fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> vec3f {
     var ly = vec3f(0.0);
     for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
+        if (lights[i].area.x != 0u) {
+            ly += ref_area_light(i, y, nt, w, m, seed);
+            continue;
+        }
         let dl = lp - y;
         let dl2 = dot(dl, dl);
         let l = dl * inverseSqrt(dl2);
@@ -67,6 +71,45 @@ fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material) -> vec3f {
         ly += vis * lights[i].intensity.rgb / dl2 * brdf_eval_cos(nt, l, -w, m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w);
     }
     return ly;
+}
+
+// One sample of what area light i sends from y toward -w: a point on the light, its triangle
+// chosen by area, then uniform on it; shadowed like the SG chain (the cube map drawn from the
+// light's centroid).
+fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> vec3f {
+    let light = lights[i];
+    var total = 0.0;
+    for (var t = light.area.y; t < light.area.y + light.area.z; t++) {
+        let e = emitters[t];
+        total += 0.5 * length(cross(e.v1.xyz - e.v0.xyz, e.v2.xyz - e.v0.xyz));
+    }
+    let pick = ref_uniform(seed) * total;
+    let u1 = ref_uniform(seed);
+    let u2 = ref_uniform(seed);
+    var run = 0.0;
+    var chosen = light.area.y;
+    for (var t = light.area.y; t < light.area.y + light.area.z; t++) {
+        let e = emitters[t];
+        run += 0.5 * length(cross(e.v1.xyz - e.v0.xyz, e.v2.xyz - e.v0.xyz));
+        chosen = t;
+        if (run >= pick) {
+            break;
+        }
+    }
+    let e = emitters[chosen];
+    let r1 = sqrt(u1);
+    let p = e.v0.xyz * (1.0 - r1) + e.v1.xyz * (r1 * (1.0 - u2)) + e.v2.xyz * (r1 * u2);
+    let ne = normalize(cross(e.v1.xyz - e.v0.xyz, e.v2.xyz - e.v0.xyz));
+    let d = p - y;
+    let d2 = max(dot(d, d), 1e-12);
+    let l = d * inverseSqrt(d2);
+    let cos_e = -dot(ne, l);
+    if (dot(nt, l) <= 0.0 || cos_e <= 0.0) {
+        return vec3f(0.0);
+    }
+    let vis = shadow_visibility(i, light.position.xyz, y, nt, frame.shadow_bias);
+    let f = brdf_eval_cos(nt, l, -w, m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w);
+    return vis * light.intensity.rgb * f * (cos_e / d2 * total);
 }
 
 // One sample of the indirect radiance toward o at x. A triangle is chosen with probability
@@ -108,5 +151,5 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32
     if (dot(n, w) <= 0.0 || dot(nt, w) >= 0.0) {
         return vec3f(0.0);
     }
-    return ref_reflected(y, nt, w, m) * brdf_eval_cos(n, w, o, albedo, f0, alpha) * weight;
+    return ref_reflected(y, nt, w, m, seed) * brdf_eval_cos(n, w, o, albedo, f0, alpha) * weight;
 }

@@ -2,8 +2,10 @@
 // (src/render/gpu_scene.rs, src/render/frame.rs); tests/gpu_layout.rs compares naga's layout
 // of every struct with the Rust one, member by member.
 
-// Point lights the renderer takes (src/render/gpu_scene.rs `MAX_LIGHTS`).
+// Point and area lights the renderer takes (src/scene/mod.rs `MAX_LIGHTS`).
 const MAX_LIGHTS: u32 = 4u;
+// Triangles of all area lights together (src/scene/mod.rs `MAX_EMITTER_TRIANGLES`).
+const MAX_EMITTER_TRIANGLES: u32 = 64u;
 // Cube-map faces of all shadow maps.
 const SHADOW_LAYERS: u32 = 6u * MAX_LIGHTS;
 // Side of a culling tile in pixels (src/render/passes/cull.rs `CULL_TILE`).
@@ -21,6 +23,7 @@ const INDIRECT_REFERENCE: u32 = 1u; // the Monte Carlo reference's running mean
 struct Material {
     albedo_roughness: vec4f, // Kd, GGX α
     f0: vec4f,               // Ks
+    emission: vec4f,         // Ke
 }
 
 // A (subdivided) reflector triangle; v0.w is its material index, v1.w its area.
@@ -43,9 +46,20 @@ struct ReflectorRadiance {
     lobes: array<Lobe, MAX_LIGHTS>,
 }
 
+// A point light, or an area light: an emitting mesh whose triangles are
+// emitters[area.y .. area.y + area.z], lit as a uniform polygonal light and shadowed by the
+// cube map drawn from `position` (its centroid, lifted off the surface).
 struct Light {
     position: vec4f,
-    intensity: vec4f, // radiant intensity per channel (W/sr)
+    intensity: vec4f, // point: radiant intensity per channel (W/sr); area: emitted radiance
+    area: vec4u,      // (1 for an area light, first triangle, triangle count, 0)
+}
+
+// One triangle of an area light, counter-clockwise seen from the side that emits.
+struct EmitterTriangle {
+    v0: vec4f,
+    v1: vec4f,
+    v2: vec4f,
 }
 
 // What every pass of one frame shares (src/render/frame.rs `FrameUniform`).

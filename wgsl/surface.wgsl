@@ -10,6 +10,8 @@ struct Surface {
     albedo: vec3f,
     f0: vec3f,
     alpha: f32,
+    // Emitted radiance (an area light's own surface).
+    emission: vec3f,
     // Row-major pixel index into the per-pixel buffers.
     index: u32,
     background: bool,
@@ -19,9 +21,9 @@ fn surface_at(px: vec2i) -> Surface {
     let g = textureLoad(gbuffer_position, px, 0);
     let index = u32(px.y) * u32(frame.size.x) + u32(px.x);
     if (g.w < 0.0) {
-        return Surface(vec3f(0.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0), vec3f(0.0), 1.0, index, true);
+        return Surface(vec3f(0.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0, 0.0, 1.0), vec3f(0.0), vec3f(0.0), 1.0, vec3f(0.0), index, true);
     }
     let m = materials[u32(g.w)];
     let n = normalize(textureLoad(gbuffer_normal, px, 0).xyz);
-    return Surface(g.xyz, n, normalize(frame.eye - g.xyz), m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w, index, false);
+    return Surface(g.xyz, n, normalize(frame.eye - g.xyz), m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w, m.emission.rgb, index, false);
 }

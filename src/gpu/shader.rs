@@ -35,6 +35,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("shadow", include_str!("../../wgsl/shadow.wgsl")),
     ("direct", include_str!("../../wgsl/direct.wgsl")),
     ("surface", include_str!("../../wgsl/surface.wgsl")),
+    ("polygon_light", include_str!("../../wgsl/polygon_light.wgsl")),
     ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
     ("reference", include_str!("../../wgsl/reference.wgsl")),
     ("fullscreen", include_str!("../../wgsl/fullscreen.wgsl")),

@@ -8,8 +8,8 @@ use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
-/// Point lights the shaders hold (`MAX_LIGHTS` in `wgsl/scene_types.wgsl`).
-pub const MAX_LIGHTS: usize = 4;
+use crate::scene::AreaLight;
+pub use crate::scene::{MAX_EMITTER_TRIANGLES, MAX_LIGHTS};
 
 /// A receiver vertex (`VertexIn` of `wgsl/gbuffer.wgsl`; the shadow pass reads `position`).
 #[repr(C)]
@@ -45,16 +45,34 @@ pub struct GpuMaterial {
     pub albedo_roughness: [f32; 4],
     /// Ks.
     pub f0: [f32; 4],
+    /// Ke, the emitted radiance.
+    pub emission: [f32; 4],
 }
 
-/// `Light` of `wgsl/scene_types.wgsl`.
+/// `Light` of `wgsl/scene_types.wgsl`: a point light, or an area light (an emitting mesh).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct GpuLight {
-    /// Position (w = 1).
+    /// Point light: its position; area light: where its shadow map is drawn from (the
+    /// centroid, lifted off the surface). w = 1.
     pub position: [f32; 4],
-    /// Radiant intensity per channel (W/sr).
+    /// Point light: radiant intensity per channel (W/sr); area light: emitted radiance.
     pub intensity: [f32; 4],
+    /// `(is area light, first emitter triangle, triangle count, 0)`.
+    pub area: [u32; 4],
+}
+
+/// `EmitterTriangle` of `wgsl/scene_types.wgsl`: one triangle of an area light, wound
+/// counter-clockwise seen from the side that emits.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct GpuEmitterTriangle {
+    /// First vertex (w unused).
+    pub v0: [f32; 4],
+    /// Second vertex.
+    pub v1: [f32; 4],
+    /// Third vertex.
+    pub v2: [f32; 4],
 }
 
 /// `Lobe` of `wgsl/scene_types.wgsl`: one SG of a reflector's outgoing radiance.
@@ -113,8 +131,10 @@ pub struct GpuScene {
     pub radiance: wgpu::Buffer,
     /// [`GpuMaterial`]s.
     pub materials: wgpu::Buffer,
-    /// [`GpuLight`]s, [`MAX_LIGHTS`] of them.
+    /// [`GpuLight`]s, [`MAX_LIGHTS`] of them: the point lights, then the area lights.
     pub lights: wgpu::Buffer,
+    /// [`GpuEmitterTriangle`]s, [`MAX_EMITTER_TRIANGLES`] of them (a uniform).
+    pub emitters: wgpu::Buffer,
     /// Lights in use.
     pub light_count: u32,
     /// How often each buffer was written.
@@ -164,28 +184,65 @@ fn material_data(materials: &[Material]) -> Vec<GpuMaterial> {
         .map(|m| GpuMaterial {
             albedo_roughness: [m.albedo.x, m.albedo.y, m.albedo.z, m.roughness],
             f0: [m.f0.x, m.f0.y, m.f0.z, 0.0],
+            emission: [m.emission.x, m.emission.y, m.emission.z, 0.0],
         })
         .collect()
 }
 
-fn light_data(lights: &[PointLight]) -> Vec<GpuLight> {
-    let mut out: Vec<GpuLight> = lights
+/// How far an area light's shadow map is drawn from its surface, in units of the scene's extent
+/// (`render::resources` keeps the extent at about 1).
+pub const AREA_SHADOW_LIFT: f32 = 1e-3;
+
+/// Where area light `a`'s shadow map is drawn from: its centroid, lifted off the surface.
+pub fn area_shadow_origin(a: &AreaLight, extent: f32) -> Vec3 {
+    a.centroid + a.normal * AREA_SHADOW_LIFT * extent
+}
+
+fn light_data(points: &[PointLight], areas: &[AreaLight], extent: f32) -> Vec<GpuLight> {
+    let mut out: Vec<GpuLight> = points
         .iter()
         .map(|l| {
             let i = l.color * l.intensity;
-            GpuLight { position: [l.position.x, l.position.y, l.position.z, 1.0], intensity: [i.x, i.y, i.z, 0.0] }
+            GpuLight {
+                position: [l.position.x, l.position.y, l.position.z, 1.0],
+                intensity: [i.x, i.y, i.z, 0.0],
+                area: [0; 4],
+            }
         })
         .collect();
+    let mut first = 0u32;
+    for a in areas {
+        let p = area_shadow_origin(a, extent);
+        let le = a.radiance;
+        out.push(GpuLight {
+            position: [p.x, p.y, p.z, 1.0],
+            intensity: [le.x, le.y, le.z, 0.0],
+            area: [1, first, a.triangles.len() as u32, 0],
+        });
+        first += a.triangles.len() as u32;
+    }
     out.resize(MAX_LIGHTS, GpuLight::zeroed());
     out
 }
 
+fn emitter_data(areas: &[AreaLight]) -> Vec<GpuEmitterTriangle> {
+    let v = |p: Vec3| [p.x, p.y, p.z, 0.0];
+    let mut out: Vec<GpuEmitterTriangle> = areas
+        .iter()
+        .flat_map(|a| a.triangles.iter())
+        .map(|t| GpuEmitterTriangle { v0: v(t[0]), v1: v(t[1]), v2: v(t[2]) })
+        .collect();
+    out.resize(MAX_EMITTER_TRIANGLES, GpuEmitterTriangle::default());
+    out
+}
+
 impl GpuScene {
-    /// Uploads `scene`.
-    pub fn new(device: &wgpu::Device, scene: &Scene) -> Result<GpuScene, RenderError> {
-        if scene.lights.len() > MAX_LIGHTS {
-            return Err(RenderError::TooManyLights { count: scene.lights.len(), max: MAX_LIGHTS });
+    /// Uploads `scene` (in GPU units) with its area lights `areas`.
+    pub fn new(device: &wgpu::Device, scene: &Scene, areas: &[AreaLight]) -> Result<GpuScene, RenderError> {
+        if scene.lights.len() + areas.len() > MAX_LIGHTS {
+            return Err(RenderError::TooManyLights { count: scene.lights.len() + areas.len(), max: MAX_LIGHTS });
         }
+        let extent = scene.extent();
         let mut vertices = Vec::new();
         for mesh in &scene.meshes {
             for &i in &mesh.indices {
@@ -208,8 +265,13 @@ impl GpuScene {
             reflector_area: 0.0,
             radiance: storage(device, "radiance", &placeholder),
             materials: storage(device, "materials", bytemuck::cast_slice(&material_data(&scene.materials))),
-            lights: storage(device, "lights", bytemuck::cast_slice(&light_data(&scene.lights))),
-            light_count: scene.lights.len() as u32,
+            lights: storage(device, "lights", bytemuck::cast_slice(&light_data(&scene.lights, areas, extent))),
+            emitters: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("emitters"),
+                contents: bytemuck::cast_slice(&emitter_data(areas)),
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            }),
+            light_count: (scene.lights.len() + areas.len()) as u32,
             uploads: UploadCounts { geometry: 1, reflectors: 0, materials: 1, lights: 1 },
         };
         gs.set_reflectors(device, scene);
@@ -243,13 +305,21 @@ impl GpuScene {
         self.uploads.reflectors += 1;
     }
 
-    /// Rewrites the light buffer.
-    pub fn set_lights(&mut self, queue: &wgpu::Queue, lights: &[PointLight]) -> Result<(), RenderError> {
-        if lights.len() > MAX_LIGHTS {
-            return Err(RenderError::TooManyLights { count: lights.len(), max: MAX_LIGHTS });
+    /// Rewrites the light buffers: the point lights `lights` and the area lights `areas` (in
+    /// GPU units, in a scene of diagonal `extent`).
+    pub fn set_lights(
+        &mut self,
+        queue: &wgpu::Queue,
+        lights: &[PointLight],
+        areas: &[AreaLight],
+        extent: f32,
+    ) -> Result<(), RenderError> {
+        if lights.len() + areas.len() > MAX_LIGHTS {
+            return Err(RenderError::TooManyLights { count: lights.len() + areas.len(), max: MAX_LIGHTS });
         }
-        queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(&light_data(lights)));
-        self.light_count = lights.len() as u32;
+        queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(&light_data(lights, areas, extent)));
+        queue.write_buffer(&self.emitters, 0, bytemuck::cast_slice(&emitter_data(areas)));
+        self.light_count = (lights.len() + areas.len()) as u32;
         self.uploads.lights += 1;
         Ok(())
     }

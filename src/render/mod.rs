@@ -163,9 +163,7 @@ impl Renderer {
         if materials.len() != expected {
             return Err(RenderError::MaterialCount { expected, got: materials.len() });
         }
-        self.res.scene.check_materials(&materials)?;
-        self.res.gpu_scene.set_materials(&self.res.queue, &materials);
-        self.res.scene.materials = materials;
+        self.dirty.shadows |= self.res.set_materials(materials)?;
         self.dirty.radiance = true;
         self.dirty.reference = true;
         Ok(())

@@ -20,7 +20,7 @@ use crate::gpu::errors::ErrorLog;
 use crate::gpu::tables::Tables;
 use crate::math::ggx_table::GgxTable;
 use crate::math::sg_table::SgTable;
-use crate::scene::Scene;
+use crate::scene::{AreaLight, Scene};
 
 /// The power of two `k` that brings a scene of diagonal `extent` to a diagonal in [1, 2):
 /// the renderer draws the scene scaled by `k` (lights by `k²`), so its image does not depend
@@ -67,6 +67,8 @@ pub(super) struct Resources {
     /// Diagonal of the scene's bounds in GPU units, in [1, 2): sets near planes and the
     /// shadow bias.
     pub extent: f32,
+    /// The emitting meshes, in GPU units (the lights after the point lights).
+    pub area_lights: Vec<AreaLight>,
     sets: SetLayouts,
     tables: Tables,
     frame: wgpu::Buffer,
@@ -102,7 +104,9 @@ impl Resources {
         let tables = Tables::new(device, &sets, &sg, ggx)?;
         scene.validate("the scene")?;
         let unit = unit_scale(scene.extent());
-        let gpu_scene = GpuScene::new(device, &scene.scaled(unit))?;
+        let scaled = scene.scaled(unit);
+        let area_lights = scaled.area_lights();
+        let gpu_scene = GpuScene::new(device, &scaled, &area_lights)?;
         let reflectors = gpu_scene.reflector_count;
         let mut res = Resources {
             device: device.clone(),
@@ -111,6 +115,7 @@ impl Resources {
             timestamps: device.features().contains(wgpu::Features::TIMESTAMP_QUERY),
             extent: scene.extent() * unit,
             unit,
+            area_lights,
             scene,
             frame: device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("frame"),
@@ -172,6 +177,7 @@ impl Resources {
                 ("shadow_maps", R::TextureView(&self.shadow.array)),
                 ("shadow_sampler", R::Sampler(&self.shadow.sampler)),
                 ("shadow_matrices", self.shadow.matrices.as_entire_binding()),
+                ("emitters", scene.emitters.as_entire_binding()),
             ],
         )?);
         self.derived_group = Some(self.sets.sets[2].bind(
@@ -204,14 +210,36 @@ impl Resources {
             .iter()
             .map(|l| crate::scene::PointLight { position: l.position * k, intensity: l.intensity * k * k, ..*l })
             .collect();
-        self.gpu_scene.set_lights(&self.queue, &gpu)?;
+        self.gpu_scene.set_lights(&self.queue, &gpu, &self.area_lights, self.extent)?;
         self.scene.lights = lights;
         Ok(())
     }
 
-    /// The cube-map faces of every light, in GPU units.
+    /// New materials (same count): their buffer, and the area lights, whose radiance they
+    /// give. Returns whether the set of lights changed (an emitter switched on or off), which
+    /// the shadow maps must follow.
+    pub fn set_materials(&mut self, materials: Vec<crate::scene::Material>) -> Result<bool, RenderError> {
+        self.scene.check_materials(&materials)?;
+        let previous = std::mem::replace(&mut self.scene.materials, materials);
+        if let Err(e) = self.scene.check_lights(&self.scene.lights) {
+            self.scene.materials = previous;
+            return Err(e.into());
+        }
+        let areas: Vec<AreaLight> = self.scene.area_lights().iter().map(|a| a.scaled(self.unit)).collect();
+        let changed = areas.len() != self.area_lights.len();
+        self.area_lights = areas;
+        self.gpu_scene.set_materials(&self.queue, &self.scene.materials);
+        let lights = self.scene.lights.clone();
+        self.set_lights(lights)?;
+        Ok(changed)
+    }
+
+    /// The cube-map faces of every light, in GPU units: point lights, then area lights (from
+    /// their lifted centroids).
     pub fn shadow_faces(&self) -> Vec<[glam::Mat4; 6]> {
-        self.scene.lights.iter().map(|l| camera::cube_faces(l.position * self.unit, self.extent)).collect()
+        let points = self.scene.lights.iter().map(|l| l.position * self.unit);
+        let areas = self.area_lights.iter().map(|a| crate::render::gpu_scene::area_shadow_origin(a, self.extent));
+        points.chain(areas).map(|p| camera::cube_faces(p, self.extent)).collect()
     }
 
     /// The three sets' bind groups.

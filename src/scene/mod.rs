@@ -25,6 +25,42 @@ pub struct Material {
     pub f0: Vec3,
     /// GGX α: MTL `Pr` when present, else `√(2/(Ns + 2))`.
     pub roughness: f32,
+    /// Emitted radiance (MTL `Ke`, linear RGB): a mesh of a material that emits is an area light.
+    pub emission: Vec3,
+}
+
+/// Point and area lights together the shaders hold (`MAX_LIGHTS` in `wgsl/scene_types.wgsl`).
+pub const MAX_LIGHTS: usize = 4;
+/// Triangles all area lights together may have (`MAX_EMITTER_TRIANGLES` in WGSL).
+pub const MAX_EMITTER_TRIANGLES: usize = 64;
+
+/// A mesh that emits: a uniform, one-sided (Lambertian) polygonal light. Its triangles are
+/// wound counter-clockwise seen from the side its normals face, which is the side that emits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AreaLight {
+    /// The mesh's triangles.
+    pub triangles: Vec<[Vec3; 3]>,
+    /// Emitted radiance (linear RGB).
+    pub radiance: Vec3,
+    /// Area-weighted centroid: where its shadow map is drawn from.
+    pub centroid: Vec3,
+    /// Area-weighted unit normal (the emitting side).
+    pub normal: Vec3,
+    /// Total area.
+    pub area: f32,
+}
+
+impl AreaLight {
+    /// The light with every length multiplied by `k` (its radiance, a unit-free quantity,
+    /// unchanged), as [`Scene::scaled`] scales its mesh.
+    pub fn scaled(&self, k: f32) -> AreaLight {
+        AreaLight {
+            triangles: self.triangles.iter().map(|t| t.map(|v| v * k)).collect(),
+            centroid: self.centroid * k,
+            area: self.area * k * k,
+            ..self.clone()
+        }
+    }
 }
 
 /// A triangle mesh with per-vertex normals; every mesh is a receiver, some are reflectors.
@@ -150,6 +186,47 @@ impl Scene {
         total
     }
 
+    /// The meshes whose material emits, as area lights (after the point lights in the
+    /// renderer's light list).
+    pub fn area_lights(&self) -> Vec<AreaLight> {
+        let mut out = Vec::new();
+        for mesh in &self.meshes {
+            let Some(m) = self.materials.get(mesh.material) else { continue };
+            if m.emission.max_element() <= 0.0 {
+                continue;
+            }
+            let mut light = AreaLight {
+                triangles: Vec::new(),
+                radiance: m.emission,
+                centroid: Vec3::ZERO,
+                normal: Vec3::ZERO,
+                area: 0.0,
+            };
+            for t in mesh.indices.chunks_exact(3) {
+                let at = |k: usize| mesh.positions.get(t[k] as usize).copied().unwrap_or(Vec3::ZERO);
+                let vn: Vec3 = (0..3).map(|k| mesh.normals.get(t[k] as usize).copied().unwrap_or(Vec3::ZERO)).sum();
+                let (a, b, c) = (at(0), at(1), at(2));
+                let cross = (b - a).cross(c - a);
+                let area = 0.5 * cross.length();
+                if !(area > 0.0 && area.is_finite()) {
+                    continue;
+                }
+                let tri = if cross.dot(vn) < 0.0 { [a, c, b] } else { [a, b, c] };
+                let n = (tri[1] - tri[0]).cross(tri[2] - tri[0]);
+                light.centroid += area * (a + b + c) / 3.0;
+                light.normal += n;
+                light.area += area;
+                light.triangles.push(tri);
+            }
+            if light.area > 0.0 {
+                light.centroid /= light.area;
+                light.normal = light.normal.normalize_or(Vec3::Z);
+                out.push(light);
+            }
+        }
+        out
+    }
+
     /// The diagonal of the bounds.
     pub fn extent(&self) -> f32 {
         let (lo, hi) = self.bounds();
@@ -232,6 +309,15 @@ impl Scene {
                     mat.name, mat.albedo, mat.f0
                 )));
             }
+            if !(mat.emission.is_finite()
+                && mat.emission.min_element() >= 0.0
+                && mat.emission.max_element() <= MAX_LIGHT_SCALE)
+            {
+                return Err(SceneError::Invalid(format!(
+                    "material {i} ({:?}): emission Ke {} must be finite, not negative and at most {MAX_LIGHT_SCALE:e}",
+                    mat.name, mat.emission
+                )));
+            }
             if !(mat.roughness.is_finite() && mat.roughness > 0.0) {
                 return Err(SceneError::Invalid(format!(
                     "material {i} ({:?}): roughness {} must be a positive number",
@@ -262,9 +348,24 @@ impl Scene {
     }
 
     /// Lights as the renderer takes them: finite, not negative, and within f32 radiance
-    /// ([`MAX_LIGHT_SCALE`] for `I · colour / extent²`, a unit-free scale).
+    /// ([`MAX_LIGHT_SCALE`] for `I · colour / extent²`, a unit-free scale); with the area
+    /// lights, at most [`MAX_LIGHTS`].
     pub fn check_lights(&self, lights: &[PointLight]) -> Result<(), SceneError> {
         let extent = self.extent();
+        let areas = self.area_lights();
+        if lights.len() + areas.len() > MAX_LIGHTS {
+            return Err(SceneError::Invalid(format!(
+                "{} point lights and {} emitting meshes: the renderer takes at most {MAX_LIGHTS} lights",
+                lights.len(),
+                areas.len()
+            )));
+        }
+        let triangles: usize = areas.iter().map(|a| a.triangles.len()).sum();
+        if triangles > MAX_EMITTER_TRIANGLES {
+            return Err(SceneError::Invalid(format!(
+                "the emitting meshes have {triangles} triangles; the renderer takes at most {MAX_EMITTER_TRIANGLES}"
+            )));
+        }
         for (i, l) in lights.iter().enumerate() {
             if !(l.position.is_finite() && l.color.is_finite() && l.intensity.is_finite()) {
                 return Err(SceneError::Invalid(format!("light {i} has non-finite values")));

@@ -1,7 +1,8 @@
 //! OBJ + MTL loading through tobj.
 //!
-//! Materials: `Kd` is the diffuse albedo, `Ks` the specular F0, and the GGX roughness is `Pr`
-//! when present, else `α = √(2/(Ns + 2))` (the Blinn–Phong exponent's usual equivalent).
+//! Materials: `Kd` is the diffuse albedo, `Ks` the specular F0, `Ke` the emitted radiance (a
+//! mesh of an emitting material is an area light), and the GGX roughness is `Pr` when
+//! present, else `α = √(2/(Ns + 2))` (the Blinn–Phong exponent's usual equivalent).
 //! A mesh is a **reflector** when its material's name starts with `reflector` (any case) or
 //! its object or material name is listed by the caller (the scene file's `reflectors`).
 //! Every mesh is a receiver.
@@ -13,7 +14,7 @@ use std::path::Path;
 
 /// Material for faces without one: mid-grey, diffuse.
 fn default_material() -> Material {
-    Material { name: "default".into(), albedo: Vec3::splat(0.5), f0: Vec3::ZERO, roughness: 1.0 }
+    Material { name: "default".into(), albedo: Vec3::splat(0.5), f0: Vec3::ZERO, roughness: 1.0, emission: Vec3::ZERO }
 }
 
 /// A text file; bytes that are not UTF-8 (a Latin-1 comment, a name from an old exporter)
@@ -194,6 +195,7 @@ fn convert_material(m: &tobj::Material) -> Result<Material, SceneError> {
         albedo: v(m.diffuse, 0.5),
         f0: v(m.specular, 0.0),
         roughness: roughness.clamp(0.02, 1.0),
+        emission: v(m.emissive, 0.0),
     })
 }
 

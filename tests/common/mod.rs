@@ -74,8 +74,20 @@ pub fn wall_and_tile(distance: f32, facing_away: bool) -> Scene {
     Scene {
         meshes: vec![quad("wall", 0, wall, true), quad("tile", 1, tile, false)],
         materials: vec![
-            Material { name: "reflector_wall".into(), albedo: v(0.6, 0.3, 0.2), f0: v(0.5, 0.5, 0.5), roughness: 0.25 },
-            Material { name: "tile".into(), albedo: v(0.8, 0.8, 0.8), f0: Vec3::ZERO, roughness: 1.0 },
+            Material {
+                name: "reflector_wall".into(),
+                albedo: v(0.6, 0.3, 0.2),
+                f0: v(0.5, 0.5, 0.5),
+                roughness: 0.25,
+                emission: Vec3::ZERO,
+            },
+            Material {
+                name: "tile".into(),
+                albedo: v(0.8, 0.8, 0.8),
+                f0: Vec3::ZERO,
+                roughness: 1.0,
+                emission: Vec3::ZERO,
+            },
         ],
         camera: Camera { eye: centre + v(0.0, 1.2, 0.9), target: centre, up: Vec3::Y, fov_y: 30.0 },
         lights: vec![PointLight { position: v(0.0, 1.6, 1.6), color: Vec3::ONE, intensity: 6.0 }],

@@ -14,3 +14,5 @@
 @group(1) @binding(5) var shadow_maps: texture_depth_2d_array;
 @group(1) @binding(6) var shadow_sampler: sampler_comparison;
 @group(1) @binding(7) var<uniform> shadow_matrices: array<mat4x4f, SHADOW_LAYERS>;
+// The area lights' triangles (a uniform: the storage buffers per stage are counted).
+@group(1) @binding(8) var<uniform> emitters: array<EmitterTriangle, MAX_EMITTER_TRIANGLES>;

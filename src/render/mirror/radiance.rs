@@ -4,9 +4,12 @@
 
 use super::visibility::{occluded, triangles};
 use crate::math::brdf::{schlick, smith_g2};
+use crate::math::broad::solid_angle;
+use crate::math::ltc::clipped_integral;
+use crate::math::polygon::local_polygon;
 use crate::math::sg::Sg;
-use crate::render::gpu_scene::{reflector_triangles, GpuRadiance, GpuReflector, MAX_LIGHTS};
-use crate::scene::Scene;
+use crate::render::gpu_scene::{area_shadow_origin, reflector_triangles, GpuRadiance, GpuReflector, MAX_LIGHTS};
+use crate::scene::{AreaLight, Scene};
 use glam::DVec3;
 use std::f64::consts::PI;
 
@@ -30,8 +33,37 @@ impl Radiance {
     }
 }
 
-/// `main` of `wgsl/radiance.wgsl` for reflector `tri`, with `visibility(light)` in place of
-/// `shadow_visibility`.
+/// The spherical polygon front-facing triangle `t` (counter-clockwise seen from its front)
+/// subtends at `x`, in the frame of `n`, clipped to `n`'s hemisphere: `front_triangle` of
+/// `wgsl/polygon_light.wgsl`.
+pub fn front_triangle(t: &[glam::Vec3; 3], x: DVec3, n: DVec3) -> Vec<DVec3> {
+    let [a, b, c] = t.map(|v| v.as_dvec3());
+    let normal = (b - a).cross(c - a);
+    if normal.dot(x - a) <= 1e-4 * normal.length() {
+        return Vec::new();
+    }
+    let local: Vec<DVec3> = [a, c, b].iter().map(|v| crate::math::frame::to_local(*v - x, n)).collect();
+    crate::math::polygon::clip_upper(&local)
+}
+
+/// What area light `a` sends to a surface at `x` with normal `n`: the irradiance (RGB) and
+/// the solid angle of its triangles above `n`'s horizon (`emitter_irradiance` in WGSL).
+pub fn emitter_irradiance(a: &AreaLight, x: DVec3, n: DVec3) -> (DVec3, f64) {
+    let (mut ff, mut omega) = (0.0, 0.0);
+    for t in &a.triangles {
+        let q = front_triangle(t, x, n);
+        if q.len() >= 3 {
+            let unit = local_polygon(DVec3::Z, &q);
+            ff += clipped_integral(&unit, 1.0);
+            omega += solid_angle(&unit).abs();
+        }
+    }
+    (a.radiance.as_dvec3() * (PI * ff), omega)
+}
+
+/// `main` of `wgsl/radiance.wgsl` for reflector `tri` of `scene` (in GPU units), with
+/// `visibility(light)` in place of `shadow_visibility`; lights are the point lights, then the
+/// scene's area lights.
 pub fn reflector(scene: &Scene, tri: &GpuReflector, visibility: impl Fn(usize) -> f64) -> Radiance {
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
     let m = &scene.materials[tri.v0[3] as usize];
@@ -56,6 +88,30 @@ pub fn reflector(scene: &Scene, tri: &GpuReflector, visibility: impl Fn(usize) -
         let f = schlick(f0, cos_l);
         let g = smith_g2(cos_l, cos_l, alpha);
         out.lobes[i] = (lobe.axis, lobe.sharpness, lobe.amplitude * f * g / (4.0 * cos_l) * e);
+    }
+    let extent = scene.extent();
+    for (j, a) in scene.area_lights().iter().enumerate() {
+        let i = scene.lights.len() + j;
+        if i >= MAX_LIGHTS {
+            break;
+        }
+        let origin = area_shadow_origin(a, extent).as_dvec3();
+        let l = (origin - c).normalize();
+        let n_l = n.dot(l);
+        let (irr, omega) = emitter_irradiance(a, c, n);
+        let irradiance = visibility(i) * irr;
+        out.diffuse += albedo / PI * irradiance;
+        if n_l <= 0.0 || irradiance.max_element() <= 0.0 {
+            continue;
+        }
+        let cos_l = n_l.max(1e-3);
+        let mut lobe = Sg::ggx_ndf(n, alpha).warp_ndf(l);
+        let lambda_e = 2.0 * PI / omega.max(1e-6);
+        let sharpness = lobe.sharpness * lambda_e / (lobe.sharpness + lambda_e);
+        lobe.amplitude *= sharpness / lobe.sharpness;
+        lobe.sharpness = sharpness;
+        let (f, g) = (schlick(f0, cos_l), smith_g2(cos_l, cos_l, alpha));
+        out.lobes[i] = (lobe.axis, lobe.sharpness, lobe.amplitude * f * g / (4.0 * cos_l) * irradiance / cos_l);
     }
     out
 }

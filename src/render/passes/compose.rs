@@ -8,7 +8,7 @@ use crate::gpu::GpuError;
 use crate::render::targets::{Targets, HDR_FORMAT};
 
 /// The compose pass's shader.
-pub const SHADER: ShaderSpec = ShaderSpec::new("compose");
+pub const SHADER: ShaderSpec = ShaderSpec::with("compose", &[("MAX_POLY_VERTS", "3u")]);
 
 /// The compose pass.
 #[derive(Debug)]

@@ -7,7 +7,7 @@ use crate::gpu::GpuError;
 use crate::render::gpu_scene::GpuScene;
 
 /// The radiance pass's shader.
-pub const SHADER: ShaderSpec = ShaderSpec::new("radiance");
+pub const SHADER: ShaderSpec = ShaderSpec::with("radiance", &[("MAX_POLY_VERTS", "3u")]);
 
 /// The radiance pass.
 #[derive(Debug)]
