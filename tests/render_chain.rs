@@ -80,7 +80,8 @@ fn shader_matches_mirror_with_thousands_of_reflectors() {
 }
 
 /// The radiance pass against its mirror, triangle by triangle, the mirror with ray-cast
-/// visibility (or the visibility the shadow maps gave): every record agrees to 1e-4.
+/// visibility (or the visibility the shadow maps gave): every record agrees to 1e-4 (the
+/// diffuse part of the dimmest, to 5e-6 of the brightest).
 fn radiance_agrees(name: &str, scene: sgltc::scene::Scene, visibility: Visibility) {
     let gpu = common::gpu();
     let mut r = common::renderer(&gpu, scene.clone(), 16, 12);
@@ -96,8 +97,18 @@ fn radiance_agrees(name: &str, scene: sgltc::scene::Scene, visibility: Visibilit
     };
     assert_eq!(shader.len(), mirror.len());
     let rel = |a: glam::DVec3, b: glam::DVec3| (a - b).abs().max_element() / b.abs().max_element().max(1e-12);
+    // An emitter just above a reflector's horizon gives a sliver whose form factor is a small
+    // difference of edge terms of order one: f32 keeps it to 5e-6 of the brightest
+    // reflector's diffuse, not to 1e-4 of its own.
+    let brightest = mirror.iter().map(|m| m.diffuse.max_element()).fold(0.0, f64::max);
     for (t, (g, m)) in shader.iter().zip(&mirror).enumerate() {
-        assert!(rel(g.diffuse, m.diffuse) <= 1e-4, "{name}: triangle {t}: diffuse {:?} vs {:?}", g.diffuse, m.diffuse);
+        let err = (g.diffuse - m.diffuse).abs().max_element();
+        assert!(
+            err <= 1e-4 * m.diffuse.max_element().max(brightest * 0.05).max(1e-12),
+            "{name}: triangle {t}: diffuse {:?} vs {:?}",
+            g.diffuse,
+            m.diffuse
+        );
         for (lg, lm) in g.lobes.iter().zip(&m.lobes) {
             let worst = rel(lg.2, lm.2).max((lg.0 - lm.0).length()).max((lg.1 - lm.1).abs() / lm.1);
             assert!(worst <= 1e-4, "{name}: triangle {t}: lobe differs by {worst}: {lg:?} vs {lm:?}");
@@ -109,4 +120,12 @@ fn radiance_agrees(name: &str, scene: sgltc::scene::Scene, visibility: Visibilit
 fn radiance_pass_matches_its_mirror() {
     radiance_agrees("default", default_scene::load().unwrap(), Visibility::RayCast);
     radiance_agrees("synthetic-4096", synthetic::panel_field(4096, 7), Visibility::FromShadowMaps);
+}
+
+#[test]
+fn radiance_pass_matches_its_mirror_under_an_area_light() {
+    // The glossy Cornell box: its only light is its own emitter (Ke of the `light` material).
+    let scene = sgltc::scene::file::load(std::path::Path::new("assets/cornell/glossy.json")).unwrap();
+    assert!(scene.lights.is_empty() && scene.area_lights().len() == 1);
+    radiance_agrees("cornell-glossy", scene, Visibility::FromShadowMaps);
 }

@@ -29,7 +29,8 @@ pub struct SceneFile {
     pub obj: String,
     /// The camera; `None` frames one on the scene's bounds.
     pub camera: Option<CameraDesc>,
-    /// Point lights; `None` puts one white light above the centre of the bounds.
+    /// Point lights; `None` puts one white light above the centre of the bounds, unless a mesh
+    /// emits (then the scene's emitters are its lights).
     pub lights: Option<Vec<LightDesc>>,
     /// Object or material names whose meshes are reflectors, besides the `reflector*` material rule.
     #[serde(default)]
@@ -126,6 +127,8 @@ pub fn assemble(
             .iter()
             .map(|l| PointLight { position: l.position.into(), color: l.color.into(), intensity: l.intensity })
             .collect(),
+        // A scene that brings its own light (an emitting mesh) gets no default one.
+        None if !scene.area_lights().is_empty() => Vec::new(),
         None => vec![PointLight {
             position: centre + Vec3::new(0.1, 0.35, 0.1) * (hi - lo),
             color: Vec3::ONE,

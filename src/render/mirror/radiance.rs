@@ -127,12 +127,19 @@ pub fn all(scene: &Scene) -> Vec<Radiance> {
     let (lo, hi) = scene.bounds();
     let eps = 1e-5 * (hi - lo).length().max(1e-3) as f64;
     let tris = reflector_triangles(scene);
+    let extent = scene.extent();
+    let sources: Vec<DVec3> = scene
+        .lights
+        .iter()
+        .map(|l| l.position.as_dvec3())
+        .chain(scene.area_lights().iter().map(|a| area_shadow_origin(a, extent).as_dvec3()))
+        .collect();
     all_with(scene, |t, l| {
         let tri = &tris[t];
         let c =
             [tri.v0, tri.v1, tri.v2].iter().map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).sum::<DVec3>()
                 / 3.0;
-        if occluded(&blockers, c, scene.lights[l].position.as_dvec3(), eps) {
+        if occluded(&blockers, c, sources[l], eps) {
             0.0
         } else {
             1.0
@@ -147,6 +154,7 @@ pub fn all(scene: &Scene) -> Vec<Radiance> {
 /// disagree (their texels against a thin occluder); every formula after it is the mirror's.
 pub fn gpu_visibility(scene: &Scene, gpu: &[Radiance]) -> Vec<[f64; MAX_LIGHTS]> {
     let lit = all_with(scene, |_, _| 1.0);
+    let lights = (scene.lights.len() + scene.area_lights().len()).min(MAX_LIGHTS);
     let ratio = |a: DVec3, b: DVec3| {
         if b.max_element() > 0.0 {
             (a.max_element() / b.max_element()).clamp(0.0, 1.0)
@@ -158,10 +166,10 @@ pub fn gpu_visibility(scene: &Scene, gpu: &[Radiance]) -> Vec<[f64; MAX_LIGHTS]>
         .zip(&lit)
         .map(|(g, m)| {
             let mut v = [1.0; MAX_LIGHTS];
-            for (l, vis) in v.iter_mut().enumerate().take(scene.lights.len()) {
+            for (l, vis) in v.iter_mut().enumerate().take(lights) {
                 *vis = if m.lobes[l].2.max_element() > 0.0 {
                     ratio(g.lobes[l].2, m.lobes[l].2)
-                } else if scene.lights.len() == 1 {
+                } else if lights == 1 {
                     ratio(g.diffuse, m.diffuse)
                 } else {
                     1.0
