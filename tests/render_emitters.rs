@@ -16,6 +16,7 @@ fn material(name: &str, albedo: f32, emission: f32) -> Material {
         f0: Vec3::ZERO,
         roughness: 1.0,
         emission: Vec3::splat(emission),
+        maps: None,
     }
 }
 

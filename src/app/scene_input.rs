@@ -1,9 +1,9 @@
-//! Scenes the user brings in: an OBJ (with its MTL files) or a scene file, from the native
+//! Scenes the user brings in: an OBJ (with its MTL files), a glTF or a scene file, from the native
 //! file dialog, a path, or files dropped on the window or the page. Every failure is a
 //! message for the panel.
 
 use super::error::AppError;
-use crate::scene::{file, obj, Scene, SceneError};
+use crate::scene::{file, gltf, obj, Model, Scene, SceneError};
 
 /// A dropped or picked file: its name (the browser gives no directory) and contents.
 pub struct InputFile {
@@ -21,8 +21,9 @@ fn has_extension(name: &str, ext: &str) -> bool {
     name.rsplit_once('.').is_some_and(|(_, e)| e.eq_ignore_ascii_case(ext))
 }
 
-/// Builds a scene from files given together: one `.obj`, the `.mtl` files it names, and
-/// optionally a `.json` scene file (its `obj` must be the dropped OBJ's name).
+/// Builds a scene from files given together: one model (an `.obj` with the `.mtl` files it
+/// names, or a `.glb` / self-contained `.gltf`), and optionally a `.json` scene file (its
+/// `model` must be the dropped model's name).
 pub fn from_files(files: &[InputFile]) -> Result<(Scene, String), AppError> {
     let read = |name: &str, cause: &str| AppError::Read { name: name.to_string(), cause: cause.to_string() };
     let text = |f: &InputFile| String::from_utf8(f.bytes.clone()).map_err(|_| read(&f.name, "it is not UTF-8 text"));
@@ -32,24 +33,31 @@ pub fn from_files(files: &[InputFile]) -> Result<(Scene, String), AppError> {
             .map_err(|e| SceneError::SceneFile { path: f.name.clone(), cause: e.to_string() })?,
         None => file::SceneFile::default(),
     };
-    let obj_file = match scene_file {
-        Some(_) => files.iter().find(|f| base_name(&f.name) == base_name(&desc.obj)).ok_or_else(|| {
-            read(&desc.obj, "the scene file names it: drop that OBJ (and its MTL files) together with it")
+    let is_model = |f: &&InputFile| ["obj", "gltf", "glb"].iter().any(|e| has_extension(&f.name, e));
+    let model_file = match scene_file {
+        Some(_) => files.iter().find(|f| base_name(&f.name) == base_name(&desc.model)).ok_or_else(|| {
+            read(&desc.model, "the scene file names it: drop that model (and its MTL files) together with it")
         })?,
         None => files
             .iter()
-            .find(|f| has_extension(&f.name, "obj"))
-            .ok_or_else(|| read("the dropped files", "drop an .obj file (with its .mtl files)"))?,
+            .find(is_model)
+            .ok_or_else(|| read("the dropped files", "drop an .obj (with its .mtl files), a .glb or a .gltf"))?,
     };
-    let mtl = |name: &str| -> std::io::Result<String> {
-        let missing = || std::io::Error::new(std::io::ErrorKind::NotFound, "it was not dropped together with the OBJ");
-        let f = files.iter().find(|f| base_name(&f.name) == base_name(name)).ok_or_else(missing)?;
-        String::from_utf8(f.bytes.clone())
-            .map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "not UTF-8 text"))
+    let label = model_file.name.clone();
+    let model = if has_extension(&label, "gltf") || has_extension(&label, "glb") {
+        gltf::load_slice(&model_file.bytes, None, &label, &desc.reflectors)?
+    } else {
+        let mtl = |name: &str| -> std::io::Result<String> {
+            let missing =
+                || std::io::Error::new(std::io::ErrorKind::NotFound, "it was not dropped together with the OBJ");
+            let f = files.iter().find(|f| base_name(&f.name) == base_name(name)).ok_or_else(missing)?;
+            String::from_utf8(f.bytes.clone())
+                .map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "not UTF-8 text"))
+        };
+        let (meshes, materials) = obj::load_text(&label, &text(model_file)?, &mtl, &desc.reflectors)?;
+        Model::new(meshes, materials)
     };
-    let label = obj_file.name.clone();
-    let (meshes, materials) = obj::load_text(&label, &text(obj_file)?, &mtl, &desc.reflectors)?;
-    let scene = file::assemble(&label, desc, meshes, materials)?;
+    let scene = file::assemble(&label, desc, model)?;
     Ok((scene, label))
 }
 
@@ -81,8 +89,8 @@ impl Picker {
         let ctx = ctx.clone();
         std::thread::spawn(move || {
             let path = rfd::FileDialog::new()
-                .set_title("Open an OBJ or a scene file")
-                .add_filter("OBJ or scene file", &["obj", "json"])
+                .set_title("Open an OBJ, a glTF or a scene file")
+                .add_filter("OBJ, glTF or scene file", &["obj", "gltf", "glb", "json"])
                 .pick_file();
             let _ = tx.send(path);
             ctx.request_repaint();
@@ -143,7 +151,7 @@ mod tests {
     #[test]
     fn bad_drops_are_messages() {
         let e = from_files(&[file("m.mtl", MTL)]).err().unwrap().to_string();
-        assert!(e.contains(".obj"), "{e}");
+        assert!(e.contains(".obj") && e.contains(".glb"), "{e}");
         let e = from_files(&[file("room.obj", OBJ)]).err().unwrap().to_string();
         assert!(e.contains("m.mtl"), "{e}");
         let e = from_files(&[file("x.obj", "v 0 0 0\nv 1 q 0\nf 1 2 3\n")]).err().unwrap().to_string();

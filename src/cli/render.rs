@@ -44,7 +44,13 @@ pub fn load_scene(path: Option<&Path>) -> Result<Scene, Failure> {
         return Ok(sgltc::scene::synthetic::panel_field(n.max(2), 7));
     }
     match path {
-        Some(p) => file::load(p).map_err(|e| Failure::Input(e.to_string())),
+        Some(p) => {
+            let (scene, notes) = file::load_with_notes(p).map_err(|e| Failure::Input(e.to_string()))?;
+            for note in notes {
+                eprintln!("sgltc: note: {note}");
+            }
+            Ok(scene)
+        }
         None => default_scene::load().map_err(|e| Failure::Runtime(e.to_string())),
     }
 }

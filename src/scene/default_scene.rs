@@ -28,7 +28,7 @@ pub fn load() -> Result<Scene, SceneError> {
     let (meshes, materials) = obj::load_text("default scene", EMBEDDED_OBJ, &|_| Ok(EMBEDDED_MTL.to_string()), &[])?;
     let desc: file::SceneFile = serde_json::from_str(EMBEDDED_SCENE)
         .map_err(|e| SceneError::SceneFile { path: "default scene".into(), cause: e.to_string() })?;
-    file::assemble("default scene", desc, meshes, materials)
+    file::assemble("default scene", desc, crate::scene::Model::new(meshes, materials))
 }
 
 /// `(file name, contents)` of the three files.

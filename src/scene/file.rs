@@ -1,8 +1,9 @@
-//! The scene file: JSON naming an OBJ, a camera, point lights and which meshes reflect.
+//! The scene file: JSON naming a model (OBJ or glTF), a camera, point lights and which
+//! meshes reflect.
 //!
 //! ```json
 //! {
-//!   "obj": "room.obj",
+//!   "model": "room.obj",
 //!   "camera": {"eye": [0, 1.5, 6], "target": [0, 1.2, 0], "up": [0, 1, 0], "fov_y": 45},
 //!   "lights": [{"position": [0.5, 2.6, 0.5], "color": [1, 0.95, 0.9], "intensity": 6}],
 //!   "reflectors": ["floor"],
@@ -10,13 +11,16 @@
 //! }
 //! ```
 //!
-//! Only `obj` is required (relative paths are relative to the scene file). Without a camera,
-//! one is framed on the scene's bounds; without lights, one white light sits above the centre;
-//! `reflectors` adds object or material names to the `reflector*` material rule;
-//! `reflector_edge` (default: an eighth of the bounds' diagonal) is the largest edge of a
-//! reflector triangle after subdivision. An OBJ given directly gets all the defaults.
+//! Only `model` (or its older name `obj`) is required; relative paths are relative to the
+//! scene file, and `.gltf`/`.glb` models are glTF, anything else OBJ. Without a camera, the
+//! glTF's own is used, else one is framed on the scene's bounds; without lights, the glTF's
+//! point lights, else the scene's emitters alone, else one white light above the centre;
+//! `reflectors` adds object, node, mesh or material names to the `reflector*` material rule
+//! (and glTF's `"reflector": true` extras); `reflector_edge` (default: an eighth of the
+//! bounds' diagonal) is the largest edge of a reflector triangle after subdivision. A model
+//! given directly gets all the defaults.
 
-use super::{obj, Camera, Material, Mesh, PointLight, Scene, SceneError};
+use super::{gltf, obj, Camera, Model, PointLight, Scene, SceneError};
 use glam::Vec3;
 use serde::Deserialize;
 use std::path::Path;
@@ -25,8 +29,10 @@ use std::path::Path;
 #[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
-    /// Path of the OBJ (a relative one is relative to the scene file); the one required field.
-    pub obj: String,
+    /// Path of the OBJ or glTF (a relative one is relative to the scene file); the one
+    /// required field (`obj` is accepted for it too).
+    #[serde(alias = "obj")]
+    pub model: String,
     /// The camera; `None` frames one on the scene's bounds.
     pub camera: Option<CameraDesc>,
     /// Point lights; `None` puts one white light above the centre of the bounds, unless a mesh
@@ -78,32 +84,48 @@ fn default_color() -> [f32; 3] {
     [1.0, 1.0, 1.0]
 }
 
-/// Loads a scene file (`.json`) or an OBJ with defaults.
+/// Whether `path` names a glTF file (`.gltf`, `.glb`).
+pub fn is_gltf(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"))
+}
+
+/// Loads a model file: glTF by its extension, else OBJ.
+pub fn load_model(path: &Path, reflectors: &[String]) -> Result<Model, SceneError> {
+    if is_gltf(path) {
+        gltf::load_file(path, reflectors)
+    } else {
+        let (meshes, materials) = obj::load_file(path, reflectors)?;
+        Ok(Model::new(meshes, materials))
+    }
+}
+
+/// Loads a scene file (`.json`) or a model with defaults.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    load_with_notes(path).map(|(scene, _)| scene)
+}
+
+/// [`load`], with what the model's loader left out or approximated (one line each).
+pub fn load_with_notes(path: &Path) -> Result<(Scene, Vec<String>), SceneError> {
     let label = path.display().to_string();
     let is_json = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    let (desc, meshes, materials) = if is_json {
+    let (desc, model) = if is_json {
         let text = std::fs::read_to_string(path)
             .map_err(|e| SceneError::Read { path: label.clone(), cause: e.to_string() })?;
         let desc: SceneFile = serde_json::from_str(&text)
             .map_err(|e| SceneError::SceneFile { path: label.clone(), cause: e.to_string() })?;
-        let obj_path = path.parent().unwrap_or(Path::new("")).join(&desc.obj);
-        let (meshes, materials) = obj::load_file(&obj_path, &desc.reflectors)?;
-        (desc, meshes, materials)
+        let model_path = path.parent().unwrap_or(Path::new("")).join(&desc.model);
+        let model = load_model(&model_path, &desc.reflectors)?;
+        (desc, model)
     } else {
-        let (meshes, materials) = obj::load_file(path, &[])?;
-        (SceneFile::default(), meshes, materials)
+        (SceneFile::default(), load_model(path, &[])?)
     };
-    assemble(&label, desc, meshes, materials)
+    let notes = model.notes.clone();
+    Ok((assemble(&label, desc, model)?, notes))
 }
 
-/// Applies the scene file (and defaults for what it leaves out) to loaded geometry.
-pub fn assemble(
-    label: &str,
-    desc: SceneFile,
-    meshes: Vec<Mesh>,
-    materials: Vec<Material>,
-) -> Result<Scene, SceneError> {
+/// Applies the scene file (and defaults for what it leaves out) to a loaded model.
+pub fn assemble(label: &str, desc: SceneFile, model: Model) -> Result<Scene, SceneError> {
+    let Model { meshes, materials, camera, lights, .. } = model;
     let mut scene = Scene {
         meshes,
         materials,
@@ -118,15 +140,17 @@ pub fn assemble(
     }
     let centre = 0.5 * (lo + hi);
     let diagonal = (hi - lo).length();
-    scene.camera = match desc.camera {
-        Some(c) => Camera { eye: c.eye.into(), target: c.target.into(), up: c.up.into(), fov_y: c.fov_y },
-        None => Camera { eye: centre + Vec3::new(0.0, 0.15, 1.2) * diagonal, target: centre, up: Vec3::Y, fov_y: 45.0 },
+    scene.camera = match (desc.camera, camera) {
+        (Some(c), _) => Camera { eye: c.eye.into(), target: c.target.into(), up: c.up.into(), fov_y: c.fov_y },
+        (None, Some(c)) => c,
+        (None, None) => Camera { eye: centre + Vec3::new(0.0, 0.15, 1.2) * diagonal, target: centre, up: Vec3::Y, fov_y: 45.0 },
     };
     scene.lights = match desc.lights {
         Some(ls) => ls
             .iter()
             .map(|l| PointLight { position: l.position.into(), color: l.color.into(), intensity: l.intensity })
             .collect(),
+        None if !lights.is_empty() => lights,
         // A scene that brings its own light (an emitting mesh) gets no default one.
         None if !scene.area_lights().is_empty() => Vec::new(),
         None => vec![PointLight {

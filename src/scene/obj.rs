@@ -14,7 +14,7 @@ use std::path::Path;
 
 /// Material for faces without one: mid-grey, diffuse.
 fn default_material() -> Material {
-    Material { name: "default".into(), albedo: Vec3::splat(0.5), f0: Vec3::ZERO, roughness: 1.0, emission: Vec3::ZERO }
+    Material { name: "default".into(), albedo: Vec3::splat(0.5), f0: Vec3::ZERO, roughness: 1.0, emission: Vec3::ZERO, maps: None }
 }
 
 /// A text file; bytes that are not UTF-8 (a Latin-1 comment, a name from an old exporter)
@@ -95,7 +95,8 @@ pub fn load_text(
             mat_name.to_ascii_lowercase().starts_with("reflector") || listed(&mat_name) || listed(&model.name);
         let mesh = if m.normals.len() == m.positions.len() && !m.normals.is_empty() {
             let normals = m.normals.chunks_exact(3).map(|n| Vec3::new(n[0], n[1], n[2]).normalize_or_zero()).collect();
-            let mut mesh = Mesh { name: model.name.clone(), material, positions, normals, indices, reflector };
+            let mut mesh =
+                Mesh { name: model.name.clone(), material, positions, normals, indices, reflector, uvs: Vec::new() };
             repair_normals(&mut mesh);
             mesh
         } else {
@@ -168,6 +169,7 @@ fn flat_mesh(name: &str, material: usize, positions: &[Vec3], indices: &[u32], r
         normals: Vec::new(),
         indices: Vec::new(),
         reflector,
+        uvs: Vec::new(),
     };
     for tri in indices.chunks_exact(3) {
         let p: Vec<Vec3> = tri.iter().map(|&i| positions.get(i as usize).copied().unwrap_or(Vec3::NAN)).collect();
@@ -196,6 +198,7 @@ fn convert_material(m: &tobj::Material) -> Result<Material, SceneError> {
         f0: v(m.specular, 0.0),
         roughness: roughness.clamp(0.02, 1.0),
         emission: v(m.emissive, 0.0),
+        maps: None,
     })
 }
 

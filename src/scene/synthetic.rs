@@ -29,6 +29,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
         normals: Vec::new(),
         indices: Vec::new(),
         reflector: true,
+        uvs: Vec::new(),
     };
     for _ in 0..panels {
         // Uniform by area in the annulus 1.5 m .. radius.
@@ -72,6 +73,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
         normals: vec![up; 4],
         indices: vec![0, 1, 2, 0, 2, 3],
         reflector: false,
+        uvs: Vec::new(),
     });
     meshes.push(box_mesh(v(-0.55, 0.0, -0.1), 0.35, 2));
     meshes.push(sphere_mesh(v(0.55, 0.4, 0.15), 0.4, 3));
@@ -84,6 +86,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 f0: v(0.6, 0.35, 0.2),
                 roughness: 0.2,
                 emission: Vec3::ZERO,
+                maps: None,
             },
             Material {
                 name: "floor".into(),
@@ -91,6 +94,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 f0: Vec3::ZERO,
                 roughness: 1.0,
                 emission: Vec3::ZERO,
+                maps: None,
             },
             Material {
                 name: "box".into(),
@@ -98,6 +102,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 f0: Vec3::ZERO,
                 roughness: 1.0,
                 emission: Vec3::ZERO,
+                maps: None,
             },
             Material {
                 name: "sphere".into(),
@@ -105,6 +110,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 f0: v(0.5, 0.5, 0.5),
                 roughness: 0.15,
                 emission: Vec3::ZERO,
+                maps: None,
             },
         ],
         camera: Camera { eye: v(0.0, 3.2, 5.0), target: v(0.0, 0.3, 0.0), up, fov_y: 55.0 },
@@ -123,6 +129,7 @@ fn box_mesh(c: Vec3, h: f32, material: usize) -> Mesh {
         normals: Vec::new(),
         indices: Vec::new(),
         reflector: false,
+        uvs: Vec::new(),
     };
     let centre = c + Vec3::Y * h;
     for axis in 0..3 {
@@ -156,6 +163,7 @@ fn sphere_mesh(c: Vec3, r: f32, material: usize) -> Mesh {
         normals: Vec::new(),
         indices: Vec::new(),
         reflector: false,
+        uvs: Vec::new(),
     };
     for i in 0..=rings {
         for j in 0..=segments {

@@ -80,6 +80,7 @@ pub fn wall_and_tile(distance: f32, facing_away: bool) -> Scene {
                 f0: v(0.5, 0.5, 0.5),
                 roughness: 0.25,
                 emission: Vec3::ZERO,
+                maps: None,
             },
             Material {
                 name: "tile".into(),
@@ -87,6 +88,7 @@ pub fn wall_and_tile(distance: f32, facing_away: bool) -> Scene {
                 f0: Vec3::ZERO,
                 roughness: 1.0,
                 emission: Vec3::ZERO,
+                maps: None,
             },
         ],
         camera: Camera { eye: centre + v(0.0, 1.2, 0.9), target: centre, up: Vec3::Y, fov_y: 30.0 },
