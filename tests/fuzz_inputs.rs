@@ -115,7 +115,7 @@ fn load(obj_text: &str, mtl: &str, json: &str) -> Result<Scene, String> {
         &desc.reflectors,
     )
     .map_err(|e| e.to_string())?;
-    file::assemble("room.json", desc, meshes, materials).map_err(|e| e.to_string())
+    file::assemble("room.json", desc, sgltc::scene::Model::new(meshes, materials)).map_err(|e| e.to_string())
 }
 
 #[test]

@@ -60,7 +60,7 @@ fn host_structs_match_wgsl_layouts() {
             _pad
         }),
     );
-    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0, emission }));
+    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0, emission, base_metallic, maps }));
     check(&scene, "Reflector", rust_layout!(GpuReflector { v0, v1, v2, normal_area }));
     check(&scene, "Light", rust_layout!(GpuLight { position, intensity, area }));
     check(&scene, "EmitterTriangle", rust_layout!(GpuEmitterTriangle { v0, v1, v2 }));

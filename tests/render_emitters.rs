@@ -90,8 +90,9 @@ fn an_emitter_lights_a_diffuse_floor_with_the_exact_form_factor() {
     let k = (r.gpu_units_scene().extent() / r.scene().extent()) as f64;
     let mut checked = 0;
     for (px, py) in [(10, 30), (40, 8), (5, 5), (2, 40), (30, 44), (44, 30), (8, 16)] {
-        let Some((x, m, _)) = r.read_gbuffer_pixel(px, py).unwrap() else { continue };
-        if m != 0 {
+        let Some(g) = r.read_gbuffer_pixel(px, py).unwrap() else { continue };
+        let x = g.position;
+        if g.material != 0 {
             continue;
         }
         let x = x.as_dvec3() / k; // back to the scene's units
@@ -120,7 +121,8 @@ fn a_tiny_emitter_agrees_with_a_point_light() {
     let (mut worst, mut checked) = (0.0f64, 0);
     for y in (8..40).step_by(3) {
         for x in (8..40).step_by(3) {
-            let Some((at, 0, _)) = r.read_gbuffer_pixel(x, y).unwrap() else { continue };
+            let Some(g) = r.read_gbuffer_pixel(x, y).unwrap().filter(|g| g.material == 0) else { continue };
+            let at = g.position;
             let d = Vec3::new(0.0, height, 0.0) - at / k;
             let cos_e = (height / d.length()) as f64;
             let (a, p) = (area[(y * w + x) as usize][0] as f64, point[(y * w + x) as usize][0] as f64);

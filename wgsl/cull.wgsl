@@ -43,14 +43,16 @@ fn cull_tile_box(tile: vec2u) -> TileBox {
             }
             lo = min(lo, g.xyz);
             hi = max(hi, g.xyz);
-            let m = materials[u32(g.w)];
-            let n = normalize(textureLoad(gbuffer_normal, vec2i(i32(x), i32(y)), 0).xyz);
+            let p = vec2i(i32(x), i32(y));
+            let albedo_roughness = textureLoad(gbuffer_albedo, p, 0);
+            let f0 = textureLoad(gbuffer_f0, p, 0).rgb;
+            let n = normalize(textureLoad(gbuffer_normal, p, 0).xyz);
             let n_o = max(dot(n, normalize(frame.eye - g.xyz)), 0.05);
-            let a = m.albedo_roughness.w;
-            let f = max(max(m.f0.r, m.f0.g), m.f0.b);
+            let a = albedo_roughness.w;
+            let f = max(max(f0.r, f0.g), f0.b);
             // Lambert ≤ albedo/π; GGX·cos = D F G / (4 n·o) ≤ (1/(πα²)) · F90 / (4 n·o).
-            let spec = select(0.0, max(f, brdf_f90(m.f0.rgb)) / (PI * a * a * 4.0 * n_o), f > 0.0);
-            let kd = max(max(m.albedo_roughness.r, m.albedo_roughness.g), m.albedo_roughness.b);
+            let spec = select(0.0, max(f, brdf_f90(f0)) / (PI * a * a * 4.0 * n_o), f > 0.0);
+            let kd = max(max(albedo_roughness.r, albedo_roughness.g), albedo_roughness.b);
             brdf = max(brdf, kd / PI + spec);
         }
     }

@@ -1,7 +1,8 @@
 // #import bindings/scene
 //
 // Rasterises every mesh (every mesh is a receiver) into the G-buffer: world position and
-// material index, and the shading normal.
+// material index, and the shading normal. gbuffer_material.wgsl then adds the material
+// parameters over the same depth.
 
 struct VertexIn {
     @location(0) position: vec3f,
@@ -10,7 +11,7 @@ struct VertexIn {
 }
 
 struct VertexOut {
-    @builtin(position) clip: vec4f,
+    @invariant @builtin(position) clip: vec4f,
     @location(0) world: vec3f,
     @location(1) normal: vec3f,
     @location(2) @interpolate(flat) material: u32,

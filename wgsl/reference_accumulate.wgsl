@@ -22,13 +22,14 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     }
     let x = g.xyz;
     let n = normalize(textureLoad(gbuffer_normal, px, 0).xyz);
-    let m = materials[u32(g.w)];
+    let albedo_roughness = textureLoad(gbuffer_albedo, px, 0);
+    let f0 = textureLoad(gbuffer_f0, px, 0).rgb;
     let o = normalize(frame.eye - x);
     var seed = ref_hash(index ^ ref_hash(frame.reference_seed * 9781u + 1u));
     let samples = frame.reference_samples;
     var sum = vec3f(0.0);
     for (var s = 0u; s < samples; s++) {
-        sum += ref_sample(x, n, o, m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w, &seed);
+        sum += ref_sample(x, n, o, albedo_roughness.rgb, f0, albedo_roughness.w, &seed);
     }
     reference_sum[index] += vec4f(sum, f32(samples));
 }

@@ -20,10 +20,15 @@ const OUTPUT_INDIRECT: u32 = 2u;
 const INDIRECT_SUM: u32 = 0u;       // the receiver passes' sum (the SG chain)
 const INDIRECT_REFERENCE: u32 = 1u; // the Monte Carlo reference's running mean
 
+// Receivers read albedo, F0 and α from the G-buffer (gbuffer_material.wgsl evaluates the
+// textured ones); reflectors from here (a textured reflector triangle has its own entry
+// holding the textures' means over it).
 struct Material {
-    albedo_roughness: vec4f, // Kd, GGX α
-    f0: vec4f,               // Ks
+    albedo_roughness: vec4f, // Kd, GGX α (untextured)
+    f0: vec4f,               // Ks (untextured)
     emission: vec4f,         // Ke
+    base_metallic: vec4f,    // glTF base colour factor, metallic factor
+    maps: vec4f,             // base colour layer, metallic-roughness layer (-1: none), roughness factor, textured (1/0)
 }
 
 // A (subdivided) reflector triangle; v0.w is its material index, v1.w its area.

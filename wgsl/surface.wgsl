@@ -25,5 +25,7 @@ fn surface_at(px: vec2i) -> Surface {
     }
     let m = materials[u32(g.w)];
     let n = normalize(textureLoad(gbuffer_normal, px, 0).xyz);
-    return Surface(g.xyz, n, normalize(frame.eye - g.xyz), m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w, m.emission.rgb, index, false);
+    let a = textureLoad(gbuffer_albedo, px, 0);
+    let f0 = textureLoad(gbuffer_f0, px, 0).rgb;
+    return Surface(g.xyz, n, normalize(frame.eye - g.xyz), a.rgb, f0, a.w, m.emission.rgb, index, false);
 }

@@ -27,10 +27,11 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
         let hdr = r.read_hdr().map_err(run)?;
         shader.push((mode, hdr.rgb[(y * w + x) as usize]));
     }
-    let Some((p, _, n)) = r.read_gbuffer_pixel(x, y).map_err(run)? else {
+    let Some(g) = r.read_gbuffer_pixel(x, y).map_err(run)? else {
         println!("pixel ({x}, {y}) shows the background");
         return Ok(());
     };
+    let (p, n) = (g.position, g.normal);
     println!("pixel ({x}, {y}): x = {p}, n = {n}");
     for (mode, v) in shader {
         println!("shader {:>6}: {:?}", mode.name(), v);

@@ -186,18 +186,20 @@ fn layout_type(b: &Binding, dynamic: bool) -> wgpu::BindingType {
             has_dynamic_offset: false,
             min_binding_size,
         },
-        // Every pass reads textures with `textureLoad`, so none needs a filtering layout.
-        BindingKind::Texture { depth, dimension } => wgpu::BindingType::Texture {
+        // Textures read with `textureLoad` need no filtering layout; those an entry samples do.
+        BindingKind::Texture { depth, dimension, filterable } => wgpu::BindingType::Texture {
             sample_type: if depth {
                 wgpu::TextureSampleType::Depth
             } else {
-                wgpu::TextureSampleType::Float { filterable: false }
+                wgpu::TextureSampleType::Float { filterable }
             },
             view_dimension: dimension,
             multisampled: false,
         },
-        BindingKind::Sampler { comparison } => wgpu::BindingType::Sampler(if comparison {
+        BindingKind::Sampler { comparison, filtering } => wgpu::BindingType::Sampler(if comparison {
             wgpu::SamplerBindingType::Comparison
+        } else if filtering {
+            wgpu::SamplerBindingType::Filtering
         } else {
             wgpu::SamplerBindingType::NonFiltering
         }),

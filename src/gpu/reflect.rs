@@ -16,17 +16,22 @@ pub enum BindingKind {
         /// Declared `read`.
         read_only: bool,
     },
-    /// A sampled texture (read with `textureLoad`, or compared for depth).
+    /// A sampled texture (read with `textureLoad`, filtered, or compared for depth).
     Texture {
         /// `texture_depth_*`.
         depth: bool,
         /// `2d`, `2d_array`, …
         dimension: wgpu::TextureViewDimension,
+        /// A float texture some entry point samples with a `sampler` (so its layout must be
+        /// filterable); textures read with `textureLoad` are not.
+        filterable: bool,
     },
     /// `sampler` or `sampler_comparison`.
     Sampler {
         /// `sampler_comparison`.
         comparison: bool,
+        /// A `sampler` some entry point samples a float texture with (a filtering layout).
+        filtering: bool,
     },
 }
 
@@ -86,6 +91,17 @@ impl Reflection {
             .iter()
             .map(|e| EntryPoint { name: e.name.clone(), stage: stage(e.stage), workgroup_size: e.workgroup_size })
             .collect();
+        // (texture, sampler) pairs the entry points sample with: their layouts filter.
+        let sampled: Vec<(naga::Handle<naga::GlobalVariable>, naga::Handle<naga::GlobalVariable>)> = (0..entry_points
+            .len())
+            .flat_map(|i| info.get_entry_point(i).sampling_set.iter().map(|k| (k.image, k.sampler)))
+            .filter(|(_, sampler)| {
+                matches!(
+                    module.types[module.global_variables[*sampler].ty].inner,
+                    naga::TypeInner::Sampler { comparison: false }
+                )
+            })
+            .collect();
         let mut bindings = Vec::new();
         for (handle, global) in module.global_variables.iter() {
             let Some(rb) = &global.binding else { continue };
@@ -101,9 +117,10 @@ impl Reflection {
                 (naga::AddressSpace::Storage { access }, _) => {
                     BindingKind::Storage { read_only: !access.contains(naga::StorageAccess::STORE) }
                 }
-                (naga::AddressSpace::Handle, naga::TypeInner::Sampler { comparison }) => {
-                    BindingKind::Sampler { comparison: *comparison }
-                }
+                (naga::AddressSpace::Handle, naga::TypeInner::Sampler { comparison }) => BindingKind::Sampler {
+                    comparison: *comparison,
+                    filtering: sampled.iter().any(|(_, s)| *s == handle),
+                },
                 (naga::AddressSpace::Handle, naga::TypeInner::Image { dim, arrayed, class }) => {
                     let depth = match class {
                         naga::ImageClass::Sampled { kind: naga::ScalarKind::Float, multi: false } => false,
@@ -115,7 +132,8 @@ impl Reflection {
                         (naga::ImageDimension::D2, true) => wgpu::TextureViewDimension::D2Array,
                         _ => return Err(unsupported("a texture that is not 2d or 2d_array")),
                     };
-                    BindingKind::Texture { depth, dimension }
+                    let filterable = !depth && sampled.iter().any(|(t, _)| *t == handle);
+                    BindingKind::Texture { depth, dimension, filterable }
                 }
                 _ => return Err(unsupported("neither a buffer, a texture nor a sampler")),
             };
@@ -222,7 +240,7 @@ mod tests {
         assert_eq!(r.binding("out").unwrap().kind, BindingKind::Storage { read_only: false });
         assert_eq!(
             r.binding("t").unwrap().kind,
-            BindingKind::Texture { depth: true, dimension: wgpu::TextureViewDimension::D2Array }
+            BindingKind::Texture { depth: true, dimension: wgpu::TextureViewDimension::D2Array, filterable: false }
         );
         assert_eq!(r.binding("unused").unwrap().stages, wgpu::ShaderStages::NONE);
         assert_eq!(r.workgroup_size("main"), Some([8, 4, 1]));

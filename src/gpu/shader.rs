@@ -39,10 +39,12 @@ pub const MODULES: &[(&str, &str)] = &[
     ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
     ("reference", include_str!("../../wgsl/reference.wgsl")),
     ("fullscreen", include_str!("../../wgsl/fullscreen.wgsl")),
+    ("material", include_str!("../../wgsl/material.wgsl")),
     // Entry modules: one per pass or batch kernel.
     ("shadow_depth", include_str!("../../wgsl/shadow_depth.wgsl")),
     ("radiance", include_str!("../../wgsl/radiance.wgsl")),
     ("gbuffer", include_str!("../../wgsl/gbuffer.wgsl")),
+    ("gbuffer_material", include_str!("../../wgsl/gbuffer_material.wgsl")),
     ("cull", include_str!("../../wgsl/cull.wgsl")),
     ("receiver", include_str!("../../wgsl/receiver.wgsl")),
     ("compose", include_str!("../../wgsl/compose.wgsl")),

@@ -3,7 +3,7 @@
 //! light buffer alone). Upload counters make that testable.
 
 use super::RenderError;
-use crate::scene::{subdivide::subdivide, Material, PointLight, Scene};
+use crate::scene::{subdivide::subdivide, texture::Texture, Material, PointLight, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
@@ -21,6 +21,35 @@ pub struct Vertex {
     pub normal: [f32; 3],
     /// Material index.
     pub material: u32,
+    /// Texture coordinates (zero on an untextured mesh).
+    pub uv: [f32; 2],
+}
+
+impl Vertex {
+    /// Its attributes at the shaders' locations: 0 position, 1 normal, 2 material, 3 uv.
+    /// A pipeline may list all of them whatever its shader reads.
+    pub const ATTRIBUTES: [wgpu::VertexAttribute; 4] = [
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x3,
+            offset: std::mem::offset_of!(Vertex, position) as u64,
+            shader_location: 0,
+        },
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x3,
+            offset: std::mem::offset_of!(Vertex, normal) as u64,
+            shader_location: 1,
+        },
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Uint32,
+            offset: std::mem::offset_of!(Vertex, material) as u64,
+            shader_location: 2,
+        },
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x2,
+            offset: std::mem::offset_of!(Vertex, uv) as u64,
+            shader_location: 3,
+        },
+    ];
 }
 
 /// `Reflector` of `wgsl/scene_types.wgsl`: a subdivided reflector triangle.
@@ -47,6 +76,11 @@ pub struct GpuMaterial {
     pub f0: [f32; 4],
     /// Ke, the emitted radiance.
     pub emission: [f32; 4],
+    /// glTF base colour factor and metallic factor (textured materials).
+    pub base_metallic: [f32; 4],
+    /// Texture layers of the base colour and metallic-roughness maps (-1: none), the roughness
+    /// factor, and 1 for a textured material (0: the G-buffer copies the plain values).
+    pub maps: [f32; 4],
 }
 
 /// `Light` of `wgsl/scene_types.wgsl`: a point light, or an area light (an emitting mesh).
@@ -129,8 +163,13 @@ pub struct GpuScene {
     pub reflector_area: f32,
     /// [`GpuRadiance`] per reflector, written by the radiance pass.
     pub radiance: wgpu::Buffer,
-    /// [`GpuMaterial`]s.
+    /// [`GpuMaterial`]s: the scene's, then the textured reflector triangles' own
+    /// ([`Reflectors::materials`]).
     pub materials: wgpu::Buffer,
+    /// Every material texture, for the G-buffer.
+    pub material_textures: MaterialTextures,
+    /// The scene's textures in layer order.
+    textures: Vec<std::sync::Arc<Texture>>,
     /// [`GpuLight`]s, [`MAX_LIGHTS`] of them: the point lights, then the area lights.
     pub lights: wgpu::Buffer,
     /// [`GpuEmitterTriangle`]s, [`MAX_EMITTER_TRIANGLES`] of them (a uniform).
@@ -141,13 +180,44 @@ pub struct GpuScene {
     pub uploads: UploadCounts,
 }
 
+/// The reflector triangles of a scene with the materials they refer to.
+#[derive(Clone, Debug, Default)]
+pub struct Reflectors {
+    /// Subdivided reflector triangles; `v0.w` indexes `materials`.
+    pub triangles: Vec<GpuReflector>,
+    /// The scene's materials, then one per textured reflector triangle holding the textures'
+    /// means over it (untextured, so that the radiance pass reads plain values).
+    pub materials: Vec<Material>,
+}
+
+/// The face's texture coordinate at `p`, a point of the triangle `tri` with coordinates `uv`
+/// (barycentric, in f64).
+fn uv_at(tri: [Vec3; 3], uv: [glam::Vec2; 3], p: Vec3) -> glam::Vec2 {
+    let [a, b, c] = tri.map(|v| v.as_dvec3());
+    let (e1, e2, d) = (b - a, c - a, p.as_dvec3() - a);
+    let (d11, d12, d22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+    let det = d11 * d22 - d12 * d12;
+    if det <= 0.0 {
+        return uv[0];
+    }
+    let (x, y) = (d.dot(e1), d.dot(e2));
+    let v = (d22 * x - d12 * y) / det;
+    let w = (d11 * y - d12 * x) / det;
+    let [ua, ub, uc] = uv.map(|t| t.as_dvec2());
+    (ua + (ub - ua) * v + (uc - ua) * w).as_vec2()
+}
+
 /// Reflector triangles of the scene, subdivided to `scene.reflector_edge`; the face normal
-/// is oriented like the mesh's vertex normals.
-pub fn reflector_triangles(scene: &Scene) -> Vec<GpuReflector> {
-    let mut out = Vec::new();
+/// is oriented like the mesh's vertex normals. A triangle of a textured material gets a
+/// material of its own: the mean of albedo, F0 and α over it.
+pub fn reflectors(scene: &Scene) -> Reflectors {
+    let mut out = Reflectors { triangles: Vec::new(), materials: scene.materials.clone() };
     for mesh in scene.meshes.iter().filter(|m| m.reflector) {
+        let base = &scene.materials[mesh.material];
+        let maps = base.maps.as_ref().filter(|m| m.is_textured());
         for tri in mesh.indices.chunks_exact(3) {
             let p = [0, 1, 2].map(|k| mesh.positions[tri[k] as usize]);
+            let uv = [0, 1, 2].map(|k| mesh.uvs.get(tri[k] as usize).copied().unwrap_or_default());
             let vn: Vec3 = [0, 1, 2].map(|k| mesh.normals[tri[k] as usize]).iter().sum();
             let flip = (p[1] - p[0]).cross(p[2] - p[0]).dot(vn) < 0.0;
             for piece in subdivide(p[0], p[1], p[2], scene.reflector_edge) {
@@ -157,9 +227,23 @@ pub fn reflector_triangles(scene: &Scene) -> Vec<GpuReflector> {
                 if area <= 0.0 || !area.is_finite() {
                     continue;
                 }
+                let material = match maps {
+                    Some(maps) => {
+                        let mean = maps.mean_over([a, b, c].map(|q| uv_at(p, uv, q)));
+                        out.materials.push(Material {
+                            albedo: mean.albedo,
+                            f0: mean.f0,
+                            roughness: mean.alpha,
+                            maps: None,
+                            ..base.clone()
+                        });
+                        out.materials.len() - 1
+                    }
+                    None => mesh.material,
+                };
                 let n = cross.normalize();
-                out.push(GpuReflector {
-                    v0: [a.x, a.y, a.z, mesh.material as f32],
+                out.triangles.push(GpuReflector {
+                    v0: [a.x, a.y, a.z, material as f32],
                     v1: [b.x, b.y, b.z, area],
                     v2: [c.x, c.y, c.z, 0.0],
                     normal_area: [n.x, n.y, n.z, area],
@@ -170,6 +254,11 @@ pub fn reflector_triangles(scene: &Scene) -> Vec<GpuReflector> {
     out
 }
 
+/// [`reflectors`]' triangles alone.
+pub fn reflector_triangles(scene: &Scene) -> Vec<GpuReflector> {
+    reflectors(scene).triangles
+}
+
 fn storage(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer {
     device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some(label),
@@ -178,15 +267,102 @@ fn storage(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer {
     })
 }
 
-fn material_data(materials: &[Material]) -> Vec<GpuMaterial> {
+/// Materials as the GPU reads them, with each texture's layer in `textures` (the order of
+/// [`Scene::textures`]).
+fn material_data(materials: &[Material], textures: &[std::sync::Arc<Texture>]) -> Vec<GpuMaterial> {
+    let layer = |t: &Option<std::sync::Arc<Texture>>| {
+        t.as_ref().and_then(|t| textures.iter().position(|o| std::sync::Arc::ptr_eq(o, t))).map_or(-1.0, |i| i as f32)
+    };
     materials
         .iter()
-        .map(|m| GpuMaterial {
-            albedo_roughness: [m.albedo.x, m.albedo.y, m.albedo.z, m.roughness],
-            f0: [m.f0.x, m.f0.y, m.f0.z, 0.0],
-            emission: [m.emission.x, m.emission.y, m.emission.z, 0.0],
+        .map(|m| {
+            let (base_metallic, maps) = match m.maps.as_ref().filter(|p| p.is_textured()) {
+                Some(p) => (
+                    [p.base_color.x, p.base_color.y, p.base_color.z, p.metallic],
+                    [layer(&p.base_color_texture), layer(&p.metallic_roughness_texture), p.roughness, 1.0],
+                ),
+                None => ([0.0; 4], [-1.0, -1.0, 0.0, 0.0]),
+            };
+            GpuMaterial {
+                albedo_roughness: [m.albedo.x, m.albedo.y, m.albedo.z, m.roughness],
+                f0: [m.f0.x, m.f0.y, m.f0.z, 0.0],
+                emission: [m.emission.x, m.emission.y, m.emission.z, 0.0],
+                base_metallic,
+                maps,
+            }
         })
         .collect()
+}
+
+/// Every material texture as one `rgba16float` 2D array, mip-mapped, with a repeating
+/// trilinear sampler (`material_textures` of `wgsl/gbuffer_material.wgsl`). A scene without
+/// textures gets one white texel.
+#[derive(Debug)]
+pub struct MaterialTextures {
+    /// The array.
+    pub texture: wgpu::Texture,
+    /// Its `D2Array` view.
+    pub view: wgpu::TextureView,
+    /// Repeat, linear, linear between mips.
+    pub sampler: wgpu::Sampler,
+}
+
+impl MaterialTextures {
+    /// Uploads `textures` (all one size, as [`Scene::check_textures`] makes sure).
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, textures: &[std::sync::Arc<Texture>]) -> MaterialTextures {
+        let white = Texture::new(1, 1, vec![glam::Vec4::ONE]).expect("one texel");
+        let layers: Vec<&Texture> =
+            if textures.is_empty() { vec![&white] } else { textures.iter().map(|t| t.as_ref()).collect() };
+        let (w, h) = (layers[0].width, layers[0].height);
+        let mips = 32 - w.max(h).leading_zeros();
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("material_textures"),
+            size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: layers.len() as u32 },
+            mip_level_count: mips,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba16Float,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        for (i, layer) in layers.iter().enumerate() {
+            let mut level = (*layer).clone();
+            for mip in 0..mips {
+                let texels: Vec<u16> =
+                    level.texels.iter().flat_map(|t| t.to_array().map(|v| half::f16::from_f32(v).to_bits())).collect();
+                queue.write_texture(
+                    wgpu::TexelCopyTextureInfo {
+                        texture: &texture,
+                        mip_level: mip,
+                        origin: wgpu::Origin3d { x: 0, y: 0, z: i as u32 },
+                        aspect: wgpu::TextureAspect::All,
+                    },
+                    bytemuck::cast_slice(&texels),
+                    wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(level.width * 8),
+                        rows_per_image: Some(level.height),
+                    },
+                    wgpu::Extent3d { width: level.width, height: level.height, depth_or_array_layers: 1 },
+                );
+                level = level.resized((level.width / 2).max(1), (level.height / 2).max(1));
+            }
+        }
+        let view = texture.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(wgpu::TextureViewDimension::D2Array),
+            ..Default::default()
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("material_sampler"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
+            ..Default::default()
+        });
+        MaterialTextures { texture, view, sampler }
+    }
 }
 
 /// How far an area light's shadow map is drawn from its surface, in units of the scene's extent
@@ -238,7 +414,12 @@ fn emitter_data(areas: &[AreaLight]) -> Vec<GpuEmitterTriangle> {
 
 impl GpuScene {
     /// Uploads `scene` (in GPU units) with its area lights `areas`.
-    pub fn new(device: &wgpu::Device, scene: &Scene, areas: &[AreaLight]) -> Result<GpuScene, RenderError> {
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        areas: &[AreaLight],
+    ) -> Result<GpuScene, RenderError> {
         if scene.lights.len() + areas.len() > MAX_LIGHTS {
             return Err(RenderError::TooManyLights { count: scene.lights.len() + areas.len(), max: MAX_LIGHTS });
         }
@@ -247,7 +428,13 @@ impl GpuScene {
         for mesh in &scene.meshes {
             for &i in &mesh.indices {
                 let (p, n) = (mesh.positions[i as usize], mesh.normals[i as usize]);
-                vertices.push(Vertex { position: p.into(), normal: n.into(), material: mesh.material as u32 });
+                let uv = mesh.uvs.get(i as usize).copied().unwrap_or_default();
+                vertices.push(Vertex {
+                    position: p.into(),
+                    normal: n.into(),
+                    material: mesh.material as u32,
+                    uv: uv.into(),
+                });
             }
         }
         let placeholder = [0u8; 256];
@@ -256,6 +443,7 @@ impl GpuScene {
             "vertices",
             if vertices.is_empty() { &placeholder } else { bytemuck::cast_slice(&vertices) },
         );
+        let textures = scene.textures();
         let mut gs = GpuScene {
             vertices: vbuf,
             vertex_count: vertices.len() as u32,
@@ -264,7 +452,9 @@ impl GpuScene {
             reflector_count: 0,
             reflector_area: 0.0,
             radiance: storage(device, "radiance", &placeholder),
-            materials: storage(device, "materials", bytemuck::cast_slice(&material_data(&scene.materials))),
+            materials: storage(device, "materials", &placeholder),
+            material_textures: MaterialTextures::new(device, queue, &textures),
+            textures,
             lights: storage(device, "lights", bytemuck::cast_slice(&light_data(&scene.lights, areas, extent))),
             emitters: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("emitters"),
@@ -272,16 +462,16 @@ impl GpuScene {
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             }),
             light_count: (scene.lights.len() + areas.len()) as u32,
-            uploads: UploadCounts { geometry: 1, reflectors: 0, materials: 1, lights: 1 },
+            uploads: UploadCounts { geometry: 1, reflectors: 0, materials: 0, lights: 1 },
         };
         gs.set_reflectors(device, scene);
         Ok(gs)
     }
 
-    /// Re-subdivides and uploads the reflector triangles (after a change of
+    /// Re-subdivides and uploads the reflector triangles and the materials (after a change of
     /// `reflector_edge` or of the geometry).
     pub fn set_reflectors(&mut self, device: &wgpu::Device, scene: &Scene) {
-        let tris = reflector_triangles(scene);
+        let Reflectors { triangles: tris, materials } = reflectors(scene);
         let mut cdf = Vec::with_capacity(tris.len());
         let mut total = 0.0f64;
         for t in &tris {
@@ -300,9 +490,11 @@ impl GpuScene {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
+        self.materials = storage(device, "materials", bytemuck::cast_slice(&material_data(&materials, &self.textures)));
         self.reflector_count = tris.len() as u32;
         self.reflector_area = total as f32;
         self.uploads.reflectors += 1;
+        self.uploads.materials += 1;
     }
 
     /// Rewrites the light buffers: the point lights `lights` and the area lights `areas` (in
@@ -324,9 +516,15 @@ impl GpuScene {
         Ok(())
     }
 
-    /// Rewrites the material buffer (same count).
-    pub fn set_materials(&mut self, queue: &wgpu::Queue, materials: &[Material]) {
-        queue.write_buffer(&self.materials, 0, bytemuck::cast_slice(&material_data(materials)));
+    /// Rewrites the material buffer for `scene`'s new materials (same count, same textures).
+    pub fn set_materials(&mut self, queue: &wgpu::Queue, scene: &Scene) {
+        let textured_reflector = scene
+            .meshes
+            .iter()
+            .any(|m| m.reflector && scene.materials[m.material].maps.as_ref().is_some_and(|p| p.is_textured()));
+        // Only textured reflectors have materials of their own, whose means must be redone.
+        let materials = if textured_reflector { reflectors(scene).materials } else { scene.materials.clone() };
+        queue.write_buffer(&self.materials, 0, bytemuck::cast_slice(&material_data(&materials, &self.textures)));
         self.uploads.materials += 1;
     }
 }

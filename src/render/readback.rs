@@ -91,9 +91,9 @@ impl Renderer {
             .ok_or_else(|| GpuError::Readback("the display image has the wrong size".into()).into())
     }
 
-    /// The G-buffer at pixel `(x, y)`: world position (in GPU units, see
-    /// [`Renderer::gpu_units_scene`]), material index and normal, or `None` for background.
-    pub fn read_gbuffer_pixel(&self, x: u32, y: u32) -> Result<Option<(glam::Vec3, usize, glam::Vec3)>, RenderError> {
+    /// The G-buffer at pixel `(x, y)` (positions in GPU units, see
+    /// [`Renderer::gpu_units_scene`]), or `None` for background.
+    pub fn read_gbuffer_pixel(&self, x: u32, y: u32) -> Result<Option<GBufferPixel>, RenderError> {
         let (width, height) = self.size();
         if x >= width || y >= height {
             return Err(RenderError::Pixel { x, y, width, height });
@@ -101,14 +101,23 @@ impl Renderer {
         let rgba = |t: &wgpu::Texture| -> Result<Vec<[f32; 4]>, GpuError> {
             Ok(bytemuck::cast_slice::<u8, [f32; 4]>(&read_texture(&self.res.device, &self.res.queue, t, 16)?).to_vec())
         };
-        let p = rgba(&self.res.targets.position.texture)?;
-        let n = rgba(&self.res.targets.normal.texture)?;
+        let targets = &self.res.targets;
         let i = (y * width + x) as usize;
-        if p[i][3] < 0.0 {
+        let p = rgba(&targets.position.texture)?[i];
+        if p[3] < 0.0 {
             return Ok(None);
         }
+        let (n, a, f) =
+            (rgba(&targets.normal.texture)?[i], rgba(&targets.albedo.texture)?[i], rgba(&targets.f0.texture)?[i]);
         let v = |a: [f32; 4]| glam::Vec3::new(a[0], a[1], a[2]);
-        Ok(Some((v(p[i]), p[i][3] as usize, v(n[i]))))
+        Ok(Some(GBufferPixel {
+            position: v(p),
+            material: p[3] as usize,
+            normal: v(n),
+            albedo: v(a),
+            alpha: a[3],
+            f0: v(f),
+        }))
     }
 
     /// Every reflector's outgoing radiance as the radiance pass left it.
@@ -136,4 +145,21 @@ impl Renderer {
             })
             .collect())
     }
+}
+
+/// One pixel of the G-buffer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GBufferPixel {
+    /// World position.
+    pub position: glam::Vec3,
+    /// Material index.
+    pub material: usize,
+    /// Unit shading normal, facing the viewer.
+    pub normal: glam::Vec3,
+    /// Albedo, textures applied.
+    pub albedo: glam::Vec3,
+    /// GGX α, textures applied.
+    pub alpha: f32,
+    /// F0, textures applied.
+    pub f0: glam::Vec3,
 }

@@ -106,7 +106,7 @@ impl Resources {
         let unit = unit_scale(scene.extent());
         let scaled = scene.scaled(unit);
         let area_lights = scaled.area_lights();
-        let gpu_scene = GpuScene::new(device, &scaled, &area_lights)?;
+        let gpu_scene = GpuScene::new(device, queue, &scaled, &area_lights)?;
         let reflectors = gpu_scene.reflector_count;
         let mut res = Resources {
             device: device.clone(),
@@ -186,9 +186,12 @@ impl Resources {
                 ("gbuffer_position", R::TextureView(&targets.position.view)),
                 ("gbuffer_normal", R::TextureView(&targets.normal.view)),
                 ("radiance", scene.radiance.as_entire_binding()),
+                ("gbuffer_albedo", R::TextureView(&targets.albedo.view)),
+                ("gbuffer_f0", R::TextureView(&targets.f0.view)),
             ],
         )?);
         self.radiance.rebind(device, scene)?;
+        self.gbuffer.rebind(device, scene)?;
         self.cull.rebind(device, &self.tiles)?;
         self.receiver.rebind(device, &self.tiles)?;
         self.compose.rebind(device, &self.receiver.indirect_sum, &self.reference.sum)?;
@@ -228,7 +231,7 @@ impl Resources {
         let areas: Vec<AreaLight> = self.scene.area_lights().iter().map(|a| a.scaled(self.unit)).collect();
         let changed = areas.len() != self.area_lights.len();
         self.area_lights = areas;
-        self.gpu_scene.set_materials(&self.queue, &self.scene.materials);
+        self.gpu_scene.set_materials(&self.queue, &self.scene.scaled(self.unit));
         let lights = self.scene.lights.clone();
         self.set_lights(lights)?;
         Ok(changed)

@@ -2,7 +2,8 @@
 
 /// Format of the linear HDR image (RGB radiance, f32).
 pub const HDR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
-/// Format of the G-buffer targets: world position and material index, or the shading normal (f32).
+/// Format of the G-buffer targets: world position and material index, the shading normal,
+/// albedo and α, F0 (f32).
 pub const GBUFFER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 /// Format of the G-buffer pass's depth buffer.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -51,6 +52,10 @@ pub struct Targets {
     pub position: Target,
     /// G-buffer: unit shading normal in `xyz`, flipped for back faces ([`GBUFFER_FORMAT`]).
     pub normal: Target,
+    /// G-buffer: albedo in `rgb`, GGX α in `w`, textures applied ([`GBUFFER_FORMAT`]).
+    pub albedo: Target,
+    /// G-buffer: F0 in `rgb`, textures applied ([`GBUFFER_FORMAT`]).
+    pub f0: Target,
     /// Depth buffer of the G-buffer pass ([`DEPTH_FORMAT`]).
     pub depth: Target,
     /// The linear HDR image the passes compose into ([`HDR_FORMAT`]).
@@ -69,6 +74,8 @@ impl Targets {
             height,
             position: Target::new(device, "gbuffer_position", width, height, GBUFFER_FORMAT, sampled | copy),
             normal: Target::new(device, "gbuffer_normal", width, height, GBUFFER_FORMAT, sampled | copy),
+            albedo: Target::new(device, "gbuffer_albedo", width, height, GBUFFER_FORMAT, sampled | copy),
+            f0: Target::new(device, "gbuffer_f0", width, height, GBUFFER_FORMAT, sampled | copy),
             depth: Target::new(device, "depth", width, height, DEPTH_FORMAT, wgpu::TextureUsages::empty()),
             hdr: Target::new(device, "hdr", width, height, HDR_FORMAT, sampled | copy),
             ldr: Target::new(device, "ldr", width, height, LDR_FORMAT, sampled | copy),

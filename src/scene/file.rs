@@ -143,7 +143,9 @@ pub fn assemble(label: &str, desc: SceneFile, model: Model) -> Result<Scene, Sce
     scene.camera = match (desc.camera, camera) {
         (Some(c), _) => Camera { eye: c.eye.into(), target: c.target.into(), up: c.up.into(), fov_y: c.fov_y },
         (None, Some(c)) => c,
-        (None, None) => Camera { eye: centre + Vec3::new(0.0, 0.15, 1.2) * diagonal, target: centre, up: Vec3::Y, fov_y: 45.0 },
+        (None, None) => {
+            Camera { eye: centre + Vec3::new(0.0, 0.15, 1.2) * diagonal, target: centre, up: Vec3::Y, fov_y: 45.0 }
+        }
     };
     scene.lights = match desc.lights {
         Some(ls) => ls

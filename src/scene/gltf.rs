@@ -47,7 +47,8 @@ pub fn load_file(path: &Path, reflectors: &[String]) -> Result<Model, SceneError
 pub fn load_slice(bytes: &[u8], base: Option<&Path>, label: &str, reflectors: &[String]) -> Result<Model, SceneError> {
     let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(bytes).map_err(|e| error(label, e))?;
     let base = base.map(|b| if b.as_os_str().is_empty() { Path::new(".") } else { b });
-    if base.is_none() && document.buffers().any(|b| matches!(b.source(), gltf::buffer::Source::Uri(u) if !u.starts_with("data:")))
+    if base.is_none()
+        && document.buffers().any(|b| matches!(b.source(), gltf::buffer::Source::Uri(u) if !u.starts_with("data:")))
     {
         return Err(error(label, "external buffers need the file's folder"));
     }
@@ -131,7 +132,9 @@ impl Loader<'_> {
             };
             let emission = Vec3::from(m.emissive_factor()) * m.emissive_strength().unwrap_or(1.0);
             if m.emissive_texture().is_some() {
-                self.model.notes.push(format!("material {name:?}: the emissive texture is ignored (its factor is used)"));
+                self.model
+                    .notes
+                    .push(format!("material {name:?}: the emissive texture is ignored (its factor is used)"));
             }
             self.model.materials.push(material(name, maps, emission));
         }
@@ -152,7 +155,13 @@ impl Loader<'_> {
         })
     }
 
-    fn node(&mut self, node: &gltf::Node<'_>, parent: Mat4, depth: usize, visited: &mut [bool]) -> Result<(), SceneError> {
+    fn node(
+        &mut self,
+        node: &gltf::Node<'_>,
+        parent: Mat4,
+        depth: usize,
+        visited: &mut [bool],
+    ) -> Result<(), SceneError> {
         if depth >= MAX_NODE_DEPTH || std::mem::replace(&mut visited[node.index()], true) {
             return Err(error(self.label, format!("node {} is reached twice or nested too deeply", node.index())));
         }
@@ -191,7 +200,13 @@ impl Loader<'_> {
         self.children(node, world, depth, visited)
     }
 
-    fn children(&mut self, node: &gltf::Node<'_>, world: Mat4, depth: usize, visited: &mut [bool]) -> Result<(), SceneError> {
+    fn children(
+        &mut self,
+        node: &gltf::Node<'_>,
+        world: Mat4,
+        depth: usize,
+        visited: &mut [bool],
+    ) -> Result<(), SceneError> {
         for child in node.children() {
             self.node(&child, world, depth + 1, visited)?;
         }
@@ -207,8 +222,7 @@ impl Loader<'_> {
                 let eye = world.transform_point3(Vec3::ZERO);
                 let forward = world.transform_vector3(-Vec3::Z).normalize_or_zero();
                 let up = world.transform_vector3(Vec3::Y).normalize_or_zero();
-                self.model.camera =
-                    Some(Camera { eye, target: eye + forward, up, fov_y: p.yfov().to_degrees() });
+                self.model.camera = Some(Camera { eye, target: eye + forward, up, fov_y: p.yfov().to_degrees() });
             }
             gltf::camera::Projection::Orthographic(_) => {
                 self.model.notes.push(format!("camera of node {node_name:?}: orthographic cameras are not supported"));
@@ -216,7 +230,13 @@ impl Loader<'_> {
         }
     }
 
-    fn primitive(&mut self, prim: &gltf::Primitive<'_>, world: Mat4, name: String, reflector: bool) -> Result<(), SceneError> {
+    fn primitive(
+        &mut self,
+        prim: &gltf::Primitive<'_>,
+        world: Mat4,
+        name: String,
+        reflector: bool,
+    ) -> Result<(), SceneError> {
         use gltf::mesh::Mode;
         let mode = prim.mode();
         if !matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
@@ -255,7 +275,8 @@ impl Loader<'_> {
         let normal_matrix = Mat3::from_mat4(world).inverse().transpose();
         let normals: Option<Vec<Vec3>> =
             reader.read_normals().map(|ns| ns.map(|n| (normal_matrix * Vec3::from(n)).normalize_or_zero()).collect());
-        let uvs: Vec<Vec2> = reader.read_tex_coords(0).map_or_else(Vec::new, |t| t.into_f32().map(Vec2::from).collect());
+        let uvs: Vec<Vec2> =
+            reader.read_tex_coords(0).map_or_else(Vec::new, |t| t.into_f32().map(Vec2::from).collect());
         let list: Vec<u32> = match reader.read_indices() {
             Some(i) => i.into_u32().collect(),
             None => (0..positions.len() as u32).collect(),
@@ -288,7 +309,13 @@ impl Loader<'_> {
     }
 
     /// The accessor has one of `types` with `dims`, is dense, and lies inside its buffer.
-    fn check(&self, a: &gltf::Accessor<'_>, types: &[DataType], dims: Dimensions, what: &str) -> Result<(), SceneError> {
+    fn check(
+        &self,
+        a: &gltf::Accessor<'_>,
+        types: &[DataType],
+        dims: Dimensions,
+        what: &str,
+    ) -> Result<(), SceneError> {
         let fail = |why: String| Err(error(self.label, format!("{what} (accessor {}): {why}", a.index())));
         if a.sparse().is_some() {
             return fail("sparse accessors are not supported".into());
@@ -336,11 +363,8 @@ impl Loader<'_> {
         while side > 1 && self.textures.len() as u64 * (side as u64).pow(2) * 16 > texture::MAX_TEXEL_BYTES {
             side /= 2;
         }
-        let resized: HashMap<*const Texture, Arc<Texture>> = self
-            .textures
-            .values()
-            .map(|t| (Arc::as_ptr(t), Arc::new(t.resized(side, side))))
-            .collect();
+        let resized: HashMap<*const Texture, Arc<Texture>> =
+            self.textures.values().map(|t| (Arc::as_ptr(t), Arc::new(t.resized(side, side)))).collect();
         let swap = |t: &mut Option<Arc<Texture>>| {
             if let Some(old) = t {
                 *t = Some(resized[&Arc::as_ptr(old)].clone());
@@ -420,7 +444,13 @@ fn triangle_list(mode: gltf::mesh::Mode, list: &[u32]) -> Vec<u32> {
     use gltf::mesh::Mode;
     match mode {
         Mode::TriangleStrip => (2..list.len())
-            .flat_map(|i| if i % 2 == 0 { [list[i - 2], list[i - 1], list[i]] } else { [list[i - 1], list[i - 2], list[i]] })
+            .flat_map(|i| {
+                if i % 2 == 0 {
+                    [list[i - 2], list[i - 1], list[i]]
+                } else {
+                    [list[i - 1], list[i - 2], list[i]]
+                }
+            })
             .collect(),
         Mode::TriangleFan => (2..list.len()).flat_map(|i| [list[0], list[i - 1], list[i]]).collect(),
         _ => list[..list.len() / 3 * 3].to_vec(),

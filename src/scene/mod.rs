@@ -421,10 +421,8 @@ impl Scene {
         for (i, m) in self.materials.iter().enumerate() {
             if let Some(p) = &m.maps {
                 let unit = |v: f32| (0.0..=1.0).contains(&v);
-                if !(p.base_color.is_finite() && unit(p.base_color.min_element()) && unit(p.base_color.max_element()))
-                    || !unit(p.metallic)
-                    || !unit(p.roughness)
-                {
+                let factors = [p.base_color.x, p.base_color.y, p.base_color.z, p.metallic, p.roughness];
+                if !factors.iter().all(|&v| unit(v)) {
                     return Err(SceneError::Invalid(format!(
                         "material {i} ({:?}): base colour, metallic and roughness factors must lie in [0, 1]",
                         m.name

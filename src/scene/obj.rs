@@ -14,7 +14,14 @@ use std::path::Path;
 
 /// Material for faces without one: mid-grey, diffuse.
 fn default_material() -> Material {
-    Material { name: "default".into(), albedo: Vec3::splat(0.5), f0: Vec3::ZERO, roughness: 1.0, emission: Vec3::ZERO, maps: None }
+    Material {
+        name: "default".into(),
+        albedo: Vec3::splat(0.5),
+        f0: Vec3::ZERO,
+        roughness: 1.0,
+        emission: Vec3::ZERO,
+        maps: None,
+    }
 }
 
 /// A text file; bytes that are not UTF-8 (a Latin-1 comment, a name from an old exporter)

@@ -57,6 +57,7 @@ pub fn quad(name: &str, material: usize, corners: [Vec3; 4], reflector: bool) ->
         normals: vec![n; 4],
         indices: vec![0, 1, 2, 0, 2, 3],
         reflector,
+        uvs: vec![glam::Vec2::ZERO, glam::Vec2::X, glam::Vec2::ONE, glam::Vec2::Y],
     }
 }
 

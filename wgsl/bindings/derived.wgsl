@@ -9,3 +9,7 @@
 // Shading normal, facing the viewer.
 @group(2) @binding(1) var gbuffer_normal: texture_2d<f32>;
 @group(2) @binding(2) var<storage, read> radiance: array<ReflectorRadiance>;
+// Albedo (rgb) and GGX α (w), textures applied (gbuffer_material.wgsl).
+@group(2) @binding(3) var gbuffer_albedo: texture_2d<f32>;
+// F0 (rgb), textures applied.
+@group(2) @binding(4) var gbuffer_f0: texture_2d<f32>;

@@ -118,17 +118,18 @@ pub fn pixel(
     method: Method,
     table: &SgTable,
 ) -> Result<Option<(DVec3, Vec<Term>)>, crate::render::RenderError> {
-    let Some((p, m, n)) = renderer.read_gbuffer_pixel(px, py)? else { return Ok(None) };
+    // The G-buffer's material (its textures sampled on the GPU) is an input, like its position.
+    let Some(g) = renderer.read_gbuffer_pixel(px, py)? else { return Ok(None) };
     let s = &renderer.gpu_units_scene();
-    let mat = &s.materials[m];
     let rec = Receiver {
-        x: d(p),
-        n: d(n).normalize(),
-        o: (d(s.camera.eye) - d(p)).normalize(),
-        albedo: d(mat.albedo),
-        f0: d(mat.f0),
-        alpha: mat.roughness as f64,
+        x: d(g.position),
+        n: d(g.normal).normalize(),
+        o: (d(s.camera.eye) - d(g.position)).normalize(),
+        albedo: d(g.albedo),
+        f0: d(g.f0),
+        alpha: g.alpha as f64,
     };
     let reflectors = crate::render::gpu_scene::reflector_triangles(s);
-    Ok(Some(indirect(&rec, &reflectors, radiance, s.lights.len(), method, table)))
+    let lights = (s.lights.len() + s.area_lights().len()).min(crate::render::gpu_scene::MAX_LIGHTS);
+    Ok(Some(indirect(&rec, &reflectors, radiance, lights, method, table)))
 }

@@ -8,8 +8,10 @@ use crate::math::broad::solid_angle;
 use crate::math::ltc::clipped_integral;
 use crate::math::polygon::local_polygon;
 use crate::math::sg::Sg;
-use crate::render::gpu_scene::{area_shadow_origin, reflector_triangles, GpuRadiance, GpuReflector, MAX_LIGHTS};
-use crate::scene::{AreaLight, Scene};
+use crate::render::gpu_scene::{
+    area_shadow_origin, reflector_triangles, reflectors, GpuRadiance, GpuReflector, MAX_LIGHTS,
+};
+use crate::scene::{AreaLight, Material, Scene};
 use glam::DVec3;
 use std::f64::consts::PI;
 
@@ -61,12 +63,18 @@ pub fn emitter_irradiance(a: &AreaLight, x: DVec3, n: DVec3) -> (DVec3, f64) {
     (a.radiance.as_dvec3() * (PI * ff), omega)
 }
 
-/// `main` of `wgsl/radiance.wgsl` for reflector `tri` of `scene` (in GPU units), with
+/// `main` of `wgsl/radiance.wgsl` for reflector `tri` of `scene` (in GPU units; `tri.v0.w`
+/// indexes `materials`, the [`reflectors`] set's), with
 /// `visibility(light)` in place of `shadow_visibility`; lights are the point lights, then the
 /// scene's area lights.
-pub fn reflector(scene: &Scene, tri: &GpuReflector, visibility: impl Fn(usize) -> f64) -> Radiance {
+pub fn reflector(
+    scene: &Scene,
+    materials: &[Material],
+    tri: &GpuReflector,
+    visibility: impl Fn(usize) -> f64,
+) -> Radiance {
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
-    let m = &scene.materials[tri.v0[3] as usize];
+    let m = &materials[tri.v0[3] as usize];
     let (albedo, f0, alpha) = (m.albedo.as_dvec3(), m.f0.as_dvec3(), m.roughness as f64);
     let n = d3(tri.normal_area);
     let c = (d3(tri.v0) + d3(tri.v1) + d3(tri.v2)) / 3.0;
@@ -118,7 +126,12 @@ pub fn reflector(scene: &Scene, tri: &GpuReflector, visibility: impl Fn(usize) -
 
 /// Every reflector's radiance, with `visibility(triangle, light)` at its centroid.
 pub fn all_with(scene: &Scene, visibility: impl Fn(usize, usize) -> f64) -> Vec<Radiance> {
-    reflector_triangles(scene).iter().enumerate().map(|(t, tri)| reflector(scene, tri, |l| visibility(t, l))).collect()
+    let set = reflectors(scene);
+    set.triangles
+        .iter()
+        .enumerate()
+        .map(|(t, tri)| reflector(scene, &set.materials, tri, |l| visibility(t, l)))
+        .collect()
 }
 
 /// Every reflector's radiance, each light's visibility at the centroid by a ray cast.

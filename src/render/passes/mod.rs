@@ -7,7 +7,7 @@
 //! |---|---|---|---|
 //! | [`shadow`] | `shadow_depth.wgsl` | render (depth) | the cube shadow maps |
 //! | [`radiance`] | `radiance.wgsl` | compute | each reflector triangle's outgoing radiance |
-//! | [`gbuffer`] | `gbuffer.wgsl` | render | position, material, normal |
+//! | [`gbuffer`] | `gbuffer.wgsl`, `gbuffer_material.wgsl` | render | position, material, normal; albedo, α, F0 |
 //! | [`cull`] | `cull.wgsl` | compute | per-tile lists of reflector triangles |
 //! | [`reference`](mod@reference) | `reference_accumulate.wgsl` | compute | Monte Carlo sums |
 //! | [`receiver`] | `receiver.wgsl` | compute | the interreflection sum, a chunk of triangles a dispatch |
@@ -34,6 +34,7 @@ pub fn shaders() -> Vec<ShaderSpec> {
         shadow::SHADER,
         radiance::SHADER,
         gbuffer::SHADER,
+        gbuffer::MATERIAL_SHADER,
         cull::SHADER,
         reference::SHADER,
         compose::SHADER,
@@ -43,6 +44,15 @@ pub fn shaders() -> Vec<ShaderSpec> {
     all
 }
 
+/// How a mesh pipeline uses the depth buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum DepthTest {
+    /// Nearest wins, and is written (the G-buffer's geometry, the shadow maps).
+    Write,
+    /// Only the fragment that won before (same depth) draws; nothing is written.
+    Equal,
+}
+
 /// A pipeline drawing the scene's vertex buffer with a depth test (entry points `vs`, and `fs`
 /// when there are colour `targets`): the G-buffer and the shadow maps.
 pub(crate) fn mesh_pipeline(
@@ -50,6 +60,7 @@ pub(crate) fn mesh_pipeline(
     shader: &Shader,
     attributes: &[wgpu::VertexAttribute],
     targets: &[Option<wgpu::ColorTargetState>],
+    depth: DepthTest,
     bias: wgpu::DepthBiasState,
 ) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -74,8 +85,11 @@ pub(crate) fn mesh_pipeline(
         primitive: wgpu::PrimitiveState::default(),
         depth_stencil: Some(wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
-            depth_write_enabled: Some(true),
-            depth_compare: Some(wgpu::CompareFunction::Less),
+            depth_write_enabled: Some(depth == DepthTest::Write),
+            depth_compare: Some(match depth {
+                DepthTest::Write => wgpu::CompareFunction::Less,
+                DepthTest::Equal => wgpu::CompareFunction::Equal,
+            }),
             stencil: Default::default(),
             bias,
         }),

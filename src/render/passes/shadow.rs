@@ -1,11 +1,11 @@
 //! Cube shadow maps of the point lights: six depth layers per light, drawn from the light's
 //! position (`wgsl/shadow_depth.wgsl`), read by `wgsl/shadow.wgsl` through the scene set.
 
-use super::mesh_pipeline;
+use super::{mesh_pipeline, DepthTest};
 use crate::gpu::bind::{SetGroups, SetLayouts, Shader};
 use crate::gpu::shader::ShaderSpec;
 use crate::gpu::GpuError;
-use crate::render::gpu_scene::{GpuScene, MAX_LIGHTS};
+use crate::render::gpu_scene::{GpuScene, Vertex, MAX_LIGHTS};
 use crate::render::targets::DEPTH_FORMAT;
 
 /// The shadow pass's shader.
@@ -39,7 +39,7 @@ impl ShadowPass {
     pub fn new(device: &wgpu::Device, sets: &SetLayouts) -> Result<ShadowPass, GpuError> {
         let shader = Shader::new(device, &SHADER, sets, &["face"])?;
         let bias = wgpu::DepthBiasState { constant: 2, slope_scale: 2.0, clamp: 0.0 };
-        let pipeline = mesh_pipeline(device, &shader, &wgpu::vertex_attr_array![0 => Float32x3], &[], bias);
+        let pipeline = mesh_pipeline(device, &shader, &Vertex::ATTRIBUTES[..1], &[], DepthTest::Write, bias);
         let uniform = |label, size| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
