@@ -2,6 +2,8 @@
 //! running the `sgltc` binary in a scratch folder.
 #![allow(dead_code)]
 
+pub mod gltf_room;
+
 use glam::Vec3;
 use sgltc::gpu::Gpu;
 use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
