@@ -1,9 +1,10 @@
 //! Property tests of the loaders (proptest, fixed seed, bounded counts): OBJ + MTL text and
-//! scene files built from their grammar with every kind of bad token mixed in, and PFM
-//! files from valid ones bent out of shape. No input may panic; every scene a loader accepts
+//! scene files built from their grammar with every kind of bad token mixed in; glTF files
+//! (the test room of `common::gltf_room`) with fields set to wrong values, bytes flipped and
+//! ends cut off; and PFM and EXR files from valid ones bent out of shape. No input may panic; every scene a loader accepts
 //! passes the renderer's validation, and a sample of them renders to finite pixels.
 //!
-//! Counts: `SGLTC_FUZZ_SCENES` (default 1000) scenes and as many PFM files; the maintainers'
+//! Counts: `SGLTC_FUZZ_SCENES` (default 1000) scenes and as many glTF, PFM and EXR files; the maintainers'
 //! long run sets `SGLTC_FUZZ_SCENES=10000` (README).
 
 use proptest::prelude::*;
@@ -224,4 +225,139 @@ fn exr_files_never_panic() {
             Ok(())
         })
         .unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// Where a glTF mutation lands: a JSON pointer into the test room's document.
+const GLTF_FIELDS: &[&str] = &[
+    "/accessors/0/count",
+    "/accessors/1/byteOffset",
+    "/accessors/2/componentType",
+    "/accessors/3/type",
+    "/accessors/4/count",
+    "/accessors/6/normalized",
+    "/accessors/2/bufferView",
+    "/bufferViews/0/byteOffset",
+    "/bufferViews/1/byteLength",
+    "/bufferViews/4/byteStride",
+    "/bufferViews/6/byteLength",
+    "/buffers/0/byteLength",
+    "/nodes/1/translation",
+    "/nodes/2/rotation",
+    "/nodes/1/scale",
+    "/nodes/0/matrix",
+    "/nodes/0/children",
+    "/nodes/3/camera",
+    "/meshes/0/primitives/0/indices",
+    "/meshes/0/primitives/0/mode",
+    "/meshes/1/primitives/0/material",
+    "/meshes/2/primitives/0/attributes",
+    "/materials/1/pbrMetallicRoughness/baseColorFactor",
+    "/materials/1/pbrMetallicRoughness/roughnessFactor",
+    "/materials/2/emissiveFactor",
+    "/materials/0/pbrMetallicRoughness/baseColorTexture/index",
+    "/textures/0/source",
+    "/images/0/bufferView",
+    "/images/1/mimeType",
+    "/cameras/0/perspective/yfov",
+    "/cameras/0/type",
+    "/extensions/KHR_lights_punctual/lights/0/intensity",
+    "/extensions/KHR_lights_punctual/lights/0/type",
+    "/scene",
+];
+
+fn json_value() -> impl Strategy<Value = serde_json::Value> {
+    use serde_json::json;
+    prop_oneof![
+        (-3i64..5000).prop_map(|v| json!(v)),
+        Just(json!(u32::MAX)),
+        Just(json!(-1)),
+        (-1e3f64..1e3).prop_map(|v| json!(v)),
+        Just(json!(1e39)),
+        Just(json!(0.0)),
+        Just(json!(null)),
+        Just(json!("VEC3")),
+        Just(json!("orthographic")),
+        Just(json!("spot")),
+        Just(json!([0.0, 0.0, 0.0, 0.0])),
+        Just(json!([1e30, 0.0, 0.0])),
+        Just(json!([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])),
+        Just(json!([1, 2])),
+        Just(json!({"POSITION": 0})),
+        Just(json!({})),
+    ]
+}
+
+#[test]
+fn gltf_files_never_panic_and_accepted_ones_render_finite_pixels() {
+    let (doc, bin) = common::gltf_room::build();
+    let edits = proptest::collection::vec((0..GLTF_FIELDS.len(), json_value()), 0..3);
+    let flips = prop_oneof![4 => Just(Vec::new()), 1 => proptest::collection::vec((any::<usize>(), any::<u8>()), 1..3)];
+    let strategy = (edits, flips, proptest::option::weighted(0.2, any::<usize>()));
+    let (accepted, rejected) = (std::cell::Cell::new(0u32), std::cell::Cell::new(0u32));
+    let to_render: std::cell::RefCell<Vec<Scene>> = Default::default();
+    runner(count(1000), 61)
+        .run(&strategy, |(edits, flips, cut)| {
+            let mut doc = doc.clone();
+            for (field, value) in edits {
+                if let Some(slot) = doc.pointer_mut(GLTF_FIELDS[field]) {
+                    *slot = value;
+                } else if let Some((parent, key)) = GLTF_FIELDS[field].rsplit_once('/') {
+                    if let Some(serde_json::Value::Object(o)) = doc.pointer_mut(parent) {
+                        o.insert(key.to_string(), value);
+                    }
+                }
+            }
+            let mut bytes = common::gltf_room::glb_of(&doc, &bin);
+            for (at, x) in flips {
+                let n = bytes.len();
+                bytes[at % n] ^= x;
+            }
+            if let Some(cut) = cut {
+                bytes.truncate(cut % (bytes.len() + 1));
+            }
+            let loaded = std::panic::catch_unwind(|| {
+                sgltc::scene::gltf::load_slice(&bytes, None, "fuzz.glb", &[])
+                    .and_then(|m| file::assemble("fuzz.glb", file::SceneFile::default(), m))
+            });
+            match loaded {
+                Err(_) => {
+                    return Err(TestCaseError::fail(format!("panicked on {}", serde_json::to_string(&doc).unwrap())))
+                }
+                Ok(Err(e)) => {
+                    rejected.set(rejected.get() + 1);
+                    prop_assert!(
+                        e.to_string().contains("fuzz.glb") || e.to_string().starts_with("invalid scene"),
+                        "{e}"
+                    );
+                }
+                Ok(Ok(scene)) => {
+                    accepted.set(accepted.get() + 1);
+                    prop_assert!(
+                        scene.validate("again").is_ok(),
+                        "accepted but invalid: {:?}",
+                        scene.validate("again")
+                    );
+                    if to_render.borrow().len() < 8 {
+                        to_render.borrow_mut().push(scene);
+                    }
+                }
+            }
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (accepted, rejected) = (accepted.get(), rejected.get());
+    eprintln!("{accepted} glTF files accepted, {rejected} rejected");
+    assert!(accepted >= 8 && rejected >= 8, "{accepted} accepted, {rejected} rejected: the generator is lopsided");
+    let gpu = common::gpu();
+    for (k, scene) in to_render.into_inner().into_iter().enumerate() {
+        let mut r = common::renderer(&gpu, scene, 8, 6);
+        for mode in [Mode::Taylor, Mode::Reference] {
+            r.render_converged(&Settings { mode, output: Output::Full, ..Default::default() }, 16).unwrap();
+            let img = r.read_hdr().unwrap();
+            assert!(
+                img.rgb.iter().flatten().all(|c| c.is_finite() && *c >= 0.0),
+                "glTF {k} {mode:?}: non-finite pixels"
+            );
+        }
+    }
 }

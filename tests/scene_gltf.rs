@@ -179,11 +179,11 @@ fn broken_files_are_errors_that_say_why() {
     assert!(e.contains("long.gltf"), "{e}");
     let (mut doc, bin) = gltf_room::build();
     doc["nodes"][0]["children"] = serde_json::json!([0]);
-    let e = gltf::load_slice(&with_bin(&doc, &bin), None, "cycle.glb", &[]).unwrap_err().to_string();
+    let e = gltf::load_slice(&gltf_room::glb_of(&doc, &bin), None, "cycle.glb", &[]).unwrap_err().to_string();
     assert!(e.contains("node 0"), "{e}");
     let (mut doc, bin) = gltf_room::build();
     doc["meshes"][1]["primitives"][0]["mode"] = serde_json::json!(1);
-    let m = gltf::load_slice(&with_bin(&doc, &bin), None, "lines.glb", &[]).unwrap();
+    let m = gltf::load_slice(&gltf_room::glb_of(&doc, &bin), None, "lines.glb", &[]).unwrap();
     assert!(m.notes.iter().any(|n| n.contains("Lines") && n.contains("left out")), "{:?}", m.notes);
     // Through the CLI: exit code 2 and the message, no output file.
     let dir = common::scratch("gltf", "cli-broken");
@@ -193,23 +193,4 @@ fn broken_files_are_errors_that_say_why() {
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert_eq!(r.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("malformed glTF") && !stderr.contains("panicked") && !out.exists(), "{stderr}");
-}
-
-/// `doc` and `bin` as a GLB.
-fn with_bin(doc: &serde_json::Value, bin: &[u8]) -> Vec<u8> {
-    let mut json = serde_json::to_vec(doc).unwrap();
-    while json.len() % 4 != 0 {
-        json.push(b' ');
-    }
-    let total = 28 + json.len() + bin.len();
-    let mut out = b"glTF".to_vec();
-    for v in [2u32, total as u32, json.len() as u32] {
-        out.extend_from_slice(&v.to_le_bytes());
-    }
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&json);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(bin);
-    out
 }

@@ -45,20 +45,37 @@ pub fn load_file(path: &Path, reflectors: &[String]) -> Result<Model, SceneError
 /// Loads glTF from `bytes`, resolving external buffers and images from `base` (none: only
 /// embedded data and the GLB's binary chunk).
 pub fn load_slice(bytes: &[u8], base: Option<&Path>, label: &str, reflectors: &[String]) -> Result<Model, SceneError> {
-    let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(bytes).map_err(|e| error(label, e))?;
-    let base = base.map(|b| if b.as_os_str().is_empty() { Path::new(".") } else { b });
-    if base.is_none()
-        && document.buffers().any(|b| matches!(b.source(), gltf::buffer::Source::Uri(u) if !u.starts_with("data:")))
-    {
-        return Err(error(label, "external buffers need the file's folder"));
+    let gltf::Gltf { document, blob } =
+        gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| error(label, e))?;
+    // The crate's own validation indexes the accessors with each POSITION unchecked.
+    let root = document.into_json();
+    let accessors = root.accessors.len();
+    for (i, mesh) in root.meshes.iter().enumerate() {
+        if mesh.primitives.iter().flat_map(|p| p.attributes.values()).any(|a| a.value() >= accessors) {
+            return Err(error(label, format!("mesh {i} names an accessor beyond the {accessors} there are")));
+        }
     }
-    let buffers = gltf::import_buffers(&document, base, blob).map_err(|e| error(label, e))?;
-    let images = gltf::import_images(&document, base, &buffers).map_err(|e| error(label, e))?;
+    let document = gltf::Document::from_json(root).map_err(|e| error(label, e))?;
+    let external = |uri: &str| !uri.starts_with("data:");
+    let json = document.as_json();
+    if base.is_none()
+        && (json.buffers.iter().any(|b| b.uri.as_deref().is_some_and(external))
+            || json.images.iter().any(|i| i.uri.as_deref().is_some_and(external)))
+    {
+        return Err(error(label, "external buffers or images need the file's folder (drop a .glb instead)"));
+    }
+    // Without a folder only data URIs remain, which read no file.
+    let base = match base {
+        Some(b) if !b.as_os_str().is_empty() => b,
+        _ => Path::new("."),
+    };
+    let buffers = gltf::import_buffers(&document, Some(base), blob).map_err(|e| error(label, e))?;
     let mut loader = Loader {
         label,
         reflectors,
         buffers: buffers.iter().map(|b| b.0.as_slice()).collect(),
-        images: &images,
+        document: &document,
+        base,
         model: Model::default(),
         textures: HashMap::new(),
         default_material: None,
@@ -78,7 +95,8 @@ struct Loader<'a> {
     label: &'a str,
     reflectors: &'a [String],
     buffers: Vec<&'a [u8]>,
-    images: &'a [gltf::image::Data],
+    document: &'a gltf::Document,
+    base: &'a Path,
     model: Model,
     /// Decoded textures by (image index, is sRGB), before they are brought to one size.
     textures: HashMap<(usize, bool), Arc<Texture>>,
@@ -97,8 +115,13 @@ impl Loader<'_> {
         name.is_some_and(|n| self.reflectors.iter().any(|r| r == n))
     }
 
-    fn texture(&mut self, info: Option<gltf::texture::Info<'_>>, srgb: bool, what: &str) -> Option<Arc<Texture>> {
-        let info = info?;
+    fn texture(
+        &mut self,
+        info: Option<gltf::texture::Info<'_>>,
+        srgb: bool,
+        what: &str,
+    ) -> Result<Option<Arc<Texture>>, SceneError> {
+        let Some(info) = info else { return Ok(None) };
         if info.tex_coord() != 0 {
             self.model.notes.push(format!("{what}: TEXCOORD_{} is not read; TEXCOORD_0 is used", info.tex_coord()));
         }
@@ -107,12 +130,50 @@ impl Loader<'_> {
         }
         let index = info.texture().source().index();
         if let Some(t) = self.textures.get(&(index, srgb)) {
-            return Some(t.clone());
+            return Ok(Some(t.clone()));
         }
-        let data = self.images.get(index)?;
-        let t = Arc::new(decode(data, srgb)?);
+        let t = Arc::new(self.image(index, srgb)?);
         self.textures.insert((index, srgb), t.clone());
-        Some(t)
+        Ok(Some(t))
+    }
+
+    /// Decodes image `index` as a linear texture, its buffer view checked first (the `gltf`
+    /// crate would slice it unchecked).
+    fn image(&self, index: usize, srgb: bool) -> Result<Texture, SceneError> {
+        let fail = |why: String| error(self.label, format!("image {index}: {why}"));
+        let json = self.document.as_json().images.get(index).ok_or_else(|| fail("missing".into()))?;
+        let source = if let Some(view) = json.buffer_view {
+            let view = self.document.views().nth(view.value()).ok_or_else(|| fail("no such bufferView".into()))?;
+            let len = self.buffers.get(view.buffer().index()).map_or(0, |b| b.len());
+            if view.offset() as u128 + view.length() as u128 > len as u128 {
+                return Err(fail(format!("its bufferView runs past the end of a {len}-byte buffer")));
+            }
+            gltf::image::Source::View { view, mime_type: json.mime_type.as_ref().map_or("", |m| m.0.as_str()) }
+        } else if let Some(uri) = &json.uri {
+            gltf::image::Source::Uri { uri, mime_type: json.mime_type.as_ref().map(|m| m.0.as_str()) }
+        } else {
+            return Err(fail("neither a uri nor a bufferView".into()));
+        };
+        let buffers: Vec<gltf::buffer::Data> = Vec::new();
+        let data = match source {
+            gltf::image::Source::View { view, mime_type } => {
+                let bytes = &self.buffers[view.buffer().index()][view.offset()..view.offset() + view.length()];
+                let format = match mime_type {
+                    "image/png" => Some(image::ImageFormat::Png),
+                    "image/jpeg" => Some(image::ImageFormat::Jpeg),
+                    _ => image::guess_format(bytes).ok(),
+                };
+                let format = format.ok_or_else(|| fail("neither PNG nor JPEG".into()))?;
+                let img = image::load_from_memory_with_format(bytes, format).map_err(|e| fail(e.to_string()))?;
+                let (w, h) = (img.width(), img.height());
+                texture_from(w, h, 4, img.into_rgba32f().into_raw(), srgb)
+            }
+            uri => decode(
+                &gltf::image::Data::from_source(uri, Some(self.base), &buffers).map_err(|e| fail(e.to_string()))?,
+                srgb,
+            ),
+        };
+        data.ok_or_else(|| fail("its pixels do not fill its size".into()))
     }
 
     fn materials(&mut self, doc: &gltf::Document) -> Result<(), SceneError> {
@@ -120,9 +181,9 @@ impl Loader<'_> {
             let name = m.name().map_or_else(|| format!("material{i}"), str::to_string);
             let pbr = m.pbr_metallic_roughness();
             let [r, g, b, _] = pbr.base_color_factor();
-            let base_color_texture = self.texture(pbr.base_color_texture(), true, &format!("material {name:?}"));
+            let base_color_texture = self.texture(pbr.base_color_texture(), true, &format!("material {name:?}"))?;
             let metallic_roughness_texture =
-                self.texture(pbr.metallic_roughness_texture(), false, &format!("material {name:?}"));
+                self.texture(pbr.metallic_roughness_texture(), false, &format!("material {name:?}"))?;
             let maps = MetallicRoughness {
                 base_color: Vec3::new(r, g, b),
                 metallic: pbr.metallic_factor(),
@@ -217,16 +278,18 @@ impl Loader<'_> {
         if self.model.camera.is_some() {
             return;
         }
-        match cam.projection() {
-            gltf::camera::Projection::Perspective(p) => {
+        // Read from the JSON: the crate's `projection()` unwraps a missing projection object.
+        let json = &self.document.as_json().cameras[cam.index()];
+        let perspective =
+            matches!(json.type_, gltf::json::validation::Checked::Valid(gltf::json::camera::Type::Perspective));
+        match (&json.perspective, perspective) {
+            (Some(p), true) => {
                 let eye = world.transform_point3(Vec3::ZERO);
                 let forward = world.transform_vector3(-Vec3::Z).normalize_or_zero();
                 let up = world.transform_vector3(Vec3::Y).normalize_or_zero();
-                self.model.camera = Some(Camera { eye, target: eye + forward, up, fov_y: p.yfov().to_degrees() });
+                self.model.camera = Some(Camera { eye, target: eye + forward, up, fov_y: p.yfov.to_degrees() });
             }
-            gltf::camera::Projection::Orthographic(_) => {
-                self.model.notes.push(format!("camera of node {node_name:?}: orthographic cameras are not supported"));
-            }
+            _ => self.model.notes.push(format!("camera of node {node_name:?}: only perspective cameras are read")),
         }
     }
 
@@ -394,8 +457,7 @@ fn material(name: String, maps: MetallicRoughness, emission: Vec3) -> Material {
     }
 }
 
-/// A glTF image as linear RGBA (base colours are sRGB-encoded); `None` for formats without
-/// a colour meaning here.
+/// A glTF image as linear RGBA (base colours are sRGB-encoded).
 fn decode(data: &gltf::image::Data, srgb: bool) -> Option<Texture> {
     use gltf::image::Format;
     let (w, h) = (data.width, data.height);
@@ -416,6 +478,12 @@ fn decode(data: &gltf::image::Data, srgb: bool) -> Option<Texture> {
             data.pixels.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
         }
     };
+    texture_from(w, h, channels, values, srgb)
+}
+
+/// `channels` values a texel (grey, grey + alpha, RGB or RGBA), row by row, as a linear
+/// texture; `None` when they do not fill `w × h`.
+fn texture_from(w: u32, h: u32, channels: u64, values: Vec<f32>, srgb: bool) -> Option<Texture> {
     if values.len() as u64 != w as u64 * h as u64 * channels {
         return None;
     }

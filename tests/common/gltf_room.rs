@@ -28,7 +28,7 @@ pub fn build() -> (Value, Vec<u8>) {
     let mut views = Vec::new();
     let mut accessors = Vec::new();
     let mut push = |bin: &mut Vec<u8>, bytes: &[u8]| -> usize {
-        while bin.len() % 4 != 0 {
+        while !bin.len().is_multiple_of(4) {
             bin.push(0);
         }
         views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": bytes.len()}));
@@ -71,7 +71,7 @@ pub fn build() -> (Value, Vec<u8>) {
     let checker = push(&mut bin, &checker);
     let mr = png(2, 2, |_, _| [0, FLOOR_ROUGHNESS, 0]);
     let mr = push(&mut bin, &mr);
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     let s = std::f32::consts::FRAC_1_SQRT_2;
@@ -117,21 +117,25 @@ pub fn build() -> (Value, Vec<u8>) {
 /// The scene as a binary glTF.
 pub fn glb() -> Vec<u8> {
     let (doc, bin) = build();
-    let mut json = serde_json::to_vec(&doc).unwrap();
-    while json.len() % 4 != 0 {
+    glb_of(&doc, &bin)
+}
+
+/// A document and its buffer as a binary glTF (header, JSON chunk, BIN chunk).
+pub fn glb_of(doc: &Value, bin: &[u8]) -> Vec<u8> {
+    let mut json = serde_json::to_vec(doc).unwrap();
+    while !json.len().is_multiple_of(4) {
         json.push(b' ');
     }
     let total = 12 + 8 + json.len() + 8 + bin.len();
-    let mut out = Vec::with_capacity(total);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    let mut out = b"glTF".to_vec();
+    for v in [2, total as u32, json.len() as u32] {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
     out.extend_from_slice(b"JSON");
     out.extend_from_slice(&json);
     out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
     out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&bin);
+    out.extend_from_slice(bin);
     out
 }
 
