@@ -14,7 +14,8 @@
 //! Only `model` (or its older name `obj`) is required; relative paths are relative to the
 //! scene file, and `.gltf`/`.glb` models are glTF, anything else OBJ. Without a camera, the
 //! glTF's own is used, else one is framed on the scene's bounds; without lights, the glTF's
-//! point lights, else the scene's emitters alone, else one white light above the centre;
+//! point lights, else the scene's emitters alone, else one white light just above the camera
+//! (a headlight: a light inside the bounds would sit inside a closed object);
 //! `reflectors` adds object, node, mesh or material names to the `reflector*` material rule
 //! (and glTF's `"reflector": true` extras); `reflector_edge` (default: an eighth of the
 //! bounds' diagonal) is the largest edge of a reflector triangle after subdivision. A model
@@ -35,7 +36,7 @@ pub struct SceneFile {
     pub model: String,
     /// The camera; `None` frames one on the scene's bounds.
     pub camera: Option<CameraDesc>,
-    /// Point lights; `None` puts one white light above the centre of the bounds, unless a mesh
+    /// Point lights; `None` puts one white light just above the camera, unless a mesh
     /// emits (then the scene's emitters are its lights).
     pub lights: Option<Vec<LightDesc>>,
     /// Object or material names whose meshes are reflectors, besides the `reflector*` material rule.
@@ -156,7 +157,7 @@ pub fn assemble(label: &str, desc: SceneFile, model: Model) -> Result<Scene, Sce
         // A scene that brings its own light (an emitting mesh) gets no default one.
         None if !scene.area_lights().is_empty() => Vec::new(),
         None => vec![PointLight {
-            position: centre + Vec3::new(0.1, 0.35, 0.1) * (hi - lo),
+            position: scene.camera.eye + scene.camera.up.normalize_or(Vec3::Y) * (0.1 * diagonal),
             color: Vec3::ONE,
             intensity: diagonal * diagonal * 0.4,
         }],

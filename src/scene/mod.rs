@@ -201,7 +201,8 @@ pub enum SceneError {
     /// No mesh is a reflector.
     #[error(
         "scene {0} has no reflectors: a mesh is a reflector when its material's name starts \
-         with \"reflector\" or the scene file lists its object or material name in \"reflectors\""
+         with \"reflector\", the scene file lists its object or material name in \"reflectors\", \
+         or (glTF) its node, mesh or material has \"reflector\": true in its extras"
     )]
     NoReflectors(String),
 }
