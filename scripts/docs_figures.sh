@@ -39,4 +39,29 @@ $sgltc render --scene synthetic:4096 --size 256x256 --mode taylor --output indir
 $sgltc compare "$tmp/culled.pfm" "$tmp/all.pfm" --out "$tmp/culled_err.png"
 $sgltc montage --out docs/perf/culling_synthetic_4096.png "$tmp/all.png=all triangles" \
   "$tmp/culled.png=culled, eps 1e-4" "$tmp/culled_err.png=|culled - all|"
-echo "wrote docs/render/*.png and docs/perf/culling_synthetic_4096.png"
+echo "== scenes: the McGuire Cornell boxes and a glTF room, 256x256, full and indirect"
+mkdir -p docs/scenes
+for b in original glossy sphere mirror; do
+  $sgltc render --scene assets/cornell/$b.json --size 256x256 --out "$tmp/$b.png"
+  $sgltc render --scene assets/cornell/$b.json --size 256x256 --output indirect --exposure 4 \
+    --out "$tmp/${b}_indirect.png"
+done
+$sgltc montage --out docs/scenes/cornell_boxes.png "$tmp/original.png=Original" "$tmp/glossy.png=Glossy" \
+  "$tmp/sphere.png=Sphere" "$tmp/mirror.png=Mirror"
+$sgltc montage --out docs/scenes/cornell_boxes_indirect.png "$tmp/original_indirect.png=Original, indirect x4" \
+  "$tmp/glossy_indirect.png=Glossy, indirect x4" "$tmp/sphere_indirect.png=Sphere, indirect x4" \
+  "$tmp/mirror_indirect.png=Mirror, indirect x4"
+$sgltc montage --out docs/scenes/cornell_glossy.png "$tmp/glossy.png=Glossy box, full" \
+  "$tmp/glossy_indirect.png=Glossy box, indirect x4"
+cargo run --release --quiet --example gltf_room -- "$tmp/room.glb"
+$sgltc render --scene "$tmp/room.glb" --size 256x256 --out "$tmp/room.png"
+$sgltc render --scene "$tmp/room.glb" --size 256x256 --output indirect --exposure 4 --out "$tmp/room_indirect.png"
+$sgltc montage --out docs/scenes/gltf_room.png "$tmp/room.png=glTF test room, full" \
+  "$tmp/room_indirect.png=glTF test room, indirect x4"
+# Khronos' BoxTextured sample (CC BY 4.0, Cesium), not vendored: pass its .gltf to draw it.
+if [ -n "${SGLTC_BOX_TEXTURED:-}" ]; then
+  printf '{"model": "%s", "reflectors": ["Mesh"]}\n' "$(realpath "$SGLTC_BOX_TEXTURED")" > "$tmp/box.json"
+  $sgltc render --scene "$tmp/box.json" --size 256x256 --out "$tmp/box.png"
+  $sgltc montage --out docs/scenes/box_textured.png "$tmp/box.png=Khronos BoxTextured (CC BY 4.0, Cesium)"
+fi
+echo "wrote docs/render/*.png, docs/perf/culling_synthetic_4096.png and docs/scenes/*.png"

@@ -81,39 +81,55 @@ fn shader_matches_mirror_with_thousands_of_reflectors() {
 
 /// The radiance pass against its mirror, triangle by triangle, the mirror with ray-cast
 /// visibility (or the visibility the shadow maps gave): every record agrees to 1e-4 (the
-/// diffuse part of the dimmest, to 5e-6 of the brightest).
+/// diffuse part of the dimmest, to 5e-6 of the brightest). With ray casts, a centroid whose
+/// ray grazes an occluder's silhouette may be lit in the shadow map and not in the ray cast
+/// (or the reverse): such a triangle must then agree with the mirror given the shadow map's
+/// visibility, and at most 1% of the triangles may be such.
 fn radiance_agrees(name: &str, scene: sgltc::scene::Scene, visibility: Visibility) {
     let gpu = common::gpu();
     let mut r = common::renderer(&gpu, scene.clone(), 16, 12);
     r.render(&common::settings(Mode::Taylor, Output::Direct)).unwrap();
     let shader = r.read_radiance().unwrap();
     let scene = r.gpu_units_scene();
+    let vis = radiance::gpu_visibility(&scene, &shader);
+    let with_shadow_maps = radiance::all_with(&scene, |t, l| vis[t][l]);
     let mirror = match visibility {
         Visibility::RayCast => radiance::all(&scene),
-        Visibility::FromShadowMaps => {
-            let vis = radiance::gpu_visibility(&scene, &shader);
-            radiance::all_with(&scene, |t, l| vis[t][l])
-        }
+        Visibility::FromShadowMaps => with_shadow_maps.clone(),
     };
     assert_eq!(shader.len(), mirror.len());
-    let rel = |a: glam::DVec3, b: glam::DVec3| (a - b).abs().max_element() / b.abs().max_element().max(1e-12);
     // An emitter just above a reflector's horizon gives a sliver whose form factor is a small
     // difference of edge terms of order one: f32 keeps it to 5e-6 of the brightest
     // reflector's diffuse, not to 1e-4 of its own.
     let brightest = mirror.iter().map(|m| m.diffuse.max_element()).fold(0.0, f64::max);
-    for (t, (g, m)) in shader.iter().zip(&mirror).enumerate() {
-        let err = (g.diffuse - m.diffuse).abs().max_element();
-        assert!(
-            err <= 1e-4 * m.diffuse.max_element().max(brightest * 0.05).max(1e-12),
-            "{name}: triangle {t}: diffuse {:?} vs {:?}",
-            g.diffuse,
-            m.diffuse
-        );
-        for (lg, lm) in g.lobes.iter().zip(&m.lobes) {
-            let worst = rel(lg.2, lm.2).max((lg.0 - lm.0).length()).max((lg.1 - lm.1).abs() / lm.1);
-            assert!(worst <= 1e-4, "{name}: triangle {t}: lobe differs by {worst}: {lg:?} vs {lm:?}");
+    let mut at_shadow_edges = Vec::new();
+    for (t, g) in shader.iter().enumerate() {
+        if let Err(e) = radiance_matches(g, &mirror[t], brightest) {
+            match radiance_matches(g, &with_shadow_maps[t], brightest) {
+                Ok(()) => at_shadow_edges.push(t),
+                Err(_) => panic!("{name}: triangle {t}: {e}"),
+            }
         }
     }
+    eprintln!("{name}: shadow map and ray cast disagree at triangles {at_shadow_edges:?} of {}", shader.len());
+    assert!(at_shadow_edges.len() * 100 <= shader.len(), "{name}: too many: {at_shadow_edges:?}");
+}
+
+/// One reflector's radiance record against the mirror's: the diffuse part to 1e-4 of itself
+/// (or of 5% of the brightest), each lobe's axis, sharpness and amplitude to 1e-4.
+fn radiance_matches(g: &radiance::Radiance, m: &radiance::Radiance, brightest: f64) -> Result<(), String> {
+    let rel = |a: glam::DVec3, b: glam::DVec3| (a - b).abs().max_element() / b.abs().max_element().max(1e-12);
+    let err = (g.diffuse - m.diffuse).abs().max_element();
+    if err > 1e-4 * m.diffuse.max_element().max(brightest * 0.05).max(1e-12) {
+        return Err(format!("diffuse {:?} vs {:?}", g.diffuse, m.diffuse));
+    }
+    for (lg, lm) in g.lobes.iter().zip(&m.lobes) {
+        let worst = rel(lg.2, lm.2).max((lg.0 - lm.0).length()).max((lg.1 - lm.1).abs() / lm.1);
+        if worst > 1e-4 {
+            return Err(format!("lobe differs by {worst}: {lg:?} vs {lm:?}"));
+        }
+    }
+    Ok(())
 }
 
 #[test]

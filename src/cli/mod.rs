@@ -65,9 +65,9 @@ enum Command {
         #[arg(long)]
         cpu_only: bool,
     },
-    /// Render a scene headless to PNG (and optionally linear PFM)
+    /// Render a scene headless to PNG (and optionally linear OpenEXR or PFM)
     Render {
-        /// Scene file (.json) or OBJ; the built-in room when absent
+        /// Scene file (.json), OBJ, or glTF (.gltf, .glb); the built-in room when absent
         #[arg(long)]
         scene: Option<PathBuf>,
         /// ltc (the paper), taylor or best, exact, reference (Monte Carlo)
@@ -132,7 +132,7 @@ enum Command {
     /// The interactive viewer in a window (egui); with --frames N it renders N frames, writes
     /// its screenshots and exits
     View {
-        /// Scene file (.json) or OBJ; the built-in room when absent
+        /// Scene file (.json), OBJ, or glTF (.gltf, .glb); the built-in room when absent
         #[arg(long)]
         scene: Option<PathBuf>,
         #[arg(long, default_value = "320x240")]

@@ -39,10 +39,10 @@ pub fn generate() -> Vec<(&'static str, String)> {
 fn mtl_text() -> String {
     let mats = [
         // name, Kd, Ks, Pr
-        ("reflector_red_wall", [0.45, 0.04, 0.03], [0.75, 0.10, 0.06], 0.16),
-        ("reflector_floor", [0.30, 0.28, 0.25], [0.35, 0.35, 0.35], 0.22),
+        ("reflector_red_wall", [0.50, 0.05, 0.04], [0.45, 0.08, 0.05], 0.25),
+        ("reflector_floor", [0.08, 0.08, 0.07], [0.70, 0.70, 0.70], 0.10),
         ("white_paint", [0.75, 0.75, 0.72], [0.0, 0.0, 0.0], 1.0),
-        ("blue_paint", [0.16, 0.24, 0.55], [0.0, 0.0, 0.0], 1.0),
+        ("reflector_blue_wall", [0.14, 0.22, 0.55], [0.10, 0.12, 0.25], 0.35),
         ("white_box", [0.80, 0.80, 0.80], [0.0, 0.0, 0.0], 1.0),
         ("glossy_sphere", [0.25, 0.25, 0.28], [0.55, 0.55, 0.55], 0.12),
     ];
@@ -57,8 +57,8 @@ fn mtl_text() -> String {
 fn scene_text() -> String {
     let doc = serde_json::json!({
         "obj": OBJ_NAME,
-        "camera": {"eye": [0.0, 1.55, 6.4], "target": [0.0, 1.15, 0.0], "up": [0.0, 1.0, 0.0], "fov_y": 45.0},
-        "lights": [{"position": [0.7, 2.65, 0.9], "color": [1.0, 0.95, 0.88], "intensity": 9.0}],
+        "camera": {"eye": [0.0, 1.6, 5.6], "target": [0.0, 0.95, 0.0], "up": [0.0, 1.0, 0.0], "fov_y": 45.0},
+        "lights": [{"position": [0.0, 2.5, 0.6], "color": [1.0, 0.95, 0.88], "intensity": 14.0}],
         "reflector_edge": 0.8,
     });
     serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
@@ -103,7 +103,7 @@ fn obj_text() -> String {
         text: String::from("# sgltc default scene (written by `sgltc make-default-scene`)\nmtllib room.mtl\n"),
         vertices: 0,
     };
-    let (x0, x1, y0, y1, z0, z1) = (-2.0, 2.0, 0.0, 3.0, -2.0, 2.0);
+    let (x0, x1, y0, y1, z0, z1) = (-2.0, 2.0, 0.0, 3.0, -2.0, 3.0);
     let v = Vec3::new;
     w.object("floor", "reflector_floor");
     w.quad(v(x0, y0, z1), v(x1, y0, z1), v(x1, y0, z0), v(x0, y0, z0));
@@ -113,7 +113,7 @@ fn obj_text() -> String {
     w.quad(v(x0, y0, z0), v(x1, y0, z0), v(x1, y1, z0), v(x0, y1, z0));
     w.object("ceiling", "white_paint");
     w.quad(v(x0, y1, z0), v(x1, y1, z0), v(x1, y1, z1), v(x0, y1, z1));
-    w.object("blue_wall", "blue_paint");
+    w.object("blue_wall", "reflector_blue_wall");
     w.quad(v(x1, y0, z1), v(x1, y1, z1), v(x1, y1, z0), v(x1, y0, z0));
     // A box turned 25° about the vertical, near the red wall.
     w.object("box", "white_box");
@@ -166,6 +166,6 @@ mod tests {
         assert_eq!(g[1].1, EMBEDDED_MTL, "assets/default_scene/room.mtl is stale");
         assert_eq!(g[2].1, EMBEDDED_SCENE, "assets/default_scene/scene.json is stale");
         let scene = load().unwrap();
-        assert_eq!(scene.meshes.iter().filter(|m| m.reflector).count(), 2, "floor and red wall reflect");
+        assert_eq!(scene.meshes.iter().filter(|m| m.reflector).count(), 3, "floor, red and blue walls reflect");
     }
 }
