@@ -25,6 +25,7 @@ for m in ltc taylor; do
   $sgltc compare "$tmp/$m.pfm" "$tmp/exact.pfm" --out "$tmp/${m}_vs_exact.png" --scale 0.01
   $sgltc compare "$tmp/$m.pfm" "$tmp/reference.pfm" --out "$tmp/${m}_vs_reference.png" --scale 0.05
 done
+$sgltc compare "$tmp/exact.pfm" "$tmp/reference.pfm" --out "$tmp/exact_vs_reference.png"
 $sgltc montage --out docs/render/error_vs_exact.png "$tmp/ltc_vs_exact.png=ltc (paper) vs exact" \
   "$tmp/taylor_vs_exact.png=taylor (best) vs exact"
 $sgltc montage --out docs/render/error_vs_reference.png "$tmp/ltc_vs_reference.png=ltc (paper) vs reference" \

@@ -59,7 +59,7 @@ impl ViewerApp {
         ui.horizontal(|ui| {
             #[cfg(not(target_arch = "wasm32"))]
             {
-                let label = if self.picker.is_open() { "Open… (dialog open)" } else { "Open OBJ or scene…" };
+                let label = if self.picker.is_open() { "Open… (dialog open)" } else { "Open model or scene…" };
                 if ui.button(label).clicked() {
                     self.picker.open(ui.ctx());
                 }
@@ -73,14 +73,16 @@ impl ViewerApp {
         #[cfg(not(target_arch = "wasm32"))]
         ui.horizontal(|ui| {
             ui.add(
-                egui::TextEdit::singleline(&mut self.path_text).hint_text("path to .obj or .json").desired_width(200.0),
+                egui::TextEdit::singleline(&mut self.path_text)
+                    .hint_text("path to .obj, .glb, .gltf or .json")
+                    .desired_width(200.0),
             );
             if ui.button("Load").clicked() && !self.path_text.trim().is_empty() {
                 let path = std::path::PathBuf::from(self.path_text.trim());
                 self.load_scene(super::scene_input::from_path(&path));
             }
         });
-        ui.small("Or drop an .obj with its .mtl files (and a scene .json) on the window.");
+        ui.small("Or drop an .obj with its .mtl files, a .glb or a .gltf (and a scene .json) on the window.");
         ui.small("Drag: orbit · right/shift-drag: pan · wheel: zoom · double-click: reset");
     }
 
