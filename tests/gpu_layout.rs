@@ -57,6 +57,8 @@ fn host_structs_match_wgsl_layouts() {
             tiles_across,
             tile_capacity,
             indirect_source,
+            reference_approx,
+            reference_mis,
             _pad
         }),
     );

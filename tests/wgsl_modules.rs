@@ -98,7 +98,22 @@ fn constants_agree_with_rust() {
     }
     check(&compose, "INDIRECT_REFERENCE", 1.0);
     check(&batch, "MAX_POLY_VERTS", sgltc::gpu::batch::MAX_POLY_VERTS as f64);
-    assert_eq!(checked, 16);
+    // The reference's approximation bits: each WGSL bit is the Rust set's own bit.
+    use sgltc::render::Approximations as A;
+    let reference = Reflection::new(&passes::reference::SHADER.source().unwrap(), "reference").unwrap();
+    for (name, set) in [
+        ("REF_APPROX_CONSTANT", A::CONSTANT_PER_TRIANGLE),
+        ("REF_APPROX_REFLECTOR_SG", A::REFLECTOR_SG),
+        ("REF_APPROX_REFLECTOR_AXIS", A::EACH[2].0),
+        ("REF_APPROX_RECEIVER_SG", A::RECEIVER_SG),
+        ("REF_APPROX_RECEIVER_AXIS", A::EACH[4].0),
+        ("REF_APPROX_RECEIVER_LTC", A::RECEIVER_LTC),
+    ] {
+        check(&reference, name, set.bits() as f64);
+    }
+    assert_eq!(A::EACH.iter().fold(A::NONE, |s, e| s.union(e.0)), A::ALL);
+    check(&reference, "REF_MIS_MAX_REFLECTORS", sgltc::render::frame::REF_MIS_MAX_REFLECTORS as f64);
+    assert_eq!(checked, 23);
 }
 
 #[test]

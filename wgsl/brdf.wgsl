@@ -48,3 +48,30 @@ fn brdf_eval_cos(n: vec3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: 
     let spec = brdf_ggx_d(max(dot(n, h), 0.0), alpha) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
     return albedo * (n_l / PI) + brdf_schlick(f0, dot(h, v)) * spec;
 }
+
+// A half vector from GGX's distribution of visible normals for view o (local frame, z = n,
+// unit, o.z > 0), Heitz 2018 (JCGT 7(4)); density brdf_vndf_pdf. Mirrors brdf::sample_vndf.
+fn brdf_sample_vndf(o: vec3f, alpha: f32, u1: f32, u2: f32) -> vec3f {
+    let vh = normalize(vec3f(alpha * o.x, alpha * o.y, o.z));
+    let lensq = vh.x * vh.x + vh.y * vh.y;
+    let t1 = select(vec3f(1.0, 0.0, 0.0), vec3f(-vh.y, vh.x, 0.0) * inverseSqrt(lensq), lensq > 0.0);
+    let t2 = cross(vh, t1);
+    let r = sqrt(u1);
+    let phi = 2.0 * PI * u2;
+    let p1 = r * cos(phi);
+    let s = 0.5 * (1.0 + vh.z);
+    let p2 = (1.0 - s) * sqrt(max(1.0 - p1 * p1, 0.0)) + s * r * sin(phi);
+    let nh = p1 * t1 + p2 * t2 + sqrt(max(1.0 - p1 * p1 - p2 * p2, 0.0)) * vh;
+    return normalize(vec3f(alpha * nh.x, alpha * nh.y, max(nh.z, 0.0)));
+}
+
+// Density per solid angle of the reflected direction i = reflect(o, h) of brdf_sample_vndf:
+// G1(o) D(h) / (4 o.z), h = normalize(i + o) (local frame). Mirrors brdf::vndf_pdf.
+fn brdf_vndf_pdf(i: vec3f, o: vec3f, alpha: f32) -> f32 {
+    let h = i + o;
+    let len = length(h);
+    if (!(h.z > 0.0)) {
+        return 0.0;
+    }
+    return brdf_ggx_d(h.z / len, alpha) * brdf_smith_g1(o.z, alpha) / (4.0 * o.z);
+}

@@ -9,3 +9,13 @@ fn frame_to_local(v: vec3f, n: vec3f) -> vec3f {
     let bt = vec3f(b, s + n.y * n.y * a, -n.y);
     return vec3f(dot(v, t), dot(v, bt), dot(v, n));
 }
+
+// The inverse of frame_to_local.
+fn frame_to_world(v: vec3f, n: vec3f) -> vec3f {
+    let s = select(-1.0, 1.0, n.z >= 0.0);
+    let a = -1.0 / (s + n.z);
+    let b = n.x * n.y * a;
+    let t = vec3f(1.0 + s * n.x * n.x * a, s * b, -s * n.x);
+    let bt = vec3f(b, s + n.y * n.y * a, -n.y);
+    return t * v.x + bt * v.y + n * v.z;
+}

@@ -1,11 +1,45 @@
 // #import bindings/scene
 // #import brdf
 // #import shadow
+// #import sg
+// #import frame
+// #import ggx_table
+// #import polygon_light
 //
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
 // points y on the reflector triangles, each lit directly (with its shadow) and reflecting
 // toward x. Same visibility assumptions as the SG chain: none
 // between reflector and receiver.
+//
+// For the error budget (`sgltc error-budget`, docs/method.md §2.7) the reference can make
+// any of the SG chain's approximations, chosen by the bits of `frame.reference_approx`, each
+// one evaluated pointwise in the same integrand (so the sum of them all converges to the
+// `exact` mode's image, and none of them to the true reference).
+
+// The reflector's radiance and glossy lobe are its centroid's, over the whole triangle.
+const REF_APPROX_CONSTANT: u32 = 1u;
+// The reflector's glossy lobe as the chain's SG (warped NDF SG), smooth factor per direction.
+const REF_APPROX_REFLECTOR_SG: u32 = 2u;
+// With REF_APPROX_REFLECTOR_SG: the smooth factor F·G/(4 cos) at the lobe's axis.
+const REF_APPROX_REFLECTOR_AXIS: u32 = 4u;
+// The receiver's lobes for the reflector's glossy part as SGs (cosine SG, warped NDF SG),
+// the smooth factor per direction.
+const REF_APPROX_RECEIVER_SG: u32 = 8u;
+// With REF_APPROX_RECEIVER_SG: the receiver's smooth factor at its lobe's axis.
+const REF_APPROX_RECEIVER_AXIS: u32 = 16u;
+// The receiver's GGX for the reflector's diffuse part through the fitted LTC table.
+const REF_APPROX_RECEIVER_LTC: u32 = 32u;
+
+fn ref_approx(bit: u32) -> bool {
+    return (frame.reference_approx & bit) != 0u;
+}
+
+// Radiance a reflector point sends along one direction, in the two parts the chain treats
+// differently.
+struct RefReflected {
+    diffuse: vec3f,
+    glossy: vec3f,
+}
 
 // PCG hash (Jarzynski & Olano 2020).
 fn ref_hash(v: u32) -> u32 {
@@ -51,32 +85,67 @@ fn ref_sample_spherical_triangle(a: vec3f, b: vec3f, c: vec3f, area: f32, u1: f3
     return z * b + sqrt(max(1.0 - z * z, 0.0)) * normalize(c_hat - dot(c_hat, b) * b);
 }
 
+// The glossy radiance that reflector point y (normal nt, material m) sends along v when lit
+// from l with irradiance e per unit cos (e n·l the irradiance): the true GGX, or the chain's
+// SG lobe (radiance.wgsl), widened to sharpness λλ_e/(λ + λ_e) when lambda_e > 0.
+fn ref_glossy(nt: vec3f, l: vec3f, v: vec3f, m: Material, e: vec3f, lambda_e: f32) -> vec3f {
+    let alpha = m.albedo_roughness.w;
+    let n_l = dot(nt, l);
+    let n_v = dot(nt, v);
+    if (n_l <= 0.0 || n_v <= 0.0) {
+        return vec3f(0.0);
+    }
+    let h = normalize(l + v);
+    // F G2 / (4 n·v): with D, e n·l f_spec = e D F G2 / (4 n·v).
+    var fg = brdf_schlick(m.f0.rgb, dot(h, v)) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
+    if (!ref_approx(REF_APPROX_REFLECTOR_SG)) {
+        return e * brdf_ggx_d(max(dot(nt, h), 0.0), alpha) * fg;
+    }
+    var lobe = sg_warp_ndf(sg_ggx_ndf(nt, alpha), l);
+    if (lambda_e > 0.0) {
+        let sharpness = lobe.sharpness * lambda_e / (lobe.sharpness + lambda_e);
+        lobe.amplitude *= sharpness / lobe.sharpness;
+        lobe.sharpness = sharpness;
+    }
+    if (ref_approx(REF_APPROX_REFLECTOR_AXIS)) {
+        let cos_l = max(n_l, 1e-3);
+        fg = brdf_schlick(m.f0.rgb, cos_l) * brdf_smith_g2(cos_l, cos_l, alpha) / (4.0 * cos_l);
+    }
+    return e * (lobe.amplitude * exp(lobe.sharpness * (dot(lobe.axis, v) - 1.0))) * fg;
+}
+
 // Radiance leaving reflector point y (normal nt, material m) toward direction -w:
-// its direct lighting through its true BRDF.
-fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> vec3f {
-    var ly = vec3f(0.0);
+// its direct lighting through its true BRDF (or the chain's lobe, see ref_glossy).
+fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> RefReflected {
+    var out = RefReflected(vec3f(0.0), vec3f(0.0));
     for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
         if (lights[i].area.x != 0u) {
-            ly += ref_area_light(i, y, nt, w, m, seed);
+            let a = ref_area_light(i, y, nt, w, m, seed);
+            out.diffuse += a.diffuse;
+            out.glossy += a.glossy;
             continue;
         }
         let dl = lp - y;
         let dl2 = dot(dl, dl);
         let l = dl * inverseSqrt(dl2);
-        if (dot(nt, l) <= 0.0) {
+        let n_l = dot(nt, l);
+        if (n_l <= 0.0) {
             continue;
         }
         let vis = shadow_visibility(i, lp, y, nt, frame.shadow_bias);
-        ly += vis * lights[i].intensity.rgb / dl2 * brdf_eval_cos(nt, l, -w, m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w);
+        let e = vis * lights[i].intensity.rgb / dl2;
+        out.diffuse += e * m.albedo_roughness.rgb * (n_l / PI);
+        out.glossy += ref_glossy(nt, l, -w, m, e, 0.0);
     }
-    return ly;
+    return out;
 }
 
 // One sample of what area light i sends from y toward -w: a point on the light, its triangle
 // chosen by area, then uniform on it; shadowed like the SG chain (the cube map drawn from the
-// light's centroid).
-fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> vec3f {
+// light's centroid). With REF_APPROX_REFLECTOR_SG the glossy part is the chain's widened lobe
+// toward the light's centroid instead (the diffuse part stays the sample's: same mean).
+fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> RefReflected {
     let light = lights[i];
     var total = 0.0;
     for (var t = light.area.y; t < light.area.y + light.area.z; t++) {
@@ -96,6 +165,11 @@ fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<
             break;
         }
     }
+    var out = RefReflected(vec3f(0.0), vec3f(0.0));
+    let vis = shadow_visibility(i, light.position.xyz, y, nt, frame.shadow_bias);
+    if (vis <= 0.0) {
+        return out;
+    }
     let e = emitters[chosen];
     let r1 = sqrt(u1);
     let p = e.v0.xyz * (1.0 - r1) + e.v1.xyz * (r1 * (1.0 - u2)) + e.v2.xyz * (r1 * u2);
@@ -104,52 +178,217 @@ fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<
     let d2 = max(dot(d, d), 1e-12);
     let l = d * inverseSqrt(d2);
     let cos_e = -dot(ne, l);
-    if (dot(nt, l) <= 0.0 || cos_e <= 0.0) {
-        return vec3f(0.0);
+    let n_l = dot(nt, l);
+    if (n_l > 0.0 && cos_e > 0.0) {
+        // Irradiance per unit cos from this sample: L_e cos_e / d² / pdf.
+        let per_cos = vis * light.intensity.rgb * (cos_e / d2 * total);
+        out.diffuse = per_cos * m.albedo_roughness.rgb * (n_l / PI);
+        out.glossy = ref_glossy(nt, l, -w, m, per_cos, 0.0);
     }
-    let vis = shadow_visibility(i, light.position.xyz, y, nt, frame.shadow_bias);
-    let f = brdf_eval_cos(nt, l, -w, m.albedo_roughness.rgb, m.f0.rgb, m.albedo_roughness.w);
-    return vis * light.intensity.rgb * f * (cos_e / d2 * total);
+    if (ref_approx(REF_APPROX_REFLECTOR_SG)) {
+        let a = emitter_irradiance(i, y, nt);
+        let lc = normalize(light.position.xyz - y);
+        let cos_l = max(dot(nt, lc), 1e-3);
+        out.glossy = ref_glossy(nt, lc, -w, m, vis * a.rgb / cos_l, 2.0 * PI / max(a.w, 1e-6));
+    }
+    return out;
 }
 
-// One sample of the indirect radiance toward o at x. A triangle is chosen with probability
-// ∝ area; then, if it subtends more than 0.01 sr, a direction uniform in its solid angle
-// (no 1/d² blow-up near the receiver), else a point uniform on it.
+// The receiver's BRDF · cos for light from w: exact, or as the chain weighs the reflector's
+// diffuse part (`for_glossy` false: Lambert exact, GGX through the LTC table) or its glossy
+// part (`for_glossy` true: cosine SG and warped NDF SG).
+fn ref_receiver(n: vec3f, w: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, for_glossy: bool) -> vec3f {
+    let sg = select(ref_approx(REF_APPROX_RECEIVER_LTC), ref_approx(REF_APPROX_RECEIVER_SG), for_glossy);
+    if (!sg) {
+        return brdf_eval_cos(n, w, o, albedo, f0, alpha);
+    }
+    let n_w = dot(n, w);
+    let n_o = max(dot(n, o), 1e-4);
+    if (n_w <= 0.0 || dot(n, o) <= 0.0) {
+        return vec3f(0.0);
+    }
+    let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    if (!for_glossy) {
+        var spec = vec3f(0.0);
+        if (glossy) {
+            let o_local = frame_to_local(o, n);
+            let w_local = frame_to_local(w, n);
+            let r = length(o_local.xy);
+            let cs = select(vec2f(1.0, 0.0), o_local.xy / r, r > 0.0);
+            let v = vec3f(cs.x * w_local.x + cs.y * w_local.y, cs.x * w_local.y - cs.y * w_local.x, w_local.z);
+            let t = ggx_table_lookup(alpha, o_local.z);
+            let mv = vec3f(t.minv.x * v.x + t.minv.y * v.z, v.y, t.minv.z * v.x + t.minv.w * v.z);
+            let det = t.minv.x * t.minv.w - t.minv.y * t.minv.z;
+            let l2 = dot(mv, mv);
+            let density = select(0.0, mv.z * det / (PI * l2 * l2), mv.z > 0.0);
+            spec = (f0 * (t.scale.x - t.scale.y) + vec3f(brdf_f90(f0) * t.scale.y)) * density;
+        }
+        return albedo * (n_w / PI) + spec;
+    }
+    let cos_lobe = sg_clamped_cosine(n);
+    var c = albedo / PI * (cos_lobe.amplitude * exp(cos_lobe.sharpness * (n_w - 1.0)));
+    if (glossy) {
+        let lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), o);
+        var fg: vec3f;
+        if (ref_approx(REF_APPROX_RECEIVER_AXIS)) {
+            let n_l = max(dot(lobe.axis, n), 1e-4);
+            let h = normalize(lobe.axis + o);
+            fg = brdf_schlick(f0, dot(h, o)) * (brdf_smith_g2(n_l, n_o, alpha) / (4.0 * n_o));
+        } else {
+            let h = normalize(w + o);
+            fg = brdf_schlick(f0, dot(h, o)) * (brdf_smith_g2(n_w, n_o, alpha) / (4.0 * n_o));
+        }
+        c += fg * (lobe.amplitude * exp(lobe.sharpness * (dot(lobe.axis, w) - 1.0)));
+    }
+    return c;
+}
+
+// Reflector triangles up to which the reference also samples the receiver's BRDF (each such
+// sample tests every triangle); beyond, it samples points on the reflectors alone.
+const REF_MIS_MAX_REFLECTORS: u32 = 1024u;
+
+// The integrand in solid angle: what reflector triangle t sends to x along -w from its point
+// y, through the receiver's BRDF · cos.
+fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
+    let tri = reflectors[t];
+    var at = y;
+    if (ref_approx(REF_APPROX_CONSTANT)) {
+        at = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
+    }
+    let r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], seed);
+    if (frame.reference_approx == 0u) {
+        return (r.diffuse + r.glossy) * brdf_eval_cos(n, w, o, albedo, f0, alpha);
+    }
+    return r.diffuse * ref_receiver(n, w, o, albedo, f0, alpha, false)
+        + r.glossy * ref_receiver(n, w, o, albedo, f0, alpha, true);
+}
+
+// The solid angle of the spherical triangle of unit vectors a, b, c (Van Oosterom & Strackee).
+fn ref_solid_angle(a: vec3f, b: vec3f, c: vec3f) -> f32 {
+    return abs(2.0 * atan2(dot(a, cross(b, c)), 1.0 + dot(a, b) + dot(b, c) + dot(c, a)));
+}
+
+// Density per solid angle with which the reflector strategy of ref_sample draws direction w
+// toward triangle t from x: the triangle by area, then a direction uniform in its solid angle
+// if it subtends more than 0.01 sr, else a point uniform on it.
+fn ref_pdf_reflector(t: u32, x: vec3f, w: vec3f) -> f32 {
+    let tri = reflectors[t];
+    let pick = tri.normal_area.w / frame.reflector_area;
+    let omega = ref_solid_angle(normalize(tri.v0.xyz - x), normalize(tri.v1.xyz - x), normalize(tri.v2.xyz - x));
+    if (omega > 0.01) {
+        return pick / omega;
+    }
+    let nt = tri.normal_area.xyz;
+    let cos_y = max(-dot(nt, w), 1e-12);
+    let dist = dot(nt, tri.v0.xyz - x) / -cos_y;
+    return pick * dist * dist / (cos_y * tri.normal_area.w);
+}
+
+// How often the BRDF strategy draws from the GGX lobe rather than the cosine.
+fn ref_spec_probability(albedo: vec3f, f0: vec3f) -> f32 {
+    let s = max(f0.r, max(f0.g, f0.b));
+    if (s <= 0.0) {
+        return 0.0;
+    }
+    return clamp(s / (s + max(albedo.r, max(albedo.g, albedo.b))), 0.1, 0.9);
+}
+
+// Density per solid angle of the BRDF strategy (local frame, z = n).
+fn ref_pdf_brdf(w: vec3f, o: vec3f, alpha: f32, p_spec: f32) -> f32 {
+    var p = (1.0 - p_spec) * max(w.z, 0.0) / PI;
+    if (p_spec > 0.0) {
+        p += p_spec * brdf_vndf_pdf(w, o, alpha);
+    }
+    return p;
+}
+
+// The distance along the ray (x, w) to the front of triangle t, or -1 (Möller & Trumbore).
+fn ref_hit(t: u32, x: vec3f, w: vec3f) -> f32 {
+    let tri = reflectors[t];
+    if (dot(tri.normal_area.xyz, w) >= 0.0) {
+        return -1.0;
+    }
+    let e1 = tri.v1.xyz - tri.v0.xyz;
+    let e2 = tri.v2.xyz - tri.v0.xyz;
+    let p = cross(w, e2);
+    let det = dot(e1, p);
+    if (det == 0.0) {
+        return -1.0;
+    }
+    let s = x - tri.v0.xyz;
+    let u = dot(s, p) / det;
+    let q = cross(s, e1);
+    let v = dot(w, q) / det;
+    let d = dot(e2, q) / det;
+    return select(-1.0, d, u >= 0.0 && v >= 0.0 && u + v <= 1.0 && d > 0.0);
+}
+
+// One sample of the indirect radiance toward o at x: one direction from the reflectors (a
+// triangle chosen by area; in it a direction uniform in its solid angle, or a point uniform
+// on it when it subtends at most 0.01 sr, so no 1/d² blow-up near the receiver) and, when
+// frame.reference_mis is set, for a glossy receiver and at most REF_MIS_MAX_REFLECTORS
+// reflectors, one from its BRDF (which
+// finds every reflector along it: none shadows another, as in the chain), combined by the
+// balance heuristic (multiple importance sampling, Veach 1997).
 fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
+    let o_local = frame_to_local(o, n);
+    let p_spec = ref_spec_probability(albedo, f0);
+    let mis = frame.reference_mis != 0u && frame.reflector_count <= REF_MIS_MAX_REFLECTORS && p_spec > 0.0;
+    var sum = vec3f(0.0);
     let t = ref_pick_triangle(ref_uniform(seed));
     let tri = reflectors[t];
     let nt = tri.normal_area.xyz;
-    if (dot(nt, x - tri.v0.xyz) <= 0.0) {
-        return vec3f(0.0);
-    }
     let u1 = ref_uniform(seed);
     let u2 = ref_uniform(seed);
-    let m = materials[u32(tri.v0.w)];
-    // 1 / P(triangle).
-    let inv_pick = frame.reflector_area / tri.normal_area.w;
-    let a = normalize(tri.v0.xyz - x);
-    let b = normalize(tri.v1.xyz - x);
-    let c = normalize(tri.v2.xyz - x);
-    let omega = abs(2.0 * atan2(dot(a, cross(b, c)), 1.0 + dot(a, b) + dot(b, c) + dot(c, a)));
-    var w: vec3f;
-    var y: vec3f;
-    var weight: f32; // 1 / pdf in solid angle, times 1 / P(triangle)
-    if (omega > 0.01) {
-        w = ref_sample_spherical_triangle(a, b, c, omega, u1, u2);
-        let dist = dot(nt, tri.v0.xyz - x) / dot(nt, w);
-        y = x + w * dist;
-        weight = omega * inv_pick;
+    if (dot(nt, x - tri.v0.xyz) > 0.0) {
+        let a = normalize(tri.v0.xyz - x);
+        let b = normalize(tri.v1.xyz - x);
+        let c = normalize(tri.v2.xyz - x);
+        let omega = ref_solid_angle(a, b, c);
+        var w: vec3f;
+        var y: vec3f;
+        if (omega > 0.01) {
+            w = ref_sample_spherical_triangle(a, b, c, omega, u1, u2);
+            y = x + w * (dot(nt, tri.v0.xyz - x) / dot(nt, w));
+        } else {
+            let r1 = sqrt(u1);
+            y = tri.v0.xyz * (1.0 - r1) + tri.v1.xyz * (r1 * (1.0 - u2)) + tri.v2.xyz * (r1 * u2);
+            w = normalize(y - x);
+        }
+        if (dot(n, w) > 0.0 && dot(nt, w) < 0.0) {
+            var pdf = ref_pdf_reflector(t, x, w);
+            if (mis) {
+                pdf += ref_pdf_brdf(frame_to_local(w, n), o_local, alpha, p_spec);
+            }
+            sum += ref_integrand(t, y, x, n, o, w, albedo, f0, alpha, seed) / pdf;
+        }
+    }
+    if (!mis) {
+        return sum;
+    }
+    let u0 = ref_uniform(seed);
+    let u3 = ref_uniform(seed);
+    let u4 = ref_uniform(seed);
+    var wl: vec3f;
+    if (u0 < p_spec) {
+        let h = brdf_sample_vndf(o_local, alpha, u3, u4);
+        wl = 2.0 * dot(o_local, h) * h - o_local;
     } else {
-        let r1 = sqrt(u1);
-        y = tri.v0.xyz * (1.0 - r1) + tri.v1.xyz * (r1 * (1.0 - u2)) + tri.v2.xyz * (r1 * u2);
-        let d = y - x;
-        let dist2 = dot(d, d);
-        w = d * inverseSqrt(dist2);
-        // Area to solid angle: cos_y / d².
-        weight = max(-dot(nt, w), 0.0) / dist2 * tri.normal_area.w * inv_pick;
+        let r = sqrt(u3);
+        let phi = 2.0 * PI * u4;
+        wl = vec3f(r * cos(phi), r * sin(phi), sqrt(max(1.0 - u3, 0.0)));
     }
-    if (dot(n, w) <= 0.0 || dot(nt, w) >= 0.0) {
-        return vec3f(0.0);
+    let pdf_brdf = ref_pdf_brdf(wl, o_local, alpha, p_spec);
+    if (wl.z <= 0.0 || pdf_brdf <= 0.0) {
+        return sum;
     }
-    return ref_reflected(y, nt, w, m, seed) * brdf_eval_cos(n, w, o, albedo, f0, alpha) * weight;
+    let w = normalize(frame_to_world(wl, n));
+    for (var k = 0u; k < frame.reflector_count; k++) {
+        let d = ref_hit(k, x, w);
+        if (d > 0.0) {
+            let f = ref_integrand(k, x + w * d, x, n, o, w, albedo, f0, alpha, seed);
+            sum += f / (pdf_brdf + ref_pdf_reflector(k, x, w));
+        }
+    }
+    return sum;
 }

@@ -94,4 +94,9 @@ struct Frame {
     tile_capacity: u32,
     // INDIRECT_SUM or INDIRECT_REFERENCE.
     indirect_source: u32,
+    // The SG chain's approximations the reference makes (REF_APPROX_* bits in
+    // reference.wgsl; 0 for the true reference).
+    reference_approx: u32,
+    // 1 when the reference also samples the receiver's BRDF (multiple importance sampling).
+    reference_mis: u32,
 }

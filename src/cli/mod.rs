@@ -4,6 +4,7 @@ mod bench;
 mod bench_accuracy;
 pub mod compare;
 mod debug_pixel;
+mod error_budget;
 mod integrate;
 pub mod json;
 mod montage;
@@ -89,6 +90,11 @@ enum Command {
         /// Per-tile culling of reflector triangles with budget ε (e.g. 0.001); off by default
         #[arg(long)]
         cull: Option<f32>,
+        /// The reference also samples the receiver's BRDF (multiple importance sampling):
+        /// converges where glossy surfaces face each other, but each sample tests every
+        /// reflector triangle
+        #[arg(long)]
+        mis: bool,
         /// The PNG to write
         #[arg(long)]
         out: PathBuf,
@@ -173,6 +179,21 @@ enum Command {
         out: PathBuf,
     },
     /// One pixel's indirect light from the shader and from the f64 mirror of its chain
+    /// What each approximation of the SG chain costs against the reference, in the indirect
+    /// image (the reference makes them one at a time)
+    ErrorBudget {
+        /// Scene file (.json), OBJ, or glTF; the built-in room when absent
+        #[arg(long)]
+        scene: Option<PathBuf>,
+        #[arg(long, default_value = "96x72")]
+        size: String,
+        /// Samples per pixel of each reference variant
+        #[arg(long, default_value_t = 4096)]
+        spp: u32,
+        /// Also write the figures as JSON
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
     DebugPixel {
         #[arg(long)]
         scene: Option<PathBuf>,
@@ -234,7 +255,7 @@ pub fn main() -> ExitCode {
         Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
             bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
         }
-        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull } => {
+        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis } => {
             render::run(render::RenderArgs {
                 scene: scene.as_deref(),
                 mode,
@@ -245,6 +266,7 @@ pub fn main() -> ExitCode {
                 out: &out,
                 hdr: hdr.as_deref(),
                 cull,
+                mis,
             })
         }
         Command::MakeDefaultScene { dir } => scene_files::run(&dir),
@@ -290,6 +312,9 @@ pub fn main() -> ExitCode {
             }
         }
         Command::Compare { a, b, out, scale } => compare::run(&a, &b, &out, scale),
+        Command::ErrorBudget { scene, size, spp, json } => {
+            error_budget::run(scene.as_deref(), &size, spp, json.as_deref())
+        }
         Command::DebugPixel { scene, size, x, y, cases } => {
             debug_pixel::run(scene.as_deref(), &size, x, y, cases.as_deref())
         }

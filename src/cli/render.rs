@@ -19,6 +19,7 @@ pub struct RenderArgs<'a> {
     pub out: &'a Path,
     pub hdr: Option<&'a Path>,
     pub cull: Option<f32>,
+    pub mis: bool,
 }
 
 pub fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
@@ -129,6 +130,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         exposure: args.exposure,
         reference_samples_per_frame: 16.min(args.spp.max(1)),
         cull: args.cull,
+        reference_mis: args.mis,
         ..Default::default()
     };
     renderer.render(&settings).map_err(|e| Failure::Runtime(e.to_string()))?;

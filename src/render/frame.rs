@@ -39,8 +39,12 @@ pub struct FrameUniform {
     pub tile_capacity: u32,
     /// `INDIRECT_SUM` (0) or `INDIRECT_REFERENCE` (1).
     pub indirect_source: u32,
+    /// [`super::Approximations::bits`] of the reference.
+    pub reference_approx: u32,
+    /// 1 when the reference also samples the receiver's BRDF.
+    pub reference_mis: u32,
     /// Up to WGSL's struct size (a multiple of 16 bytes).
-    pub _pad: [u32; 3],
+    pub _pad: [u32; 1],
 }
 
 /// What the frame uniform is made from besides the settings.
@@ -80,7 +84,7 @@ impl FrameUniform {
             reflector_count: inputs.reflector_count,
             output: settings.output.index(),
             reference_seed: inputs.reference_frames.wrapping_add(settings.reference_seed.wrapping_mul(0x9E37_79B9)),
-            reference_samples: settings.reference_samples_per_frame.max(1),
+            reference_samples: reference_samples_per_pass(settings, inputs.reflector_count),
             shadow_bias: inputs.extent * 0.002,
             reflector_area: inputs.reflector_area,
             culling: settings.cull.is_some() as u32,
@@ -88,7 +92,27 @@ impl FrameUniform {
             tiles_across: inputs.tiles_across,
             tile_capacity: inputs.tile_capacity,
             indirect_source: (settings.mode == Mode::Reference) as u32,
-            _pad: [0; 3],
+            reference_approx: settings.reference_approximations.bits(),
+            reference_mis: settings.reference_mis as u32,
+            _pad: [0; 1],
         }
     }
+}
+
+/// Reflector triangles up to which the reference also samples the receiver's BRDF, testing
+/// every triangle per sample (`REF_MIS_MAX_REFLECTORS` in `wgsl/reference.wgsl`).
+pub const REF_MIS_MAX_REFLECTORS: u32 = 1024;
+
+/// Reference samples one pass adds per pixel: as many as asked for, but with multiple importance
+/// sampling (at most [`REF_MIS_MAX_REFLECTORS`] reflectors) no more than keep one
+/// invocation's loop iterations (a loop over the reflectors per sample) near 6000: lavapipe
+/// silently ends long loops early, and on the default scene (418 reflectors) 32 samples a
+/// pass (about 14000 iterations) lost 40% of the light while 16 (about 7000) lost none
+/// (`tests/render_error_budget.rs` checks the mean).
+pub fn reference_samples_per_pass(settings: &Settings, reflector_count: u32) -> u32 {
+    let requested = settings.reference_samples_per_frame.max(1);
+    if !settings.reference_mis || reflector_count > REF_MIS_MAX_REFLECTORS {
+        return requested;
+    }
+    requested.min((6_000 / (reflector_count + 64)).max(1))
 }

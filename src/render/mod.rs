@@ -25,6 +25,8 @@
 pub mod budget;
 pub mod camera;
 pub mod error;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod error_budget;
 pub mod frame;
 pub mod gpu_scene;
 pub mod mirror;
@@ -40,7 +42,7 @@ pub use error::RenderError;
 pub use passes::cull::{CULL_CAPACITY, CULL_TILE};
 pub use passes::receiver::CHUNK;
 pub use resources::RendererOptions;
-pub use settings::{FrameTime, Mode, Output, Settings};
+pub use settings::{Approximations, FrameTime, Mode, Output, Settings};
 
 use crate::gpu::context::Timer;
 use crate::gpu::errors::checked;
@@ -68,6 +70,9 @@ pub struct Renderer {
     reference_frames: u32,
     reference_samples: u32,
     last_mode: Option<Mode>,
+    /// The reference's approximations and sampling of the last frame: a change restarts its
+    /// sums.
+    last_estimator: (Approximations, bool),
     last_cull: Option<f32>,
     dirty: Dirty,
 }
@@ -86,6 +91,7 @@ impl Renderer {
             reference_frames: 0,
             reference_samples: 0,
             last_mode: None,
+            last_estimator: (Approximations::NONE, false),
             last_cull: None,
             dirty: Dirty { shadows: true, radiance: true, gbuffer: true, reference: true, cull: true },
         })
@@ -265,9 +271,11 @@ impl Renderer {
     /// Records and submits one frame: the passes whose inputs changed, then the receiver (or
     /// reference), compose and tonemap passes.
     fn encode_frame(&mut self, settings: &Settings, timer: Option<&Timer>) -> Result<(), RenderError> {
-        if self.last_mode != Some(settings.mode) {
+        let estimator = (settings.reference_approximations, settings.reference_mis);
+        if self.last_mode != Some(settings.mode) || self.last_estimator != estimator {
             self.dirty.reference |= settings.mode == Mode::Reference;
             self.last_mode = Some(settings.mode);
+            self.last_estimator = estimator;
         }
         let res = &self.res;
         let mut encoder = res.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
@@ -307,7 +315,7 @@ impl Renderer {
             if reference {
                 res.reference.encode(&mut encoder, &sets, size, begin.take())?;
                 self.reference_frames += 1;
-                self.reference_samples += settings.reference_samples_per_frame.max(1);
+                self.reference_samples += frame::reference_samples_per_pass(settings, res.gpu_scene.reflector_count);
             } else {
                 let total = if settings.cull.is_some() { res.tiles.capacity } else { res.gpu_scene.reflector_count };
                 let chunks = res.receiver.write_chunks(&res.queue, total);

@@ -113,6 +113,71 @@ pub struct Settings {
     pub reference_seed: u32,
     /// Per-tile culling of reflector triangles with budget ε (`wgsl/cull.wgsl`), or off.
     pub cull: Option<f32>,
+    /// The SG chain's approximations the `reference` mode makes (for the error budget);
+    /// none by default.
+    pub reference_approximations: Approximations,
+    /// The reference also samples the receiver's BRDF, combined with the reflector samples by
+    /// multiple importance sampling: converges where glossy receivers see glossy reflectors,
+    /// but each sample tests every reflector triangle (slow on a software adapter).
+    pub reference_mis: bool,
+}
+
+/// A set of the SG chain's approximations (docs/method.md §2.4), which the `reference` mode
+/// can make one by one, pointwise, in its integrand (`REF_APPROX_*` in `wgsl/reference.wgsl`):
+/// the error budget of `sgltc error-budget` swaps each for its exact form.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Approximations(u32);
+
+impl Approximations {
+    /// None: the true reference.
+    pub const NONE: Approximations = Approximations(0);
+    /// The reflector's radiance and glossy lobe are its centroid's over the whole triangle.
+    pub const CONSTANT_PER_TRIANGLE: Approximations = Approximations(1);
+    /// The reflector's glossy lobe as one warped SG (its smooth factor per direction).
+    pub const REFLECTOR_SG: Approximations = Approximations(2);
+    /// The reflector lobe's smooth factor `F·G/(4 cos)` taken at its axis (with the SG).
+    pub const REFLECTOR_AXIS: Approximations = Approximations(2 | 4);
+    /// The receiver's lobes (clamped cosine, GGX NDF) as SGs for the reflector's glossy part.
+    pub const RECEIVER_SG: Approximations = Approximations(8);
+    /// The receiver lobe's smooth factor at its axis (with the SG).
+    pub const RECEIVER_AXIS: Approximations = Approximations(8 | 16);
+    /// The receiver's GGX for the reflector's diffuse part through the fitted LTC table.
+    pub const RECEIVER_LTC: Approximations = Approximations(32);
+    /// Every approximation the chain makes (the reference then converges to `exact` mode).
+    pub const ALL: Approximations = Approximations(63);
+
+    /// Each approximation, with a name and what it replaces, in the chain's order.
+    pub const EACH: [(Approximations, &'static str, &'static str); 6] = [
+        (Approximations::CONSTANT_PER_TRIANGLE, "constant", "radiance and lobe constant over a reflector triangle"),
+        (Approximations(2), "reflector-sg", "the reflector's glossy lobe as one SG"),
+        (Approximations(4), "reflector-axis", "the reflector lobe's smooth factor at its axis"),
+        (Approximations(8), "receiver-sg", "the receiver's lobes as SGs"),
+        (Approximations(16), "receiver-axis", "the receiver lobe's smooth factor at its axis"),
+        (Approximations::RECEIVER_LTC, "receiver-ltc", "the receiver's GGX by the LTC table (diffuse reflectors)"),
+    ];
+
+    /// The bits of `Frame::reference_approx`.
+    pub fn bits(self) -> u32 {
+        self.0
+    }
+
+    /// Both sets.
+    pub fn union(self, other: Approximations) -> Approximations {
+        Approximations(self.0 | other.0)
+    }
+
+    /// This set without `other`'s approximations (and without the axis factors, which only
+    /// exist with their SG).
+    pub fn without(self, other: Approximations) -> Approximations {
+        let mut bits = self.0 & !other.0;
+        if bits & 2 == 0 {
+            bits &= !4;
+        }
+        if bits & 8 == 0 {
+            bits &= !16;
+        }
+        Approximations(bits)
+    }
 }
 
 impl Default for Settings {
@@ -124,6 +189,8 @@ impl Default for Settings {
             reference_samples_per_frame: 16,
             reference_seed: 0,
             cull: None,
+            reference_approximations: Approximations::NONE,
+            reference_mis: false,
         }
     }
 }

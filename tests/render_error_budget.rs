@@ -1,0 +1,60 @@
+//! The reference's approximation switches (`Approximations`, `wgsl/reference.wgsl`) are the SG
+//! chain's: with all of them the reference converges to the `exact` mode's image, with none
+//! it stays away from it; and the reference's multiple importance sampling keeps every
+//! sample (lavapipe ends long loops early, `frame::reference_samples_per_pass`).
+
+mod common;
+
+use sgltc::render::{Approximations, Mode, Output, Renderer, Settings};
+use sgltc::scene::default_scene;
+
+fn indirect(r: &mut Renderer, mode: Mode, approx: Approximations, spp: u32, seed: u32) -> Vec<[f32; 3]> {
+    let s = Settings {
+        mode,
+        output: Output::Indirect,
+        reference_samples_per_frame: 64,
+        reference_seed: seed,
+        reference_approximations: approx,
+        reference_mis: true,
+        ..Default::default()
+    };
+    r.render(&Settings { mode: Mode::Ltc, ..s }).unwrap();
+    r.render_converged(&s, spp).unwrap();
+    r.read_hdr().unwrap().rgb
+}
+
+fn mean(v: &[[f32; 3]]) -> f64 {
+    v.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>() / v.len() as f64
+}
+
+fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
+    let gpu = common::gpu();
+    let mut r = common::renderer(&gpu, scene, 32, 24);
+    let spp = 512;
+    let chain = indirect(&mut r, Mode::Exact, Approximations::NONE, 1, 0);
+    let all = indirect(&mut r, Mode::Reference, Approximations::ALL, spp, 1);
+    let again = indirect(&mut r, Mode::Reference, Approximations::ALL, spp, 2);
+    let truth = indirect(&mut r, Mode::Reference, Approximations::NONE, spp, 1);
+    let noise = common::relative_rmse(&all, &again) / std::f64::consts::SQRT_2;
+    let (to_chain, truth_to_chain) = (common::relative_rmse(&all, &chain), common::relative_rmse(&truth, &chain));
+    let ratio = mean(&all) / mean(&chain);
+    eprintln!(
+        "{name}: every approximation vs chain {to_chain:.4} (noise {noise:.4}, mean ratio {ratio:.4}); \
+         true reference vs chain {truth_to_chain:.4} (mean ratio {:.4})",
+        mean(&truth) / mean(&chain)
+    );
+    assert!((ratio - 1.0).abs() <= 0.02, "{name}: mean {ratio} of the chain's");
+    assert!(to_chain <= 1.5 * noise, "{name}: {to_chain} from the chain, noise {noise}");
+    assert!(truth_to_chain >= 1.5 * to_chain, "{name}: the true reference is as close ({truth_to_chain})");
+}
+
+#[test]
+fn with_every_approximation_the_reference_converges_to_the_chain() {
+    converges_to_the_chain("default", default_scene::load().unwrap());
+}
+
+#[test]
+fn with_every_approximation_the_reference_converges_to_the_chain_under_an_emitter() {
+    let scene = sgltc::scene::file::load(std::path::Path::new("assets/cornell/glossy.json")).unwrap();
+    converges_to_the_chain("cornell-glossy", scene);
+}
