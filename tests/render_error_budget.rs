@@ -58,3 +58,23 @@ fn with_every_approximation_the_reference_converges_to_the_chain_under_an_emitte
     let scene = sgltc::scene::file::load(std::path::Path::new("assets/cornell/glossy.json")).unwrap();
     converges_to_the_chain("cornell-glossy", scene);
 }
+
+#[test]
+fn error_budget_refuses_bad_flags_before_rendering() {
+    let dir = common::scratch("error-budget", "flags");
+    let txt = dir.join("budget.txt");
+    let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
+    for (args, needle) in [
+        (vec!["error-budget", "--spp", "0"], "--spp"),
+        (vec!["error-budget", "--size", "0x4"], "--size"),
+        (vec!["error-budget", "--json", &s(&txt)], "must end in .json"),
+        (vec!["error-budget", "--scene", "/no/such/scene.obj"], "cannot read /no/such/scene.obj"),
+    ] {
+        let out = common::sgltc(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
+    }
+    assert!(!txt.exists());
+}

@@ -326,21 +326,21 @@ fn ref_hit(t: u32, x: vec3f, w: vec3f) -> f32 {
 // One sample of the indirect radiance toward o at x: one direction from the reflectors (a
 // triangle chosen by area; in it a direction uniform in its solid angle, or a point uniform
 // on it when it subtends at most 0.01 sr, so no 1/d² blow-up near the receiver) and, when
-// frame.reference_mis is set, for a glossy receiver and at most REF_MIS_MAX_REFLECTORS
-// reflectors, one from its BRDF (which
+// frame.reference_mis is set and there are at most REF_MIS_MAX_REFLECTORS reflectors, one
+// from the receiver's BRDF (which
 // finds every reflector along it: none shadows another, as in the chain), combined by the
 // balance heuristic (multiple importance sampling, Veach 1997).
 fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
     let o_local = frame_to_local(o, n);
     let p_spec = ref_spec_probability(albedo, f0);
-    let mis = frame.reference_mis != 0u && frame.reflector_count <= REF_MIS_MAX_REFLECTORS && p_spec > 0.0;
+    let mis = frame.reference_mis != 0u && frame.reflector_count <= REF_MIS_MAX_REFLECTORS;
     var sum = vec3f(0.0);
     let t = ref_pick_triangle(ref_uniform(seed));
     let tri = reflectors[t];
     let nt = tri.normal_area.xyz;
-    let u1 = ref_uniform(seed);
-    let u2 = ref_uniform(seed);
     if (dot(nt, x - tri.v0.xyz) > 0.0) {
+        let u1 = ref_uniform(seed);
+        let u2 = ref_uniform(seed);
         let a = normalize(tri.v0.xyz - x);
         let b = normalize(tri.v1.xyz - x);
         let c = normalize(tri.v2.xyz - x);

@@ -45,9 +45,10 @@ fn table(b: &ErrorBudget) -> String {
         "relative RMSE of the indirect image, {} spp per variant\n\
          chain (exact mode) vs reference: {:.4}\n\
          reference with every approximation vs the chain: {:.4} (noise only if each is the chain's)\n\
-         reference noise: {:.4}\n\n\
+         reference noise: {:.4}\n\
+         reference with every approximation vs the true reference, same random numbers: {:.4}\n\n\
          | approximation | alone | chain with it exact |\n|---|---|---|\n",
-        b.spp, b.chain, b.all_vs_chain, b.noise
+        b.spp, b.chain, b.all_vs_chain, b.noise, b.all_vs_truth
     );
     for r in &b.rows {
         out += &format!("| {} ({}) | {:.4} | {:.4} |\n", r.what, r.name, r.alone, r.all_but);
@@ -65,6 +66,6 @@ fn to_json(b: &ErrorBudget) -> serde_json::Value {
         .collect();
     serde_json::json!({
         "spp": b.spp, "chain_vs_reference": b.chain, "all_approximations_vs_chain": b.all_vs_chain,
-        "reference_noise": b.noise, "approximations": rows,
+        "reference_noise": b.noise, "all_approximations_vs_reference": b.all_vs_truth, "approximations": rows,
     })
 }

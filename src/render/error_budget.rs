@@ -38,6 +38,9 @@ pub struct ErrorBudget {
     /// The reference with every approximation against the chain: noise only, if each
     /// approximation is the chain's.
     pub all_vs_chain: f64,
+    /// The reference with every approximation against the true one, with the same random
+    /// numbers: the chain's error as the rows measure it (their baseline).
+    pub all_vs_truth: f64,
     /// The reference against itself with other random numbers: its noise.
     pub noise: f64,
     /// Per approximation, in the chain's order.
@@ -103,6 +106,7 @@ pub fn measure(
         spp,
         chain: relative(&chain, &truth),
         all_vs_chain: relative(&all, &chain),
+        all_vs_truth: relative(&all, &truth),
         noise: relative(&other, &truth) / std::f64::consts::SQRT_2,
         rows,
     })
