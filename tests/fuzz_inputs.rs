@@ -152,15 +152,20 @@ fn scene_files_never_panic_and_accepted_ones_render_finite_pixels() {
     eprintln!("{accepted} scenes accepted, {rejected} rejected");
     assert!(accepted >= 12 && rejected >= 12, "{accepted} accepted, {rejected} rejected: the generator is lopsided");
     // Accepted scenes draw finite images: no NaN or infinite pixel in any mode.
+    renders_finite("scene", to_render.into_inner(), &[Mode::Taylor, Mode::Exact, Mode::Reference]);
+}
+
+/// Every scene in every mode draws finite, non-negative pixels (8×6, full output).
+fn renders_finite(label: &str, scenes: Vec<Scene>, modes: &[Mode]) {
     let gpu = common::gpu();
-    for (k, scene) in to_render.into_inner().into_iter().enumerate() {
+    for (k, scene) in scenes.into_iter().enumerate() {
         let mut r = common::renderer(&gpu, scene, 8, 6);
-        for mode in [Mode::Taylor, Mode::Exact, Mode::Reference] {
+        for &mode in modes {
             r.render_converged(&Settings { mode, output: Output::Full, ..Default::default() }, 16).unwrap();
             let img = r.read_hdr().unwrap();
             assert!(
                 img.rgb.iter().flatten().all(|c| c.is_finite() && *c >= 0.0),
-                "scene {k} {mode:?}: non-finite pixels"
+                "{label} {k} {mode:?}: non-finite pixels"
             );
         }
     }
@@ -348,16 +353,5 @@ fn gltf_files_never_panic_and_accepted_ones_render_finite_pixels() {
     let (accepted, rejected) = (accepted.get(), rejected.get());
     eprintln!("{accepted} glTF files accepted, {rejected} rejected");
     assert!(accepted >= 8 && rejected >= 8, "{accepted} accepted, {rejected} rejected: the generator is lopsided");
-    let gpu = common::gpu();
-    for (k, scene) in to_render.into_inner().into_iter().enumerate() {
-        let mut r = common::renderer(&gpu, scene, 8, 6);
-        for mode in [Mode::Taylor, Mode::Reference] {
-            r.render_converged(&Settings { mode, output: Output::Full, ..Default::default() }, 16).unwrap();
-            let img = r.read_hdr().unwrap();
-            assert!(
-                img.rgb.iter().flatten().all(|c| c.is_finite() && *c >= 0.0),
-                "glTF {k} {mode:?}: non-finite pixels"
-            );
-        }
-    }
+    renders_finite("glTF", to_render.into_inner(), &[Mode::Taylor, Mode::Reference]);
 }

@@ -331,9 +331,14 @@ fn ref_hit(t: u32, x: vec3f, w: vec3f) -> f32 {
 // finds every reflector along it: none shadows another, as in the chain), combined by the
 // balance heuristic (multiple importance sampling, Veach 1997).
 fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
-    let o_local = frame_to_local(o, n);
-    let p_spec = ref_spec_probability(albedo, f0);
     let mis = frame.reference_mis != 0u && frame.reflector_count <= REF_MIS_MAX_REFLECTORS;
+    // Only the BRDF strategy needs these (none of it runs per sample without MIS).
+    var o_local = vec3f(0.0, 0.0, 1.0);
+    var p_spec = 0.0;
+    if (mis) {
+        o_local = frame_to_local(o, n);
+        p_spec = ref_spec_probability(albedo, f0);
+    }
     var sum = vec3f(0.0);
     let t = ref_pick_triangle(ref_uniform(seed));
     let tri = reflectors[t];
