@@ -59,14 +59,14 @@ fn a_binding_whose_type_differs_from_rust_is_an_error_naming_it() {
 #[test]
 fn a_binding_number_that_leaves_its_group_is_an_error_naming_it() {
     let gpu = common::gpu();
-    // tile_counts moved into group 1, which is the scene set's: no binding 12 there.
+    // tile_cuts moved into group 1, which is the scene set's: no binding 12 there.
     let (name, problem) = binding_error(build_with(
         &gpu,
         "cull",
-        "@group(3) @binding(0) var<storage, read_write> tile_counts",
-        "@group(1) @binding(12) var<storage, read_write> tile_counts",
+        "@group(3) @binding(0) var<storage, read_write> tile_cuts",
+        "@group(1) @binding(12) var<storage, read_write> tile_cuts",
     ));
-    assert_eq!(name, "tile_counts");
+    assert_eq!(name, "tile_cuts");
     assert!(problem.contains("`scene` set"), "{problem}");
     // A binding renamed in WGSL (declaration and uses): Rust still supplies the old name.
     let (name, problem) = binding_error(build_with(&gpu, "cull", "tile_lists", "tile_list"));
@@ -80,8 +80,8 @@ fn renumbering_within_an_entry_needs_no_rust_change() {
     // Numbers live only in WGSL: swapping two of the receiver's own bindings still builds.
     let text = source("receiver")
         .replace(
-            "@group(3) @binding(0) var<storage, read> tile_counts",
-            "@group(3) @binding(7) var<storage, read> tile_counts",
+            "@group(3) @binding(0) var<storage, read> tile_cuts",
+            "@group(3) @binding(7) var<storage, read> tile_cuts",
         )
         .replace(
             "@group(3) @binding(2) var<storage, read_write> indirect_sum",

@@ -32,8 +32,8 @@ fn bench_writes_consistent_figures() {
     assert!(stdout.contains("ltc/exact"), "prints the cost ratios: {stdout}");
     let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     let rows = doc["rows"].as_array().unwrap();
-    // default, synthetic-64, synthetic-256; ltc, taylor, exact; unculled and culled.
-    assert_eq!(rows.len(), 3 * 3 * 2, "{rows:#?}");
+    // default, cornell-glossy, synthetic-64, synthetic-256; ltc, taylor, exact; uncut and cut.
+    assert_eq!(rows.len(), 4 * 3 * 2, "{rows:#?}");
     for pair in rows.chunks(2) {
         let (full, culled) = (&pair[0], &pair[1]);
         assert_eq!(full["culled"], false);
@@ -47,7 +47,12 @@ fn bench_writes_consistent_figures() {
         let kept = culled["pixel_triangle_evaluations"].as_f64().unwrap();
         assert!(kept > 0.0 && kept <= all, "culling keeps {kept} of {all}");
         let err = culled["relative_rmse_vs_unculled"].as_f64().unwrap();
-        assert!((0.0..0.01).contains(&err), "culling error {err} in {culled}");
+        assert!((0.0..0.03).contains(&err), "cut error {err} in {culled}");
+        let per_pixel = culled["evaluations_per_pixel"].as_f64().unwrap();
+        assert!((per_pixel - kept / (32.0 * 24.0)).abs() < 1e-9, "{culled}");
+        // Against the uncut `exact` image: the cut's error plus the mode's own.
+        let vs_exact = culled["relative_rmse_vs_unculled_exact"].as_f64().unwrap();
+        assert!(vs_exact.is_finite() && vs_exact < 0.1, "{culled}");
     }
     assert!(image::open(dir.join("bench.png")).is_ok(), "plot written beside the JSON");
 }

@@ -68,7 +68,9 @@ fn host_structs_match_wgsl_layouts() {
     check(&scene, "EmitterTriangle", rust_layout!(GpuEmitterTriangle { v0, v1, v2 }));
     check(&scene, "Lobe", rust_layout!(GpuLobe { axis_sharpness, amplitude }));
     check(&scene, "ReflectorRadiance", rust_layout!(GpuRadiance { diffuse, lobes }));
-    check(&scene, "Chunk", rust_layout!(sgltc::render::passes::receiver::ChunkRange { first, last }));
+    check(&scene, "IndexRange", rust_layout!(sgltc::render::passes::ranges::IndexRange { first, last }));
+    check(&scene, "TileCut", rust_layout!(sgltc::render::TileCut { count, error_bound, bound_total, opened }));
+    check(&scene, "Cluster", rust_layout!(sgltc::render::gpu_scene::GpuCluster { lo, hi, children }));
     let batch = reflect("batch");
     check(
         &batch,

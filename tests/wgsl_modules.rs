@@ -82,6 +82,8 @@ fn constants_agree_with_rust() {
     check(&receiver, "SHADOW_LAYERS", passes::shadow::SHADOW_LAYERS as f64);
     check(&receiver, "MAX_EMITTER_TRIANGLES", sgltc::scene::MAX_EMITTER_TRIANGLES as f64);
     check(&receiver, "CULL_TILE", sgltc::render::CULL_TILE as f64);
+    let cull = Reflection::new(&passes::cull::SHADER.source().unwrap(), "cull").unwrap();
+    check(&cull, "CUT_HEAP", sgltc::render::CULL_CAPACITY as f64);
     check(&receiver, "SG_TABLE_MAX_ENTRIES", sgltc::gpu::sg_table::MAX_ENTRIES as f64);
     check(&receiver, "GGX_TABLE_MAX_CELLS", sgltc::gpu::ggx_table::MAX_CELLS as f64);
     check(&receiver, "BRDF_F90_PER_F0", sgltc::math::brdf::F90_PER_F0);
@@ -113,7 +115,7 @@ fn constants_agree_with_rust() {
     }
     assert_eq!(A::EACH.iter().fold(A::NONE, |s, e| s.union(e.0)), A::ALL);
     check(&reference, "REF_MIS_MAX_REFLECTORS", sgltc::render::frame::REF_MIS_MAX_REFLECTORS as f64);
-    assert_eq!(checked, 23);
+    assert_eq!(checked, 24);
 }
 
 #[test]

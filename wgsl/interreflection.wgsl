@@ -75,7 +75,8 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
     return Receiver(x, n, o_local, albedo, f0, alpha, glossy, spec_lobe, spec_h, sg_clamped_cosine(up));
 }
 
-// Radiance reflector triangle t sends to the receiver toward the viewer.
+// Radiance reflector triangle t sends to the receiver toward the viewer (t ≥
+// frame.reflector_count: a cluster of the hierarchy, as its representative triangle).
 fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     let tri = reflectors[t];
     let x = r.x;
@@ -95,7 +96,15 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     if (q.n < 3u) {
         return vec3f(0.0);
     }
-    let rad = radiance[t];
+    var rad = radiance[t];
+    // A cluster's representative sends its triangles' mean radiance scaled by v2.w, its
+    // vector area over its own (src/render/hierarchy.rs): the power they send together.
+    if (t >= frame.reflector_count) {
+        rad.diffuse *= tri.v2.w;
+        for (var l = 0u; l < MAX_LIGHTS; l++) {
+            rad.lobes[l].amplitude *= tri.v2.w;
+        }
+    }
     // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl).
     var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, r.albedo, r.f0, r.alpha, r.glossy);
     // Glossy part of T: light arriving along ω left T along -ω.

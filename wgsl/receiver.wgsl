@@ -3,7 +3,8 @@
 //
 // The receiver pass (compute, one invocation per pixel): adds the one-bounce
 // interreflection from reflector triangles [chunk.first, chunk.last) — or from those entries
-// of the pixel's tile list when culling (cull.wgsl) — to `indirect_sum`, by SG_METHOD. The
+// of the pixel's tile list when culling (cull.wgsl: triangles, and clusters of the hierarchy
+// as their representative triangles) — to `indirect_sum`, by SG_METHOD. The
 // renderer dispatches it once per chunk of triangles (src/render/passes/receiver.rs): lavapipe
 // (Mesa's llvmpipe) silently ends every loop of an invocation once their iterations together
 // reach 65535. It is a compute pass because it only accumulates into a buffer; the compose
@@ -12,18 +13,13 @@
 // Pixels per workgroup side.
 const RECEIVER_WORKGROUP: u32 = 8u;
 
-struct Chunk {
-    first: u32,
-    last: u32,
-}
-
 // The culling pass's output (cull.wgsl), read-only here.
-@group(3) @binding(0) var<storage, read> tile_counts: array<u32>;
+@group(3) @binding(0) var<storage, read> tile_cuts: array<TileCut>;
 @group(3) @binding(1) var<storage, read> tile_lists: array<u32>;
 // Linear RGB interreflection per pixel, summed over the chunks (w unused).
 @group(3) @binding(2) var<storage, read_write> indirect_sum: array<vec4f>;
 // This dispatch's range, at a dynamic offset.
-@group(3) @binding(3) var<uniform> chunk: Chunk;
+@group(3) @binding(3) var<uniform> chunk: IndexRange;
 
 // Σ over reflector triangles [first, last).
 fn receiver_all(s: Surface, first: u32, last: u32) -> vec3f {
@@ -39,7 +35,7 @@ fn receiver_all(s: Surface, first: u32, last: u32) -> vec3f {
 fn receiver_culled(s: Surface, pixel: vec2u, first: u32, last: u32) -> vec3f {
     let tile = (pixel.y / CULL_TILE) * frame.tiles_across + pixel.x / CULL_TILE;
     let capacity = frame.tile_capacity;
-    let count = min(min(tile_counts[tile], capacity), last);
+    let count = min(min(tile_cuts[tile].count, capacity), last);
     if (first >= count) {
         return vec3f(0.0);
     }

@@ -51,6 +51,34 @@ struct ReflectorRadiance {
     lobes: array<Lobe, MAX_LIGHTS>,
 }
 
+// An inner node of the reflector hierarchy (src/render/hierarchy.rs `GpuCluster`): a box that
+// holds its triangles and its representative triangle; lo.w is its triangles' total area.
+// Its children are entries: e < frame.reflector_count is reflector triangle e, any other e is
+// cluster e - reflector_count, whose representative and radiance record sit at index e of
+// `reflectors` and `radiance`.
+struct Cluster {
+    lo: vec4f,
+    hi: vec4f,
+    children: vec4u, // (first entry, second entry, depth, 0)
+}
+
+// What the cut left one tile (cull.wgsl): its list's length; a bound, per channel and at any
+// pixel of the tile, on how far the list's clusters may be from the triangles they stand
+// for (3e38: unbounded, the list was full); the sum of every entry's bound (what ε is
+// relative to); how many clusters it opened.
+struct TileCut {
+    count: u32,
+    error_bound: f32,
+    bound_total: f32,
+    opened: u32,
+}
+
+// Indices [first, last), read at a dynamic offset: a chunk of list entries, a level of clusters.
+struct IndexRange {
+    first: u32,
+    last: u32,
+}
+
 // A point light, or an area light: an emitting mesh whose triangles are
 // emitters[area.y .. area.y + area.z], lit as a uniform polygonal light and shadowed by the
 // cube map drawn from `position` (its centroid, lifted off the surface).

@@ -36,3 +36,36 @@ fn sg_warp_ndf(ndf: Sg, d: vec3f) -> Sg {
     let nd = dot(ndf.axis, d);
     return Sg(normalize(2.0 * nd * ndf.axis - d), ndf.sharpness / (4.0 * max(abs(nd), 1e-4)), ndf.amplitude);
 }
+
+// ∫ exp(λ(μ·v - 1)) dv over the sphere.
+fn sg_total(lambda: f32) -> f32 {
+    return 2.0 * PI * (1.0 - exp(-2.0 * lambda)) / lambda;
+}
+
+// Length of the mean direction of the normalised lobe, coth λ - 1/λ (its von Mises-Fisher
+// reading): 1 for a sharp lobe, 0 for a uniform one. Merged lobes add these vectors.
+fn sg_mean_length(lambda: f32) -> f32 {
+    if (lambda < 1e-2) {
+        return lambda / 3.0;
+    }
+    return 1.0 / tanh(lambda) - 1.0 / lambda;
+}
+
+// The sharpness whose mean length is r (sg_mean_length's inverse): Banerjee's estimate
+// r(3 - r²)/(1 - r²), then Newton steps; 1/(1 - r) where the lobe is sharp.
+fn sg_sharpness_for_mean_length(r: f32) -> f32 {
+    let m = clamp(r, 1e-6, 1.0 - 1e-7);
+    if (m < 0.03) {
+        return 3.0 * m;
+    }
+    if (m > 0.995) {
+        return 1.0 / (1.0 - m);
+    }
+    var lambda = m * (3.0 - m * m) / (1.0 - m * m);
+    for (var i = 0; i < 3; i++) {
+        let s = sinh(lambda);
+        let slope = 1.0 / (lambda * lambda) - 1.0 / (s * s);
+        lambda = max(lambda - (sg_mean_length(lambda) - m) / max(slope, 1e-12), 0.5 * lambda);
+    }
+    return lambda;
+}

@@ -1,6 +1,9 @@
-//! `sgltc bench`: frame cost of every mode on the default scene and on synthetic scenes of N
-//! reflector triangles, with and without per-tile culling, and what culling costs in error;
-//! plus the time the Monte Carlo reference needs to reach the error of `best`.
+//! `sgltc bench`: frame cost of every mode on the default scene, the glossy Cornell box and
+//! synthetic scenes of N reflector triangles, with and without the per-tile cut of the
+//! reflector hierarchy, and what the cut costs in error (against the uncut image of the same
+//! mode and against the uncut `exact` one); plus the time the Monte Carlo reference needs to
+//! reach the error of `best`. `--quick` is the small profile: 64×64, one frame, `best`, N up
+//! to 65536, the JSON on stdout.
 //!
 //! Times are medians over `--frames` frames of the `indirect` output: GPU time from timestamp
 //! queries where the adapter has them (culling pass + receiver passes), else wall time of
@@ -16,9 +19,9 @@ use sgltc::scene::{default_scene, synthetic, Scene};
 use std::path::Path;
 use std::time::Duration;
 
-/// Default culling budget ε of the benchmark (`Settings::cull`).
-pub const CULL_EPSILON: f32 = 1e-4;
-const COUNTS: [u32; 5] = [64, 256, 1024, 4096, 16384];
+/// Default budget ε of the benchmark's cut (`Settings::cull`).
+pub const CULL_EPSILON: f32 = 1e-2;
+const COUNTS: [u32; 6] = [64, 256, 1024, 4096, 16384, 65536];
 
 /// What `sgltc bench` measures.
 pub struct BenchArgs<'a> {
@@ -29,6 +32,8 @@ pub struct BenchArgs<'a> {
     pub modes: Vec<Mode>,
     pub cull: f32,
     pub reference: bool,
+    /// Print the JSON document on stdout (the table goes to stderr).
+    pub json_stdout: bool,
 }
 
 struct Row {
@@ -39,6 +44,7 @@ struct Row {
     ms: f64,
     evaluations: f64,
     error: Option<f64>,
+    error_vs_exact: Option<f64>,
 }
 
 fn fail(e: impl std::fmt::Display) -> Failure {
@@ -46,7 +52,7 @@ fn fail(e: impl std::fmt::Display) -> Failure {
 }
 
 pub fn run(args: BenchArgs) -> Result<(), Failure> {
-    let BenchArgs { json, frames, size, max_triangles, modes, cull, reference } = args;
+    let BenchArgs { json, frames, size, max_triangles, modes, cull, reference, json_stdout } = args;
     if !(cull.is_finite() && (0.0..1.0).contains(&cull)) {
         return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {cull}")));
     }
@@ -56,8 +62,8 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let plot_path = json.with_extension("png");
     let gpu = Gpu::new_blocking().map_err(fail)?;
     let timing = if gpu.timestamps { "GPU timestamps" } else { "wall time of submit + wait" };
-    println!(
-        "sgltc bench: {w}x{h}, median of {frames} frames, adapter {} ({timing}), culling ε = {cull}",
+    eprintln!(
+        "sgltc bench: {w}x{h}, median of {frames} frames, adapter {} ({timing}), cut budget ε = {cull}",
         gpu.describe()
     );
     let mut sizes = vec![(w, h)];
@@ -68,7 +74,11 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let counts: Vec<u32> = COUNTS.iter().copied().filter(|&n| n <= max_triangles).collect();
     let bar = Progress::new((sizes.len() * (counts.len() + 1) * modes.len()) as u64, "scene × mode measurements");
     for &(w, h) in &sizes {
-        let mut scenes: Vec<(String, Scene)> = vec![("default".into(), default_scene::load().map_err(fail)?)];
+        let cornell = super::render::load_scene(Some(Path::new("assets/cornell/glossy.json"))).or_else(|_| {
+            super::render::load_scene(Some(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/cornell/glossy.json")))
+        })?;
+        let mut scenes: Vec<(String, Scene)> =
+            vec![("default".into(), default_scene::load().map_err(fail)?), ("cornell-glossy".into(), cornell)];
         for &n in &counts {
             scenes.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7)));
         }
@@ -79,7 +89,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         }
     }
     bar.finish();
-    print_rows(&rows);
+    print_rows(&rows, json_stdout);
     let reference =
         if reference { reference_equal_error(&gpu, w.min(256), h.min(256))? } else { serde_json::Value::Null };
     plot(&rows, &modes, w, h, &plot_path)?;
@@ -92,11 +102,17 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         "rows": rows.iter().map(|r| serde_json::json!({
             "scene": r.scene, "reflector_triangles": r.triangles, "mode": r.mode.name(), "culled": r.culled,
             "ms_per_frame": r.ms, "pixel_triangle_evaluations": r.evaluations,
+            "evaluations_per_pixel": r.evaluations / (w as f64 * h as f64),
             "evaluations_per_second": r.evaluations / (r.ms * 1e-3), "relative_rmse_vs_unculled": r.error,
+            "relative_rmse_vs_unculled_exact": r.error_vs_exact,
         })).collect::<Vec<_>>(),
         "reference_equal_error": reference,
     });
-    super::write_atomic(json, serde_json::to_string_pretty(&doc).map_err(fail)?.as_bytes())?;
+    let text = serde_json::to_string_pretty(&doc).map_err(fail)?;
+    super::write_atomic(json, text.as_bytes())?;
+    if json_stdout {
+        println!("{}", serde_json::to_string(&doc).map_err(fail)?);
+    }
     eprintln!("bench: wrote {} and {}", json.display(), plot_path.display());
     Ok(())
 }
@@ -147,11 +163,22 @@ fn bench_scene(
     r.render(&settings(Mode::Ltc, None)).map_err(fail)?;
     gpu.wait().map_err(fail)?;
     let mut rows = Vec::new();
+    let mut exact = None;
     for &mode in modes {
         let (unculled_ms, full) = timed_indirect(gpu, r, mode, None, frames)?;
         let (culled_ms, culled) = timed_indirect(gpu, r, mode, Some(eps), frames)?;
         let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let error = super::compare::rmse(&culled, &full).1;
+        if mode == Mode::Exact {
+            exact = Some(full.clone());
+        }
+        if exact.is_none() {
+            // One uncut `exact` frame, the chain's best image, for the error of the cut frames.
+            r.render(&Settings { output: Output::Indirect, ..settings(Mode::Exact, None) }).map_err(fail)?;
+            gpu.wait().map_err(fail)?;
+            exact = Some(r.read_hdr().map_err(fail)?);
+        }
+        let error_vs_exact = exact.as_ref().map(|e| super::compare::rmse(&culled, e).1);
         bar.note(&format!(
             "bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {error:.2e})",
             mode.name()
@@ -166,6 +193,7 @@ fn bench_scene(
             ms: unculled_ms,
             evaluations: all,
             error: None,
+            error_vs_exact: exact.as_ref().filter(|_| mode != Mode::Exact).map(|e| super::compare::rmse(&full, e).1),
         });
         rows.push(Row {
             scene: name.into(),
@@ -175,6 +203,7 @@ fn bench_scene(
             ms: culled_ms,
             evaluations: kept,
             error: Some(error),
+            error_vs_exact,
         });
     }
     Ok(rows)
@@ -184,38 +213,41 @@ fn find<'a>(rows: &'a [Row], scene: &str, mode: Mode, culled: bool) -> Option<&'
     rows.iter().find(|r| r.scene == scene && r.mode == mode && r.culled == culled)
 }
 
-fn print_rows(rows: &[Row]) {
-    println!();
-    println!(
-        "{:<18} {:>7} {:<7} {:>12} {:>12} {:>10} {:>11} {:>10}",
-        "scene", "N", "mode", "ms/frame", "culled ms", "speed-up", "kept/all", "cull err"
-    );
+fn print_rows(rows: &[Row], to_stderr: bool) {
+    let out = |line: String| if to_stderr { eprintln!("{line}") } else { println!("{line}") };
+    out(String::new());
+    out(format!(
+        "{:<16} {:>6} {:<7} {:>11} {:>10} {:>9} {:>9} {:>10} {:>10}",
+        "scene", "N", "mode", "ms/frame", "cut ms", "speed-up", "evals/px", "cut err", "vs exact"
+    ));
     for r in rows.iter().filter(|r| !r.culled) {
         let c = find(rows, &r.scene, r.mode, true);
-        println!(
-            "{:<18} {:>7} {:<7} {:>12.1} {:>12.1} {:>10.2} {:>11.4} {:>10.2e}",
+        let px = r.evaluations / r.triangles.max(1) as f64;
+        out(format!(
+            "{:<16} {:>6} {:<7} {:>11.1} {:>10.1} {:>9.2} {:>9.1} {:>10.2e} {:>10.2e}",
             r.scene,
             r.triangles,
             r.mode.name(),
             r.ms,
             c.map_or(f64::NAN, |c| c.ms),
             c.map_or(f64::NAN, |c| r.ms / c.ms),
-            c.map_or(f64::NAN, |c| c.evaluations / r.evaluations),
-            c.and_then(|c| c.error).unwrap_or(f64::NAN)
-        );
+            c.map_or(f64::NAN, |c| c.evaluations / px),
+            c.and_then(|c| c.error).unwrap_or(f64::NAN),
+            c.and_then(|c| c.error_vs_exact).unwrap_or(f64::NAN)
+        ));
     }
-    println!();
-    println!("cost per pixel-triangle evaluation, unculled, same run:");
+    out(String::new());
+    out("cost per pixel-triangle evaluation, unculled, same run:".into());
     let mut scenes: Vec<&str> = rows.iter().map(|r| r.scene.as_str()).collect();
     scenes.dedup();
     for s in scenes {
         let per = |m| find(rows, s, m, false).map(|r| r.ms * 1e6 / r.evaluations);
         if let (Some(l), Some(t), Some(e)) = (per(Mode::Ltc), per(Mode::Taylor), per(Mode::Exact)) {
-            println!(
+            out(format!(
                 "  {s:<18} ltc {l:.2} ns, taylor {t:.2} ns, exact {e:.2} ns; ltc/exact {:.3}, best/ltc {:.2}",
                 l / e,
                 t / l
-            );
+            ));
         }
     }
 }

@@ -128,12 +128,16 @@ enum Command {
         /// Modes to measure, comma-separated (ltc, taylor or best, exact)
         #[arg(long, value_enum, value_delimiter = ',', default_value = "ltc,taylor,exact")]
         modes: Vec<Mode>,
-        /// Culling budget ε of the culled measurements
+        /// Budget ε of the cut measurements
         #[arg(long, default_value_t = bench::CULL_EPSILON)]
         cull: f32,
         /// Skip the reference's equal-error measurement
         #[arg(long)]
         no_reference: bool,
+        /// The small profile: 64x64, one frame, best only, N up to 65536, no reference, the
+        /// JSON document on stdout (overrides --size, --frames, --modes, --max-triangles)
+        #[arg(long)]
+        quick: bool,
     },
     /// The interactive viewer in a window (egui); with --frames N it renders N frames, writes
     /// its screenshots and exits
@@ -296,9 +300,20 @@ pub fn main() -> ExitCode {
             animate,
             cull,
         }),
-        Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference } => {
+        Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference, quick } => {
             if modes.contains(&Mode::Reference) {
                 Err(Failure::Input("--modes takes ltc, taylor, best, exact (the reference is measured apart)".into()))
+            } else if quick {
+                bench::run(bench::BenchArgs {
+                    json: &json,
+                    frames: 1,
+                    size: "64x64",
+                    max_triangles: 65536,
+                    modes: vec![Mode::Taylor],
+                    cull,
+                    reference: false,
+                    json_stdout: true,
+                })
             } else {
                 bench::run(bench::BenchArgs {
                     json: &json,
@@ -308,6 +323,7 @@ pub fn main() -> ExitCode {
                     modes,
                     cull,
                     reference: !no_reference,
+                    json_stdout: false,
                 })
             }
         }

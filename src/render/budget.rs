@@ -28,5 +28,6 @@ pub fn check(limits: &wgpu::Limits, width: u32, height: u32, reflectors: u64) ->
         }
     };
     need("the per-pixel sums (16 bytes a pixel)", pixels * PIXEL_SUM_BYTES)?;
-    need("the reflectors' radiance (144 bytes a triangle)", reflectors * RADIANCE_STRIDE)
+    // A record per triangle and per cluster of the hierarchy (2N − 1).
+    need("the reflectors' radiance (288 bytes a triangle, with the hierarchy's)", reflectors * 2 * RADIANCE_STRIDE)
 }

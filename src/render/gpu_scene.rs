@@ -2,12 +2,14 @@
 //! in its own buffer so that a change re-uploads only what changed (a light move touches the
 //! light buffer alone). Upload counters make that testable.
 
+use super::hierarchy::Hierarchy;
 use super::RenderError;
 use crate::scene::{subdivide::subdivide, texture::Texture, Material, PointLight, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
+pub use super::hierarchy::GpuCluster;
 use crate::scene::AreaLight;
 pub use crate::scene::{MAX_EMITTER_TRIANGLES, MAX_LIGHTS};
 
@@ -153,15 +155,22 @@ pub struct GpuScene {
     pub vertices: wgpu::Buffer,
     /// Vertices in `vertices`.
     pub vertex_count: u32,
-    /// [`GpuReflector`]s.
+    /// [`GpuReflector`]s: the reflector triangles, then the hierarchy's representatives.
     pub reflectors: wgpu::Buffer,
+    /// The hierarchy's [`GpuCluster`]s.
+    pub clusters: wgpu::Buffer,
+    /// Per depth of the hierarchy, its clusters `[first, last)`, root first.
+    pub levels: Vec<(u32, u32)>,
+    /// Triangles and clusters together: the entries of the radiance buffer.
+    pub entry_count: u32,
     /// Cumulative reflector areas, normalised to 1.
     pub reflector_cdf: wgpu::Buffer,
     /// Reflector triangles.
     pub reflector_count: u32,
     /// Their total area.
     pub reflector_area: f32,
-    /// [`GpuRadiance`] per reflector, written by the radiance pass.
+    /// [`GpuRadiance`] per entry: the triangles' written by the radiance pass, the clusters'
+    /// by the cluster pass.
     pub radiance: wgpu::Buffer,
     /// [`GpuMaterial`]s: the scene's, then the textured reflector triangles' own
     /// ([`Reflectors::materials`]).
@@ -448,6 +457,9 @@ impl GpuScene {
             vertices: vbuf,
             vertex_count: vertices.len() as u32,
             reflectors: storage(device, "reflectors", &placeholder),
+            clusters: storage(device, "clusters", &placeholder),
+            levels: Vec::new(),
+            entry_count: 0,
             reflector_cdf: storage(device, "reflector_cdf", &placeholder),
             reflector_count: 0,
             reflector_area: 0.0,
@@ -480,13 +492,25 @@ impl GpuScene {
         }
         let cdf: Vec<f32> = cdf.iter().map(|c| (c / total.max(1e-30)) as f32).collect();
         let placeholder = [0u8; 256];
-        self.reflectors =
-            storage(device, "reflectors", if tris.is_empty() { &placeholder } else { bytemuck::cast_slice(&tris) });
+        let hierarchy = Hierarchy::build(&tris);
+        let entries = [tris.as_slice(), &hierarchy.representatives].concat();
+        self.reflectors = storage(
+            device,
+            "reflectors",
+            if entries.is_empty() { &placeholder } else { bytemuck::cast_slice(&entries) },
+        );
+        self.clusters = storage(
+            device,
+            "clusters",
+            if hierarchy.clusters.is_empty() { &placeholder } else { bytemuck::cast_slice(&hierarchy.clusters) },
+        );
+        self.levels = hierarchy.levels;
+        self.entry_count = entries.len() as u32;
         self.reflector_cdf =
             storage(device, "reflector_cdf", if cdf.is_empty() { &placeholder } else { bytemuck::cast_slice(&cdf) });
         self.radiance = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("radiance"),
-            size: RADIANCE_STRIDE * tris.len().max(1) as u64,
+            size: RADIANCE_STRIDE * entries.len().max(1) as u64,
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });

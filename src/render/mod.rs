@@ -3,10 +3,11 @@
 //!
 //! Per frame, each step only when its inputs changed ([`passes`] has one module per step):
 //! 1. cube shadow maps of the point lights;
-//! 2. outgoing radiance of every reflector triangle, a diffuse part and one SG per light;
+//! 2. outgoing radiance of every reflector triangle, a diffuse part and one SG per light,
+//!    and of every cluster of the reflector hierarchy ([`hierarchy`]);
 //! 3. the G-buffer of all receivers;
-//! 4. with [`Settings::cull`], per 16×16 tile the reflector triangles whose bounded
-//!    contribution matters;
+//! 4. with [`Settings::cull`], per 16×16 tile a cut of the hierarchy: the triangles, and the
+//!    clusters standing for many, whose bounded contributions meet the budget ε;
 //! 5. for `reference`, more Monte Carlo samples; otherwise the receiver passes: the SG chain
 //!    summed over the reflector triangles (or the tile's list) in chunks;
 //! 6. direct lighting plus that sum into a linear HDR image;
@@ -29,6 +30,7 @@ pub mod error;
 pub mod error_budget;
 pub mod frame;
 pub mod gpu_scene;
+pub mod hierarchy;
 pub mod mirror;
 pub mod output;
 pub mod passes;
@@ -39,7 +41,7 @@ pub mod settings;
 pub mod targets;
 
 pub use error::RenderError;
-pub use passes::cull::{CULL_CAPACITY, CULL_TILE};
+pub use passes::cull::{TileCut, CULL_CAPACITY, CULL_TILE};
 pub use passes::receiver::CHUNK;
 pub use resources::RendererOptions;
 pub use settings::{Approximations, FrameTime, Mode, Output, Settings};
@@ -295,6 +297,7 @@ impl Renderer {
         }
         if self.dirty.radiance {
             res.radiance.encode(&mut encoder, &sets, res.gpu_scene.reflector_count)?;
+            res.clusters.encode(&mut encoder, &sets, &res.gpu_scene)?;
             self.dirty.radiance = false;
         }
         if self.dirty.gbuffer {

@@ -5,7 +5,7 @@
 use super::gpu_scene::GpuRadiance;
 use super::mirror::radiance::Radiance;
 use super::output::HdrImage;
-use super::{RenderError, Renderer, CULL_TILE};
+use super::{RenderError, Renderer, TileCut, CULL_TILE};
 use crate::gpu::context::read_buffer;
 use crate::gpu::errors::{checked, ErrorLog};
 use crate::gpu::GpuError;
@@ -127,13 +127,13 @@ impl Renderer {
         Ok(records.iter().take(self.reflector_count() as usize).map(Radiance::from_gpu).collect())
     }
 
-    /// Per-tile counts of the triangles culling kept (after a culled frame), and the pixels
-    /// each tile covers: Σ count × pixels is the frame's pixel-triangle evaluations.
-    pub fn read_tile_counts(&self) -> Result<Vec<(u32, u32)>, RenderError> {
+    /// Per tile, after a culled frame, what its cut holds ([`TileCut`]) and the pixels it
+    /// covers: Σ count × pixels is the frame's pixel-entry evaluations.
+    pub fn read_tile_cuts(&self) -> Result<Vec<(TileCut, u32)>, RenderError> {
         let tiles = &self.res.tiles;
-        let bytes = read_whole(&self.res.device, &self.res.queue, &tiles.counts)?;
+        let bytes = read_whole(&self.res.device, &self.res.queue, &tiles.cuts)?;
         let (w, h) = self.size();
-        Ok(bytemuck::cast_slice::<u8, u32>(&bytes)
+        Ok(bytemuck::cast_slice::<u8, TileCut>(&bytes)
             .iter()
             .take(tiles.count() as usize)
             .enumerate()
@@ -144,6 +144,11 @@ impl Renderer {
                 (c, pw * ph)
             })
             .collect())
+    }
+
+    /// Per tile, after a culled frame, its list's length and the pixels it covers.
+    pub fn read_tile_counts(&self) -> Result<Vec<(u32, u32)>, RenderError> {
+        Ok(self.read_tile_cuts()?.into_iter().map(|(c, px)| (c.count, px)).collect())
     }
 }
 

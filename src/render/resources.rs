@@ -4,6 +4,7 @@
 
 use super::frame::{FrameInputs, FrameUniform};
 use super::gpu_scene::GpuScene;
+use super::passes::cluster::ClusterPass;
 use super::passes::compose::ComposePass;
 use super::passes::cull::{CullPass, Tiles};
 use super::passes::gbuffer::GBufferPass;
@@ -79,6 +80,7 @@ pub(super) struct Resources {
     derived_group: Option<wgpu::BindGroup>,
     pub shadow: ShadowPass,
     pub radiance: RadiancePass,
+    pub clusters: ClusterPass,
     pub gbuffer: GBufferPass,
     pub cull: CullPass,
     pub reference: ReferencePass,
@@ -124,11 +126,12 @@ impl Resources {
                 mapped_at_creation: false,
             }),
             targets: Targets::new(device, width, height),
-            tiles: Tiles::new(device, width, height, reflectors),
+            tiles: Tiles::new(device, width, height, gpu_scene.entry_count),
             scene_group: None,
             derived_group: None,
             shadow: ShadowPass::new(device, &sets)?,
             radiance: RadiancePass::new(device, &sets)?,
+            clusters: ClusterPass::new(device, &sets)?,
             gbuffer: GBufferPass::new(device, &sets)?,
             cull: CullPass::new(device, &sets)?,
             reference: ReferencePass::new(device, &sets, width, height)?,
@@ -146,7 +149,7 @@ impl Resources {
     /// New targets and per-pixel buffers.
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
         self.targets = Targets::new(&self.device, width, height);
-        self.tiles = Tiles::new(&self.device, width, height, self.gpu_scene.reflector_count);
+        self.tiles = Tiles::new(&self.device, width, height, self.gpu_scene.entry_count);
         self.reference.resize(&self.device, width, height)?;
         self.receiver.resize(&self.device, width, height);
         self.rebind()
@@ -157,7 +160,7 @@ impl Resources {
         self.scene.check_reflector_edge()?;
         self.gpu_scene.set_reflectors(&self.device, &self.scene.scaled(self.unit));
         let n = self.gpu_scene.reflector_count;
-        self.tiles = Tiles::new(&self.device, self.targets.width, self.targets.height, n);
+        self.tiles = Tiles::new(&self.device, self.targets.width, self.targets.height, self.gpu_scene.entry_count);
         self.receiver.set_reflector_count(&self.device, n);
         self.rebind()
     }
@@ -191,8 +194,9 @@ impl Resources {
             ],
         )?);
         self.radiance.rebind(device, scene)?;
+        self.clusters.rebind(device, &self.queue, scene)?;
         self.gbuffer.rebind(device, scene)?;
-        self.cull.rebind(device, &self.tiles)?;
+        self.cull.rebind(device, &self.tiles, &scene.clusters)?;
         self.receiver.rebind(device, &self.tiles)?;
         self.compose.rebind(device, &self.receiver.indirect_sum, &self.reference.sum)?;
         self.tonemap.rebind(device, targets)?;

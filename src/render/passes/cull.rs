@@ -1,5 +1,6 @@
-//! Per-tile culling of reflector triangles (`wgsl/cull.wgsl`, compute, one invocation per
-//! 16×16-pixel tile): the lists the receiver passes then walk instead of every triangle.
+//! The per-tile cut of the reflector hierarchy (`wgsl/cull.wgsl`, compute, one invocation per
+//! 16×16-pixel tile): the lists of triangles and clusters the receiver passes then walk
+//! instead of every triangle, and per tile a bound on what the clusters may be off by.
 
 use super::storage_buffer;
 use crate::gpu::bind::{SetGroups, SetLayouts, Shader};
@@ -10,9 +11,24 @@ use crate::gpu::GpuError;
 pub const SHADER: ShaderSpec = ShaderSpec::new("cull");
 /// Side of a culling tile in pixels (`CULL_TILE` in `wgsl/scene_types.wgsl`).
 pub const CULL_TILE: u32 = 16;
-/// Most triangles a tile can list (less when there are fewer reflectors, or when the lists
-/// would pass a 128 MiB storage binding).
-pub const CULL_CAPACITY: u32 = 8192;
+/// Most entries a tile can list (`CUT_HEAP` in `wgsl/cull.wgsl`; less when the hierarchy has
+/// fewer, or when the lists would pass a 128 MiB storage binding).
+pub const CULL_CAPACITY: u32 = 512;
+
+/// `TileCut` of `wgsl/scene_types.wgsl`: what the cut left one tile.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct TileCut {
+    /// Entries in its list.
+    pub count: u32,
+    /// Bound on the error of its clusters, per channel, at any of its pixels (3e38: none,
+    /// the list was full before the budget was met).
+    pub error_bound: f32,
+    /// Σ of its entries' bounds (ε is relative to it).
+    pub bound_total: f32,
+    /// Clusters it opened.
+    pub opened: u32,
+}
 
 /// The per-tile lists: written by culling, read by the receiver passes.
 #[derive(Debug)]
@@ -23,25 +39,25 @@ pub struct Tiles {
     pub down: u32,
     /// Entries per list.
     pub capacity: u32,
-    /// Entries used, per tile.
-    pub counts: wgpu::Buffer,
-    /// `capacity` triangle indices per tile.
+    /// A [`TileCut`] per tile.
+    pub cuts: wgpu::Buffer,
+    /// `capacity` entries per tile (`e < N` a triangle, else cluster `e − N`).
     pub lists: wgpu::Buffer,
 }
 
 impl Tiles {
-    /// Lists for a `width`×`height` image and `reflectors` triangles.
-    pub fn new(device: &wgpu::Device, width: u32, height: u32, reflectors: u32) -> Tiles {
+    /// Lists for a `width`×`height` image and a hierarchy of `entries` triangles and clusters.
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, entries: u32) -> Tiles {
         let (across, down) = (width.div_ceil(CULL_TILE), height.div_ceil(CULL_TILE));
         let fits = ((128u64 << 20) / (4 * (across * down) as u64)) as u32;
-        let capacity = CULL_CAPACITY.min(reflectors.max(1)).min(fits);
+        let capacity = CULL_CAPACITY.min(entries.max(1)).min(fits);
         let n = (across * down) as u64;
         let copy = wgpu::BufferUsages::COPY_SRC;
         Tiles {
             across,
             down,
             capacity,
-            counts: storage_buffer(device, "tile_counts", n * 4, copy),
+            cuts: storage_buffer(device, "tile_cuts", n * size_of::<TileCut>() as u64, copy),
             lists: storage_buffer(device, "tile_lists", n * capacity as u64 * 4, copy),
         }
     }
@@ -68,17 +84,21 @@ impl CullPass {
         Ok(CullPass { shader, pipeline, own: None })
     }
 
-    /// Binds `tiles` as the output.
-    pub fn rebind(&mut self, device: &wgpu::Device, tiles: &Tiles) -> Result<(), GpuError> {
+    /// Binds `tiles` as the output and the hierarchy's `clusters`.
+    pub fn rebind(&mut self, device: &wgpu::Device, tiles: &Tiles, clusters: &wgpu::Buffer) -> Result<(), GpuError> {
         let own = self.shader.own()?;
         self.own = Some(own.bind(
             device,
-            &[("tile_counts", tiles.counts.as_entire_binding()), ("tile_lists", tiles.lists.as_entire_binding())],
+            &[
+                ("tile_cuts", tiles.cuts.as_entire_binding()),
+                ("tile_lists", tiles.lists.as_entire_binding()),
+                ("clusters", clusters.as_entire_binding()),
+            ],
         )?);
         Ok(())
     }
 
-    /// Rebuilds every tile's list.
+    /// Cuts the hierarchy anew for every tile.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,

@@ -7,17 +7,20 @@
 //! |---|---|---|---|
 //! | [`shadow`] | `shadow_depth.wgsl` | render (depth) | the cube shadow maps |
 //! | [`radiance`] | `radiance.wgsl` | compute | each reflector triangle's outgoing radiance |
+//! | [`cluster`] | `cluster_radiance.wgsl` | compute | each cluster's radiance, a level a dispatch |
 //! | [`gbuffer`] | `gbuffer.wgsl`, `gbuffer_material.wgsl` | render | position, material, normal; albedo, α, F0 |
-//! | [`cull`] | `cull.wgsl` | compute | per-tile lists of reflector triangles |
+//! | [`cull`] | `cull.wgsl` | compute | per-tile cuts of the hierarchy: lists and error bounds |
 //! | [`reference`](mod@reference) | `reference_accumulate.wgsl` | compute | Monte Carlo sums |
 //! | [`receiver`] | `receiver.wgsl` | compute | the interreflection sum, a chunk of triangles a dispatch |
 //! | [`compose`] | `compose.wgsl` | render | direct + indirect, linear HDR |
 //! | [`tonemap`] | `tonemap.wgsl` | render | the 8-bit display image |
 
+pub mod cluster;
 pub mod compose;
 pub mod cull;
 pub mod gbuffer;
 pub mod radiance;
+pub mod ranges;
 pub mod receiver;
 pub mod reference;
 pub mod shadow;
@@ -33,6 +36,7 @@ pub fn shaders() -> Vec<ShaderSpec> {
     let mut all = vec![
         shadow::SHADER,
         radiance::SHADER,
+        cluster::SHADER,
         gbuffer::SHADER,
         gbuffer::MATERIAL_SHADER,
         cull::SHADER,

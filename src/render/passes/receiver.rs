@@ -8,7 +8,8 @@
 //! of them (`tests/render_chain.rs` checks 4096). Short dispatches also keep browsers' GPU
 //! watchdogs quiet.
 
-use super::cull::Tiles;
+use super::cull::{Tiles, CULL_CAPACITY};
+use super::ranges::{range_buffer, range_offset, write_ranges, IndexRange};
 use super::reference::pixel_sums;
 use crate::gpu::bind::{GroupLayout, SetGroups, SetLayouts, Shader};
 use crate::gpu::shader::ShaderSpec;
@@ -23,18 +24,6 @@ pub const SHADERS: [ShaderSpec; 3] = [
 ];
 /// Reflector triangles (or tile-list entries) per dispatch.
 pub const CHUNK: u32 = 256;
-/// Dynamic-offset stride of the chunk ranges (WebGPU's minimum uniform offset alignment).
-const CHUNK_STRIDE: u64 = 256;
-
-/// `Chunk` of `wgsl/receiver.wgsl`: the triangles (or list entries) of one dispatch.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct ChunkRange {
-    /// First index.
-    pub first: u32,
-    /// One past the last.
-    pub last: u32,
-}
 
 /// The receiver passes and the sum they write.
 #[derive(Debug)]
@@ -42,7 +31,7 @@ pub struct ReceiverPass {
     /// By `SG_METHOD`; their own groups are identical, so one bind group serves all three.
     shaders: Vec<(Shader, wgpu::ComputePipeline)>,
     own: Option<wgpu::BindGroup>,
-    /// `(first, last)` per chunk, at [`CHUNK_STRIDE`].
+    /// `(first, last)` per chunk ([`ranges`]).
     chunks: wgpu::Buffer,
     /// Per pixel: the interreflection (rgb).
     pub indirect_sum: wgpu::Buffer,
@@ -91,7 +80,7 @@ impl ReceiverPass {
         self.own = Some(own.bind(
             device,
             &[
-                ("tile_counts", tiles.counts.as_entire_binding()),
+                ("tile_cuts", tiles.cuts.as_entire_binding()),
                 ("tile_lists", tiles.lists.as_entire_binding()),
                 ("indirect_sum", self.indirect_sum.as_entire_binding()),
                 ("chunk", own.dynamic_window("chunk", &self.chunks)),
@@ -104,13 +93,9 @@ impl ReceiverPass {
     /// and returns how many there are.
     pub fn write_chunks(&self, queue: &wgpu::Queue, total: u32) -> u32 {
         let chunks = total.div_ceil(CHUNK);
-        let mut bytes = vec![0u8; chunks as usize * CHUNK_STRIDE as usize];
-        for k in 0..chunks as usize {
-            let range = ChunkRange { first: k as u32 * CHUNK, last: (k as u32 + 1) * CHUNK };
-            let at = k * CHUNK_STRIDE as usize;
-            bytes[at..at + size_of::<ChunkRange>()].copy_from_slice(bytemuck::bytes_of(&range));
-        }
-        queue.write_buffer(&self.chunks, 0, &bytes);
+        let ranges: Vec<IndexRange> =
+            (0..chunks).map(|k| IndexRange { first: k * CHUNK, last: (k + 1) * CHUNK }).collect();
+        write_ranges(queue, &self.chunks, &ranges);
         chunks
     }
 
@@ -135,19 +120,14 @@ impl ReceiverPass {
                 timestamp_writes: timestamps.take(),
             });
             pass.set_pipeline(pipeline);
-            shader.bind(&mut pass, sets, self.own.as_ref(), &[(k as u64 * CHUNK_STRIDE) as u32]);
+            shader.bind(&mut pass, sets, self.own.as_ref(), &[range_offset(k)]);
             pass.dispatch_workgroups(x, y, 1);
         }
         Ok(())
     }
 }
 
-/// The chunk ranges of `reflectors` triangles.
+/// The chunk ranges of `reflectors` triangles, or of the longest tile list.
 fn chunk_buffer(device: &wgpu::Device, reflectors: u32) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("chunks"),
-        size: reflectors.max(1).div_ceil(CHUNK) as u64 * CHUNK_STRIDE,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
+    range_buffer(device, "chunks", reflectors.max(CULL_CAPACITY).div_ceil(CHUNK))
 }
