@@ -37,7 +37,7 @@ fn the_cut_is_accurate_selective_reproducible_and_within_its_bound() {
     let (w, h) = (48, 48);
     let mut r = common::renderer(&gpu, synthetic::panel_field(2048, 7), w, h);
     let full = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
-    let culled_settings = Settings { cull: Some(1e-3), ..common::settings(Mode::Taylor, Output::Indirect) };
+    let culled_settings = Settings { cull: Some(3e-4), ..common::settings(Mode::Taylor, Output::Indirect) };
     r.render_converged(&culled_settings, 1).unwrap();
     let culled = r.read_hdr().unwrap().rgb;
     let kept: f64 = r.read_tile_counts().unwrap().iter().map(|&(c, px)| c as f64 * px as f64).sum();
@@ -45,7 +45,7 @@ fn the_cut_is_accurate_selective_reproducible_and_within_its_bound() {
     let error = common::relative_rmse(&culled, &full);
     let (worst, over) = against_bound(&r, &culled, &full);
     eprintln!(
-        "cut ε = 1e-3: {:.1}% of the pixel-triangle evaluations, relative RMSE {error:.2e}, \
+        "cut ε = 3e-4: {:.1}% of the pixel-triangle evaluations, relative RMSE {error:.2e}, \
          largest error / bound {worst:.2e}",
         100.0 * fraction
     );
@@ -63,23 +63,26 @@ fn the_cut_is_accurate_selective_reproducible_and_within_its_bound() {
     assert_eq!(again, full, "turning the cut off restores the uncut image");
 }
 
-/// Two tiny reflector triangles back to back above a white floor, lit from below: the one
-/// facing down sends light to the floor, the one facing up is dark. Their cluster's vector
-/// area cancels, so its representative sends next to nothing, and the floor below loses
-/// almost all that the pair sends — which is almost what the bound allows there.
-fn back_to_back_pair() -> Scene {
+/// Two reflector triangles at one height above a white floor, lit from below: a tiny one
+/// facing down, which sends light to the floor under it, and 3 m away a large one facing up,
+/// which stays dark. Their cluster's representative stands where most of the area is, near
+/// the dark one, with their mean radiance: under the tiny triangle the floor loses almost all
+/// it receives — almost what the bound allows, since the cluster's box reaches down to the
+/// tiny triangle and its power is all the tiny one's.
+fn lit_speck_and_dark_sheet() -> Scene {
     let v = Vec3::new;
-    let (a, b, c) = (v(-0.025, 1.0, -0.025), v(0.025, 1.0, -0.025), v(0.0, 1.0, 0.025));
+    let speck = [v(-0.025, 1.0, -0.025), v(0.0, 1.0, 0.025), v(0.025, 1.0, -0.025)];
+    let sheet = [v(2.5, 1.0, -0.5), v(3.5, 1.0, -0.5), v(3.0, 1.0, 0.5)];
     let pair = Mesh {
         name: "pair".into(),
         material: 0,
-        positions: vec![a, c, b, a, b, c],
+        positions: [speck, sheet].concat(),
         normals: vec![-Vec3::Y, -Vec3::Y, -Vec3::Y, Vec3::Y, Vec3::Y, Vec3::Y],
         indices: vec![0, 1, 2, 3, 4, 5],
         reflector: true,
         uvs: Vec::new(),
     };
-    let f = 2.0;
+    let f = 5.0;
     let floor = common::quad("floor", 1, [v(-f, 0.0, f), v(f, 0.0, f), v(f, 0.0, -f), v(-f, 0.0, -f)], false);
     let diffuse = |name: &str, albedo: f32| Material {
         name: name.into(),
@@ -94,18 +97,20 @@ fn back_to_back_pair() -> Scene {
         materials: vec![diffuse("reflector_pair", 0.9), diffuse("floor", 0.8)],
         camera: Camera { eye: v(0.0, 0.5, 1.5), target: Vec3::ZERO, up: Vec3::Y, fov_y: 40.0 },
         lights: vec![PointLight { position: v(0.4, 0.6, 0.0), color: Vec3::ONE, intensity: 4.0 }],
-        reflector_edge: 1.0,
+        reflector_edge: 2.0,
     }
 }
 
 #[test]
-fn the_bound_holds_and_is_nearly_reached_where_a_cluster_cancels() {
+fn the_bound_holds_and_is_nearly_reached_where_a_representative_misses() {
     let gpu = common::gpu();
     let (w, h) = (64, 64);
-    let mut r = common::renderer(&gpu, back_to_back_pair(), w, h);
+    let mut r = common::renderer(&gpu, lit_speck_and_dark_sheet(), w, h);
     assert_eq!(r.reflector_count(), 2);
     let full = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
-    r.render_converged(&Settings { cull: Some(0.5), ..common::settings(Mode::Taylor, Output::Indirect) }, 1).unwrap();
+    // A budget so large that the cut keeps the root: the cluster is spread far too wide for
+    // the cut to choose it, which is what makes its representative miss.
+    r.render_converged(&Settings { cull: Some(1e30), ..common::settings(Mode::Taylor, Output::Indirect) }, 1).unwrap();
     let culled = r.read_hdr().unwrap().rgb;
     let cuts = r.read_tile_cuts().unwrap();
     let seen: Vec<_> = cuts.iter().filter(|(c, _)| c.count > 0).collect();
@@ -115,11 +120,11 @@ fn the_bound_holds_and_is_nearly_reached_where_a_cluster_cancels() {
         "every tile keeps the pair as one cluster: {cuts:?}"
     );
     let (worst, over) = against_bound(&r, &culled, &full);
-    eprintln!("back-to-back pair: largest error / bound {worst:.3}");
+    eprintln!("lit speck and dark sheet: largest error / bound {worst:.3}");
     assert_eq!(over, 0, "pixels beyond the tile's error bound");
     // The bound's BRDF factor carries the clamped-cosine SG's peak 1.17, and the floor point
-    // right below the pair sees it at cos θ ≈ 1 from a distance close to the boxes' gap.
-    assert!(worst >= 0.6, "the bound should be nearly reached below the pair: {worst}");
+    // right below the speck sees it at cos θ ≈ 1 from a distance close to the boxes' gap.
+    assert!(worst >= 0.6, "the bound should be nearly reached below the speck: {worst}");
     let lost: f32 = full.iter().zip(&culled).map(|(a, b)| a[1] - b[1]).sum();
     assert!(lost > 0.9 * full.iter().map(|a| a[1]).sum::<f32>(), "the representative sends next to nothing");
 }

@@ -19,10 +19,23 @@ fn radiance_power_bound(rad: ReflectorRadiance, area: f32, is_cluster: bool) -> 
     return select(area * radiance_peak(rad), rad.diffuse.w, is_cluster);
 }
 
+// The mean sharpness of the lobes a lobe stands for, by their integrals: a triangle's own
+// (its amplitude.w is 0), a merged lobe's amplitude.w.
+fn lobe_mean_sharpness(l: Lobe) -> f32 {
+    return select(l.axis_sharpness.w, l.amplitude.w, l.amplitude.w > 0.0);
+}
+
+// How well one lobe stands for the lobes it merged, in (0, 1]: its sharpness over their mean
+// sharpness (1 when they all point one way; near 0 when they spread far wider than each is).
+fn lobe_coherence(l: Lobe) -> f32 {
+    return clamp(l.axis_sharpness.w / max(lobe_mean_sharpness(l), 1e-30), 0.0, 1.0);
+}
+
 // Two lobes of one light, from children of areas wa and wb, as one lobe of the mean radiance
 // over wa + wb: its integral the sum of theirs (by area), its axis and sharpness from the
 // sum of their mean directions weighted by those integrals (the lobes read as von
-// Mises-Fisher distributions, whose mixture this matches in its first moment).
+// Mises-Fisher distributions, whose mixture this matches in its first moment). Its
+// amplitude.w keeps the merged lobes' mean sharpness, for `lobe_coherence`.
 fn lobe_merge(a: Lobe, wa: f32, b: Lobe, wb: f32) -> Lobe {
     let ea = a.amplitude.rgb * (wa * sg_total(a.axis_sharpness.w));
     let eb = b.amplitude.rgb * (wb * sg_total(b.axis_sharpness.w));
@@ -36,7 +49,8 @@ fn lobe_merge(a: Lobe, wa: f32, b: Lobe, wb: f32) -> Lobe {
     let r = length(m);
     let axis = select(select(b.axis_sharpness.xyz, a.axis_sharpness.xyz, sa >= sb), m / r, r > 1e-6);
     let lambda = sg_sharpness_for_mean_length(r);
-    return Lobe(vec4f(axis, lambda), vec4f((ea + eb) / ((wa + wb) * sg_total(lambda)), 0.0));
+    let mean = (sa * lobe_mean_sharpness(a) + sb * lobe_mean_sharpness(b)) / (sa + sb);
+    return Lobe(vec4f(axis, lambda), vec4f((ea + eb) / ((wa + wb) * sg_total(lambda)), mean));
 }
 
 // The record of a cluster from its children's (a of area wa, b of area wb; power bounds pa,
@@ -56,9 +70,21 @@ fn cluster_merge(a: ReflectorRadiance, wa: f32, pa: f32, b: ReflectorRadiance, w
     if (lobes > 0.0 && lobes > room) {
         let k = max(room, 0.0) / lobes;
         for (var l = 0u; l < MAX_LIGHTS; l++) {
-            out.lobes[l].amplitude *= k;
+            out.lobes[l].amplitude = vec4f(out.lobes[l].amplitude.rgb * k, out.lobes[l].amplitude.w);
         }
     }
     out.diffuse.w = power;
     return out;
+}
+
+// How far a cluster's merged lobes may be from the lobes they stand for, as a share of its
+// peak radiance: each lobe's share of the peak times its incoherence (1 - lobe_coherence).
+fn cluster_lobe_divergence(rad: ReflectorRadiance) -> f32 {
+    let peak = max(radiance_peak(rad), 1e-30);
+    var d = 0.0;
+    for (var l = 0u; l < MAX_LIGHTS; l++) {
+        let a = rad.lobes[l].amplitude.rgb;
+        d += max(a.r, max(a.g, a.b)) / peak * (1.0 - lobe_coherence(rad.lobes[l]));
+    }
+    return min(d, 1.0);
 }

@@ -5,7 +5,7 @@
 // #import cluster
 //
 // The per-tile cut of the reflector hierarchy (src/render/hierarchy.rs), one invocation per
-// 16×16-pixel tile, so that each list comes out the same every frame.
+// CULL_TILE × CULL_TILE-pixel tile, so that each list comes out the same every frame.
 //
 // The bound. For every entry — a triangle or a cluster — B bounds what it can add to any
 // pixel of the tile, in any channel: its power bound Σ area × peak radiance over its
@@ -18,11 +18,12 @@
 // a cluster is always opened, such a triangle always listed.
 //
 // The cut. B is far above what a representative is actually off by, which falls with the
-// angle the cluster subtends: the cut ranks clusters by their estimated error B · min(1, r/d)
-// (r the box's half diagonal, d the distance between the boxes), starts at the root and
-// opens the cluster of largest estimate, replacing it by its children, until the estimates
-// left sum to at most ε times an estimate of the tile's total (each entry's power over its
-// squared distance from the tile's centre), or the list is full.
+// angle the cluster subtends: the cut ranks clusters by their estimated error
+// B · max(r/d, g) (r the box's half diagonal, d the distance between the boxes, g how far the
+// merged lobes may be off: cluster_lobe_divergence), starts at the root and opens the cluster
+// of largest estimate, replacing it by its children, until every cluster left is estimated
+// within ε of the tile's total (each entry's power over its squared distance from the
+// tile's centre) — lightcuts' criterion — or the list is full.
 //
 // At most CUT_HEAP entries, so about 15000 loop iterations per invocation: within the 65535
 // that lavapipe allows, whatever the scene's size.
@@ -36,81 +37,171 @@
 const CUT_HEAP: u32 = 512u;
 const CULL_KEEP: f32 = 3.0e38; // "no bound"
 
+// Depth slabs of a tile: its pixels are split by distance from the eye into this many
+// boxes, so that a tile seeing both near and far surfaces (a silhouette, the horizon) does
+// not bound everything between them as touching.
+const TILE_SLABS: u32 = 4u;
+
 struct TileBox {
+    // The whole tile: for the estimates.
     centre: vec3f,
     half: vec3f,
     // Largest f(ω, o) cos θ_ω over the tile's receivers, for any ω.
     brdf: f32,
     empty: bool,
+    // Per slab (empty where lo > hi): its box and its largest BRDF·cos.
+    slab_lo: array<vec3f, TILE_SLABS>,
+    slab_hi: array<vec3f, TILE_SLABS>,
+    slab_brdf: array<f32, TILE_SLABS>,
+}
+
+// Largest f(ω, o) cos θ_ω, for any ω, at the receiver of pixel p.
+fn cull_pixel_brdf(p: vec2i, x: vec3f) -> f32 {
+    let albedo_roughness = textureLoad(gbuffer_albedo, p, 0);
+    let f0 = textureLoad(gbuffer_f0, p, 0).rgb;
+    let n = normalize(textureLoad(gbuffer_normal, p, 0).xyz);
+    let n_o = max(dot(n, normalize(frame.eye - x)), 0.05);
+    let a = albedo_roughness.w;
+    let f = max(max(f0.r, f0.g), f0.b);
+    // Lambert ≤ albedo/π, and the chain's clamped-cosine SG peaks at 1.17 (sg.wgsl);
+    // GGX·cos = D F G / (4 n·o) ≤ (1/(πα²)) · F90 / (4 n·o), n·o taken ≥ 0.05.
+    let spec = select(0.0, max(f, brdf_f90(f0)) / (PI * a * a * 4.0 * n_o), f > 0.0);
+    let kd = max(max(albedo_roughness.r, albedo_roughness.g), albedo_roughness.b);
+    return 1.17 * kd / PI + spec;
 }
 
 fn cull_tile_box(tile: vec2u) -> TileBox {
     let w = u32(frame.size.x);
     let h = u32(frame.size.y);
+    let x0 = tile.x * CULL_TILE;
+    let y0 = tile.y * CULL_TILE;
+    let x1 = min(x0 + CULL_TILE, w);
+    let y1 = min(y0 + CULL_TILE, h);
+    var b: TileBox;
     var lo = vec3f(3.0e38);
     var hi = vec3f(-3.0e38);
-    var brdf = 0.0;
-    for (var y = tile.y * CULL_TILE; y < min((tile.y + 1u) * CULL_TILE, h); y++) {
-        for (var x = tile.x * CULL_TILE; x < min((tile.x + 1u) * CULL_TILE, w); x++) {
+    var near = 3.0e38;
+    var far = 0.0;
+    b.brdf = 0.0;
+    for (var k = 0u; k < TILE_SLABS; k++) {
+        b.slab_lo[k] = vec3f(3.0e38);
+        b.slab_hi[k] = vec3f(-3.0e38);
+        b.slab_brdf[k] = 0.0;
+    }
+    for (var y = y0; y < y1; y++) {
+        for (var x = x0; x < x1; x++) {
             let g = textureLoad(gbuffer_position, vec2i(i32(x), i32(y)), 0);
-            if (g.w < 0.0) {
-                continue;
+            if (g.w >= 0.0) {
+                lo = min(lo, g.xyz);
+                hi = max(hi, g.xyz);
+                let s = distance(g.xyz, frame.eye);
+                near = min(near, s);
+                far = max(far, s);
             }
-            lo = min(lo, g.xyz);
-            hi = max(hi, g.xyz);
-            let p = vec2i(i32(x), i32(y));
-            let albedo_roughness = textureLoad(gbuffer_albedo, p, 0);
-            let f0 = textureLoad(gbuffer_f0, p, 0).rgb;
-            let n = normalize(textureLoad(gbuffer_normal, p, 0).xyz);
-            let n_o = max(dot(n, normalize(frame.eye - g.xyz)), 0.05);
-            let a = albedo_roughness.w;
-            let f = max(max(f0.r, f0.g), f0.b);
-            // Lambert ≤ albedo/π, and the chain's clamped-cosine SG peaks at 1.17 (sg.wgsl);
-            // GGX·cos = D F G / (4 n·o) ≤ (1/(πα²)) · F90 / (4 n·o), n·o taken ≥ 0.05.
-            let spec = select(0.0, max(f, brdf_f90(f0)) / (PI * a * a * 4.0 * n_o), f > 0.0);
-            let kd = max(max(albedo_roughness.r, albedo_roughness.g), albedo_roughness.b);
-            brdf = max(brdf, 1.17 * kd / PI + spec);
         }
     }
-    return TileBox(0.5 * (lo + hi), 0.5 * (hi - lo), brdf, brdf == 0.0 && lo.x > hi.x);
+    b.centre = 0.5 * (lo + hi);
+    b.half = 0.5 * (hi - lo);
+    b.empty = lo.x > hi.x;
+    if (b.empty) {
+        return b;
+    }
+    // Slabs of equal ratio of distances.
+    let span = log(max(far, near * 1.0001) / max(near, 1e-30));
+    for (var y = y0; y < y1; y++) {
+        for (var x = x0; x < x1; x++) {
+            let p = vec2i(i32(x), i32(y));
+            let g = textureLoad(gbuffer_position, p, 0);
+            if (g.w >= 0.0) {
+                let t = log(max(distance(g.xyz, frame.eye), near) / max(near, 1e-30)) / span;
+                let k = min(u32(f32(TILE_SLABS) * t), TILE_SLABS - 1u);
+                let f = cull_pixel_brdf(p, g.xyz);
+                b.slab_lo[k] = min(b.slab_lo[k], g.xyz);
+                b.slab_hi[k] = max(b.slab_hi[k], g.xyz);
+                b.slab_brdf[k] = max(b.slab_brdf[k], f);
+                b.brdf = max(b.brdf, f);
+            }
+        }
+    }
+    return b;
 }
 
-// Bound of reflector triangle t.
+// Distance between an entry's box (centre c, half extents e) and slab k's box; -1 for an
+// empty slab.
+fn cull_slab_gap(b: TileBox, k: u32, c: vec3f, e: vec3f) -> f32 {
+    let lo = b.slab_lo[k];
+    let hi = b.slab_hi[k];
+    if (lo.x > hi.x) {
+        return -1.0;
+    }
+    return length(max(abs(c - 0.5 * (lo + hi)) - e - 0.5 * (hi - lo), vec3f(0.0)));
+}
+
+// max over the slabs of power / d² × BRDF for an entry's box: CULL_KEEP where it touches
+// one; 0 for slabs `behind` says send nothing (bit k).
+fn cull_box_bound(b: TileBox, c: vec3f, e: vec3f, power: f32, behind: u32) -> f32 {
+    var bound = 0.0;
+    for (var k = 0u; k < TILE_SLABS; k++) {
+        let d = cull_slab_gap(b, k, c, e);
+        if (d < 0.0 || (behind & (1u << k)) != 0u) {
+            continue;
+        }
+        if (d <= 0.0) {
+            return CULL_KEEP;
+        }
+        bound = max(bound, power / (d * d) * b.slab_brdf[k]);
+    }
+    return bound;
+}
+
+// The smallest distance from an entry's box to a slab's (3e38 when all are empty).
+fn cull_box_distance(b: TileBox, c: vec3f, e: vec3f) -> f32 {
+    var d = 3.0e38;
+    for (var k = 0u; k < TILE_SLABS; k++) {
+        let g = cull_slab_gap(b, k, c, e);
+        if (g >= 0.0) {
+            d = min(d, g);
+        }
+    }
+    return d;
+}
+
+// Bound of reflector triangle t: its box is the sphere about its centroid through its
+// farthest vertex (taken as a cube of that radius), and slabs wholly behind its plane get
+// nothing, exactly.
 fn cull_triangle_bound(t: u32, b: TileBox) -> f32 {
     let tri = reflectors[t];
     let n = tri.normal_area.xyz;
-    // The whole box behind T's plane: nothing, exactly.
-    if (dot(n, b.centre - tri.v0.xyz) + dot(abs(n), b.half) <= 1e-4) {
-        return 0.0;
+    var behind = 0u;
+    for (var k = 0u; k < TILE_SLABS; k++) {
+        let centre = 0.5 * (b.slab_lo[k] + b.slab_hi[k]);
+        let half = 0.5 * (b.slab_hi[k] - b.slab_lo[k]);
+        if (dot(n, centre - tri.v0.xyz) + dot(abs(n), half) <= 1e-4) {
+            behind |= 1u << k;
+        }
     }
     let c = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
     let r = sqrt(max(max(dot(tri.v0.xyz - c, tri.v0.xyz - c), dot(tri.v1.xyz - c, tri.v1.xyz - c)), dot(tri.v2.xyz - c, tri.v2.xyz - c)));
-    let d = length(max(abs(c - b.centre) - b.half, vec3f(0.0))) - r;
-    if (d <= 0.0) {
+    // Ω ≤ area / d² from a distance d, and Ω ≤ 2π.
+    let bound = cull_box_bound(b, c, vec3f(r), radiance_peak(radiance[t]) * tri.normal_area.w, behind);
+    if (bound >= CULL_KEEP) {
         return CULL_KEEP;
     }
-    let omega = min(2.0 * PI, tri.normal_area.w / (d * d));
-    return radiance_peak(radiance[t]) * omega * b.brdf;
+    return min(bound, 2.0 * PI * radiance_peak(radiance[t]) * b.brdf);
 }
 
 // Bound of cluster k: its power bound over the squared distance between the boxes.
 fn cull_cluster_bound(k: u32, b: TileBox) -> f32 {
     let c = clusters[k];
-    let gap = abs(0.5 * (c.lo.xyz + c.hi.xyz) - b.centre) - 0.5 * (c.hi.xyz - c.lo.xyz) - b.half;
-    let d = length(max(gap, vec3f(0.0)));
-    if (d <= 0.0) {
-        return CULL_KEEP;
-    }
-    return radiance[frame.reflector_count + k].diffuse.w / (d * d) * b.brdf;
+    return cull_box_bound(b, 0.5 * (c.lo.xyz + c.hi.xyz), 0.5 * (c.hi.xyz - c.lo.xyz), radiance[frame.reflector_count + k].diffuse.w, 0u);
 }
 
 // How far cluster k's representative may be from its triangles, relative to its bound: the
-// angle its box subtends from the tile's, its half diagonal over the distance between the
-// boxes, at most 1 (the far-field error of a representative falls with that angle).
+// angle its box subtends from the tile's pixels, its half diagonal over the distance between
+// the boxes, at most 1 (the far-field error of a representative falls with that angle).
 fn cull_cluster_spread(k: u32, b: TileBox) -> f32 {
     let c = clusters[k];
-    let gap = abs(0.5 * (c.lo.xyz + c.hi.xyz) - b.centre) - 0.5 * (c.hi.xyz - c.lo.xyz) - b.half;
-    let d = length(max(gap, vec3f(0.0)));
+    let d = cull_box_distance(b, 0.5 * (c.lo.xyz + c.hi.xyz), 0.5 * (c.hi.xyz - c.lo.xyz));
     let r = 0.5 * length(c.hi.xyz - c.lo.xyz);
     return min(1.0, r / max(d, 1e-30));
 }
@@ -190,14 +281,14 @@ fn heap_pop() {
     heap_bound[i] = bound;
 }
 
-// The cut's running state: where its list starts and how much is written, Σ of all its
-// bounds, Σ of its clusters' estimated errors, how many clusters have no bound, and the
-// estimate of the tile's total.
+// The cut's running state: where its list starts and how much is written, Σ of the listed
+// triangles' bounds, how many clusters have no bound, and the estimate of the tile's total.
+// Nothing bounded is ever subtracted from a sum: a near entry's bound can be 10¹⁰ times a far
+// one's, and in f32 taking it back out would leave nothing of the rest.
 struct Cut {
     base: u32,
     written: u32,
-    total: f32,
-    error: f32,
+    triangles: f32,
     unbounded: u32,
     estimate: f32,
 }
@@ -211,19 +302,17 @@ fn cut_add(cut: ptr<function, Cut>, e: u32, b: TileBox) {
         return;
     }
     let finite = bound < CULL_KEEP;
-    if (finite) {
-        (*cut).total += bound;
-    }
     (*cut).estimate += cull_entry_estimate(e, b);
     if (cluster) {
-        let estimate = select(bound, bound * cull_cluster_spread(e - n, b), finite);
-        heap_push(estimate, e, bound);
-        if (finite) {
-            (*cut).error += estimate;
-        } else {
+        let inexact = max(cull_cluster_spread(e - n, b), cluster_lobe_divergence(radiance[e]));
+        heap_push(select(bound, bound * inexact, finite), e, bound);
+        if (!finite) {
             (*cut).unbounded++;
         }
     } else {
+        if (finite) {
+            (*cut).triangles += bound;
+        }
         tile_lists[(*cut).base + (*cut).written] = e;
         (*cut).written++;
     }
@@ -244,7 +333,7 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         return;
     }
     let capacity = min(frame.tile_capacity, CUT_HEAP);
-    var cut = Cut(tile * frame.tile_capacity, 0u, 0.0, 0.0, 0u, 0.0);
+    var cut = Cut(tile * frame.tile_capacity, 0u, 0.0, 0u, 0.0);
     heap_size = 0u;
     // The root: cluster 0, or the only triangle.
     cut_add(&cut, select(0u, n, n >= 2u), b);
@@ -255,34 +344,30 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         }
         let top = heap_key[0];
         // Bounded clusters sit below unbounded ones, so a finite top means none is left.
-        if (top < CULL_KEEP && cut.error <= frame.cull_epsilon * cut.estimate) {
+        if (top < CULL_KEEP && top <= frame.cull_epsilon * cut.estimate) {
             break;
         }
         // Opening trades one entry for up to two.
         if (cut.written + heap_size + 1u > capacity) {
             break;
         }
-        let k = heap_entry[0] - n;
-        let top_b = heap_bound[0];
-        cut.estimate -= cull_entry_estimate(heap_entry[0], b);
-        heap_pop();
-        if (top < CULL_KEEP) {
-            cut.total -= top_b;
-            cut.error -= top;
-        } else {
+        let e = heap_entry[0];
+        cut.estimate = max(cut.estimate - cull_entry_estimate(e, b), 0.0);
+        if (top >= CULL_KEEP) {
             cut.unbounded--;
         }
+        heap_pop();
         opened++;
-        let c = clusters[k];
+        let c = clusters[e - n];
         cut_add(&cut, c.children.x, b);
         cut_add(&cut, c.children.y, b);
     }
-    // The clusters left, each as its representative; their bounds summed afresh.
+    // The clusters left, each as its representative, and the sum of their bounds.
     var error = 0.0;
     for (var i = 0u; i < heap_size; i++) {
         tile_lists[cut.base + cut.written + i] = heap_entry[i];
         error += heap_bound[i];
     }
     let bound = select(error, CULL_KEEP, cut.unbounded > 0u);
-    tile_cuts[tile] = TileCut(cut.written + heap_size, bound, max(cut.total, 0.0), opened);
+    tile_cuts[tile] = TileCut(cut.written + heap_size, bound, cut.triangles + error, opened);
 }

@@ -75,34 +75,71 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
     return Receiver(x, n, o_local, albedo, f0, alpha, glossy, spec_lobe, spec_h, sg_clamped_cosine(up));
 }
 
+// What a cluster's representative (src/render/hierarchy.rs) sends toward x, as a factor on
+// its triangles' mean radiance over its own area: its triangles of total area A show x the
+// area f(w) = Σ A_t max(n_t·w, 0) = ½(Σ A_t |n_t·w| + S·w) (w the direction to x, S their
+// vector area), with Σ A_t |n_t·w| ≈ √(A wᵀ(Σ A_t n_t n_tᵀ)w), that matrix taken symmetric
+// about the normal (a share c along it, the rest across): exact for coplanar triangles and
+// for two back to back. The representative shows x its own area times |n̄·w|, so the factor
+// is f(w) / (area · |n̄·w|), kept within A / area so that the cut's bound holds
+// (cull.wgsl).
+//
+// The triangles also spread in depth (variance σ² along the normal, normal_area.w) where
+// the representative is flat, and the falloff with distance is convex, so they send more
+// than it would: by 1 + 6 σ² cos²θ / d² to second order for the 1/d³ falloff of a receiver
+// seeing them at grazing angles (what the panel field's floor sees; 1/d² would give 3).
+fn ir_cluster_weight(tri: Reflector, x: vec3f) -> f32 {
+    let to_x = x - (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
+    let d2 = max(dot(to_x, to_x), 1e-30);
+    let cos_w = dot(tri.normal_area.xyz, to_x) * inverseSqrt(d2);
+    let area = tri.v0.w;
+    let c = tri.v1.w;
+    let spread = sqrt(max(c * cos_w * cos_w + 0.5 * (1.0 - c) * (1.0 - cos_w * cos_w), 0.0));
+    let shown = 0.5 * (area * spread + tri.v2.w * cos_w);
+    let own = 0.5 * length(cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz));
+    let depth = 1.0 + 6.0 * tri.normal_area.w * cos_w * cos_w / d2;
+    return clamp(depth * shown / (own * max(abs(cos_w), 0.05)), 0.0, area / own);
+}
+
 // Radiance reflector triangle t sends to the receiver toward the viewer (t ≥
 // frame.reflector_count: a cluster of the hierarchy, as its representative triangle).
 fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     let tri = reflectors[t];
     let x = r.x;
     let n = r.n;
-    // A reflector lights only its front side, and never its own plane.
-    if (dot(tri.normal_area.xyz, x - tri.v0.xyz) <= 1e-4) {
+    let side = dot(tri.normal_area.xyz, x - tri.v0.xyz);
+    var weight = 1.0;
+    if (t >= frame.reflector_count) {
+        weight = ir_cluster_weight(tri, x);
+        if (weight <= 0.0) {
+            return vec3f(0.0);
+        }
+    } else if (side <= 1e-4) {
+        // A reflector lights only its front side, and never its own plane.
         return vec3f(0.0);
     }
-    // x is in front of T, where T's counter-clockwise vertices look clockwise: listed in
-    // reverse they wind counter-clockwise seen from outside the sphere around x.
+    // Seen from its front, T's counter-clockwise vertices look clockwise: listed in reverse
+    // they wind counter-clockwise seen from outside the sphere around x (a representative
+    // seen from behind is listed as it is).
     var p: Polygon;
     p.n = 3u;
     p.v[0] = frame_to_local(tri.v0.xyz - x, n);
-    p.v[1] = frame_to_local(tri.v2.xyz - x, n);
-    p.v[2] = frame_to_local(tri.v1.xyz - x, n);
+    if (side > 0.0) {
+        p.v[1] = frame_to_local(tri.v2.xyz - x, n);
+        p.v[2] = frame_to_local(tri.v1.xyz - x, n);
+    } else {
+        p.v[1] = frame_to_local(tri.v1.xyz - x, n);
+        p.v[2] = frame_to_local(tri.v2.xyz - x, n);
+    }
     var q = polygon_clip(&p, true);
     if (q.n < 3u) {
         return vec3f(0.0);
     }
     var rad = radiance[t];
-    // A cluster's representative sends its triangles' mean radiance scaled by v2.w, its
-    // vector area over its own (src/render/hierarchy.rs): the power they send together.
-    if (t >= frame.reflector_count) {
-        rad.diffuse *= tri.v2.w;
+    if (weight != 1.0) {
+        rad.diffuse *= weight;
         for (var l = 0u; l < MAX_LIGHTS; l++) {
-            rad.lobes[l].amplitude *= tri.v2.w;
+            rad.lobes[l].amplitude *= weight;
         }
     }
     // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl).

@@ -9,7 +9,7 @@ const MAX_EMITTER_TRIANGLES: u32 = 64u;
 // Cube-map faces of all shadow maps.
 const SHADOW_LAYERS: u32 = 6u * MAX_LIGHTS;
 // Side of a culling tile in pixels (src/render/passes/cull.rs `CULL_TILE`).
-const CULL_TILE: u32 = 16u;
+const CULL_TILE: u32 = 8u;
 
 // `Frame::output` (src/render/settings.rs `Output`).
 const OUTPUT_FULL: u32 = 0u;
@@ -52,7 +52,8 @@ struct ReflectorRadiance {
 }
 
 // An inner node of the reflector hierarchy (src/render/hierarchy.rs `GpuCluster`): a box that
-// holds its triangles and its representative triangle; lo.w is its triangles' total area.
+// holds its triangles and its representative triangle; lo.w is its triangles' total area,
+// hi.w the variance of their area along the representative's normal.
 // Its children are entries: e < frame.reflector_count is reflector triangle e, any other e is
 // cluster e - reflector_count, whose representative and radiance record sit at index e of
 // `reflectors` and `radiance`.

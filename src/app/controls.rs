@@ -43,7 +43,7 @@ pub struct Controls {
     /// Show the image scaled to the viewport (else at one texel per physical pixel, smaller
     /// only if it does not fit).
     pub fit_to_view: bool,
-    /// Per-tile culling of reflector triangles with this budget ε, or none.
+    /// The per-tile cut of the reflector hierarchy with this budget ε, or none.
     pub cull: Option<f32>,
 }
 

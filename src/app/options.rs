@@ -96,7 +96,7 @@ pub struct ViewerOptions {
     pub window_shot: Option<std::path::PathBuf>,
     /// The change applied every frame, if any (frame-time measurements).
     pub animate: Animate,
-    /// Per-tile culling budget ε (as `sgltc render --cull`), or none.
+    /// Budget ε of the per-tile cut of the reflector hierarchy (as `sgltc render --cull`), or none.
     pub cull: Option<f32>,
 }
 

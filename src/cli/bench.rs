@@ -20,7 +20,7 @@ use std::path::Path;
 use std::time::Duration;
 
 /// Default budget ε of the benchmark's cut (`Settings::cull`).
-pub const CULL_EPSILON: f32 = 1e-2;
+pub const CULL_EPSILON: f32 = 1e-3;
 const COUNTS: [u32; 6] = [64, 256, 1024, 4096, 16384, 65536];
 
 /// What `sgltc bench` measures.
@@ -34,6 +34,9 @@ pub struct BenchArgs<'a> {
     pub reference: bool,
     /// Print the JSON document on stdout (the table goes to stderr).
     pub json_stdout: bool,
+    /// Largest scene for which an uncut `exact` frame is rendered when `exact` is not among
+    /// the modes (the error of the cut frames against it).
+    pub exact_max_triangles: u32,
 }
 
 struct Row {
@@ -52,7 +55,8 @@ fn fail(e: impl std::fmt::Display) -> Failure {
 }
 
 pub fn run(args: BenchArgs) -> Result<(), Failure> {
-    let BenchArgs { json, frames, size, max_triangles, modes, cull, reference, json_stdout } = args;
+    let BenchArgs { json, frames, size, max_triangles, modes, cull, reference, json_stdout, exact_max_triangles } =
+        args;
     if !(cull.is_finite() && (0.0..1.0).contains(&cull)) {
         return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {cull}")));
     }
@@ -61,7 +65,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     super::render::check_writable(json)?;
     let plot_path = json.with_extension("png");
     let gpu = Gpu::new_blocking().map_err(fail)?;
-    let timing = if gpu.timestamps { "GPU timestamps" } else { "wall time of submit + wait" };
+    let timing = if gpu_timed(&gpu) { "GPU timestamps" } else { "wall time of submit + wait" };
     eprintln!(
         "sgltc bench: {w}x{h}, median of {frames} frames, adapter {} ({timing}), cut budget ε = {cull}",
         gpu.describe()
@@ -85,7 +89,8 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         for (name, scene) in scenes {
             bar.note(&format!("bench: {name} at {w}x{h} ..."));
             let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h)).map_err(fail)?;
-            rows.extend(bench_scene(&gpu, &mut r, &name, frames, &modes, cull, &bar)?);
+            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles };
+            rows.extend(bench_scene(&gpu, &mut r, &name, &plan, &bar)?);
         }
     }
     bar.finish();
@@ -121,13 +126,19 @@ fn settings(mode: Mode, cull: Option<f32>) -> Settings {
     Settings { mode, output: Output::Full, cull, ..Default::default() }
 }
 
-/// Median frame time of `frames` frames (culling redone every frame, as when the view moves).
-fn median_ms(r: &mut Renderer, s: &Settings, frames: usize) -> Result<f64, Failure> {
+/// Whether frames are timed by GPU timestamps: where the device has them, except on a CPU
+/// adapter, whose timestamps (lavapipe's) cover only part of the work it does on its threads.
+fn gpu_timed(gpu: &Gpu) -> bool {
+    gpu.timestamps && gpu.info.device_type != wgpu::DeviceType::Cpu
+}
+
+/// Median frame time of `frames` frames (the cut redone every frame, as when the view moves).
+fn median_ms(gpu: &Gpu, r: &mut Renderer, s: &Settings, frames: usize) -> Result<f64, Failure> {
     let mut t = Vec::new();
     for _ in 0..frames {
         r.invalidate_culling();
         let ft = r.render_timed(s).map_err(fail)?;
-        t.push(ft.gpu.unwrap_or(ft.wall));
+        t.push(if gpu_timed(gpu) { ft.gpu.unwrap_or(ft.wall) } else { ft.wall });
     }
     t.sort();
     Ok(t[t.len() / 2].as_secs_f64() * 1e3)
@@ -143,20 +154,22 @@ fn timed_indirect(
     cull: Option<f32>,
     frames: usize,
 ) -> Result<(f64, sgltc::render::output::HdrImage), Failure> {
-    let ms = median_ms(r, &Settings { output: Output::Indirect, ..settings(mode, cull) }, frames)?;
+    let ms = median_ms(gpu, r, &Settings { output: Output::Indirect, ..settings(mode, cull) }, frames)?;
     gpu.wait().map_err(fail)?;
     Ok((ms, r.read_hdr().map_err(fail)?))
 }
 
-fn bench_scene(
-    gpu: &Gpu,
-    r: &mut Renderer,
-    name: &str,
+/// What to measure on each scene.
+struct Plan<'a> {
     frames: usize,
-    modes: &[Mode],
+    modes: &'a [Mode],
     eps: f32,
-    bar: &Progress,
-) -> Result<Vec<Row>, Failure> {
+    exact_max_triangles: u32,
+}
+
+fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progress) -> Result<Vec<Row>, Failure> {
+    let Plan { frames, modes, eps, exact_max_triangles } = *plan;
+    let with_exact = r.reflector_count() <= exact_max_triangles;
     let n = r.reflector_count();
     let (w, h) = r.size();
     // Shadows, radiance and G-buffer once, outside the timings.
@@ -172,7 +185,7 @@ fn bench_scene(
         if mode == Mode::Exact {
             exact = Some(full.clone());
         }
-        if exact.is_none() {
+        if exact.is_none() && with_exact {
             // One uncut `exact` frame, the chain's best image, for the error of the cut frames.
             r.render(&Settings { output: Output::Indirect, ..settings(Mode::Exact, None) }).map_err(fail)?;
             gpu.wait().map_err(fail)?;
@@ -286,7 +299,7 @@ fn reference_equal_error(gpu: &Gpu, w: u32, h: u32) -> Result<serde_json::Value,
     let base = Settings { output: Output::Indirect, reference_samples_per_frame: 64, ..Default::default() };
     r.render_converged(&Settings { mode: Mode::Reference, reference_seed: 1, ..base }, TRUTH_SPP).map_err(fail)?;
     let truth = r.read_hdr().map_err(fail)?;
-    let best_ms = median_ms(&mut r, &Settings { mode: Mode::Taylor, output: Output::Full, ..base }, 3)?;
+    let best_ms = median_ms(gpu, &mut r, &Settings { mode: Mode::Taylor, output: Output::Full, ..base }, 3)?;
     r.render(&Settings { mode: Mode::Taylor, ..base }).map_err(fail)?;
     gpu.wait().map_err(fail)?;
     let best_error = super::compare::rmse(&r.read_hdr().map_err(fail)?, &truth).1;
@@ -296,7 +309,7 @@ fn reference_equal_error(gpu: &Gpu, w: u32, h: u32) -> Result<serde_json::Value,
     let mut next = 4;
     loop {
         let ft = r.render_timed(&reference).map_err(fail)?;
-        elapsed += ft.gpu.unwrap_or(ft.wall);
+        elapsed += if gpu_timed(gpu) { ft.gpu.unwrap_or(ft.wall) } else { ft.wall };
         let spp = r.reference_samples();
         if spp >= next {
             let e = super::compare::rmse(&r.read_hdr().map_err(fail)?, &truth).1;

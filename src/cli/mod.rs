@@ -87,7 +87,7 @@ enum Command {
         /// Also write linear radiance: FILE.exr (OpenEXR, 32-bit float RGB) or FILE.pfm
         #[arg(long)]
         hdr: Option<PathBuf>,
-        /// Per-tile culling of reflector triangles with budget ε (e.g. 0.001); off by default
+        /// The per-tile cut of the reflector hierarchy with budget ε (e.g. 0.001); off by default
         #[arg(long)]
         cull: Option<f32>,
         /// The reference also samples the receiver's BRDF (multiple importance sampling):
@@ -134,8 +134,9 @@ enum Command {
         /// Skip the reference's equal-error measurement
         #[arg(long)]
         no_reference: bool,
-        /// The small profile: 64x64, one frame, best only, N up to 65536, no reference, the
-        /// JSON document on stdout (overrides --size, --frames, --modes, --max-triangles)
+        /// The small profile: 64x64, one frame, best only, N up to 65536 (the uncut exact frame
+        /// up to 16384), no reference, the JSON document on stdout (overrides --size, --frames,
+        /// --modes, --max-triangles)
         #[arg(long)]
         quick: bool,
     },
@@ -170,7 +171,7 @@ enum Command {
         /// Change something every frame, to time frames: none, orbit (camera), light or exposure
         #[arg(long, value_enum, default_value_t = Animate::None)]
         animate: Animate,
-        /// Per-tile culling of reflector triangles with budget ε (as for render); off by default
+        /// The per-tile cut of the reflector hierarchy with budget ε (as for render); off by default
         #[arg(long)]
         cull: Option<f32>,
     },
@@ -313,6 +314,7 @@ pub fn main() -> ExitCode {
                     cull,
                     reference: false,
                     json_stdout: true,
+                    exact_max_triangles: 16384,
                 })
             } else {
                 bench::run(bench::BenchArgs {
@@ -324,6 +326,7 @@ pub fn main() -> ExitCode {
                     cull,
                     reference: !no_reference,
                     json_stdout: false,
+                    exact_max_triangles: u32::MAX,
                 })
             }
         }

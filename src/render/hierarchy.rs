@@ -41,8 +41,11 @@ pub struct GpuCluster {
 pub struct Hierarchy {
     /// The clusters, root first, breadth first.
     pub clusters: Vec<GpuCluster>,
-    /// Each cluster's representative triangle (`normal_area.w` and `v1.w` its area, `v2.w` the
-    /// factor on its mean radiance: the vector area over its own area, at most 1).
+    /// Each cluster's representative triangle, whose `w`s say what
+    /// `wgsl/interreflection.wgsl` weighs its emission by: `v0.w` the triangles' total area
+    /// A, `v1.w` the share c of it that faces along the normal (n̄ᵀ(Σ A n nᵀ)n̄ / A), `v2.w`
+    /// the length of their vector area |S|, `normal_area.w` the variance of their area along
+    /// the normal (their spread in depth, which the flat representative lacks).
     pub representatives: Vec<GpuReflector>,
     /// Per depth, the clusters `[first, last)` at that depth, root level first.
     pub levels: Vec<(u32, u32)>,
@@ -145,18 +148,27 @@ impl Hierarchy {
             }
             let covariance = moments * (1.0 / area.max(1e-300));
             let vector = s.max(MIN_REPRESENTATIVE_AREA * area);
+            // How much of the triangles' area faces along the normal: n̄ᵀ (Σ A n nᵀ) n̄ / Σ A.
+            let along: f64 = members
+                .iter()
+                .map(|&t| {
+                    let tri = &triangles[t as usize];
+                    let n = DVec3::new(tri.normal_area[0] as f64, tri.normal_area[1] as f64, tri.normal_area[2] as f64);
+                    tri.normal_area[3] as f64 * n.dot(normal).powi(2)
+                })
+                .sum::<f64>()
+                / area.max(1e-300);
             let rep = representative(centroid, normal, &covariance, vector);
             for v in &rep {
                 lo = lo.min(v.as_dvec3());
                 hi = hi.max(v.as_dvec3());
             }
-            let rep_area = 0.5 * (rep[1] - rep[0]).cross(rep[2] - rep[0]).length();
             let n = (rep[1] - rep[0]).cross(rep[2] - rep[0]).normalize();
             representatives.push(GpuReflector {
-                v0: [rep[0].x, rep[0].y, rep[0].z, 0.0],
-                v1: [rep[1].x, rep[1].y, rep[1].z, rep_area],
-                v2: [rep[2].x, rep[2].y, rep[2].z, (vector / rep_area as f64).min(1.0) as f32],
-                normal_area: [n.x, n.y, n.z, rep_area],
+                v0: [rep[0].x, rep[0].y, rep[0].z, area as f32],
+                v1: [rep[1].x, rep[1].y, rep[1].z, along.clamp(0.0, 1.0) as f32],
+                v2: [rep[2].x, rep[2].y, rep[2].z, vector as f32],
+                normal_area: [n.x, n.y, n.z, normal.dot(covariance * normal).max(0.0) as f32],
             });
             // Rounded outward, so that the f32 box holds what the f64 one held.
             let down = |x: f64| next_down(x as f32, x);
@@ -320,8 +332,14 @@ mod tests {
             assert!((c.lo[3] - area).abs() <= 1e-5 * area);
             // Coplanar triangles facing +y: the representative faces +y with their whole area.
             assert!((r.normal_area[1] - 1.0).abs() < 1e-5, "{:?}", r.normal_area);
-            assert!(r.normal_area[3] >= area * (1.0 - 1e-4), "covers at least the vector area");
-            assert!((r.normal_area[3] * r.v2[3] - area).abs() <= 1e-4 * area, "sends the triangles' power");
+            let own = 0.5
+                * (Vec3::from_slice(&r.v1[..3]) - Vec3::from_slice(&r.v0[..3]))
+                    .cross(Vec3::from_slice(&r.v2[..3]) - Vec3::from_slice(&r.v0[..3]))
+                    .length();
+            assert!(own >= area * (1.0 - 1e-4), "covers at least the vector area");
+            assert!(r.normal_area[3].abs() < 1e-9, "coplanar: no spread in depth");
+            assert!((r.v2[3] - area).abs() <= 1e-4 * area, "coplanar: the vector area is the area");
+            assert!((r.v0[3] - area).abs() <= 1e-4 * area && (r.v1[3] - 1.0).abs() < 1e-5, "{:?}", r);
             let cross = (Vec3::from_slice(&r.v1[..3]) - Vec3::from_slice(&r.v0[..3]))
                 .cross(Vec3::from_slice(&r.v2[..3]) - Vec3::from_slice(&r.v0[..3]));
             assert!(cross.dot(Vec3::Y) > 0.0, "counter-clockwise about its normal");
@@ -333,7 +351,8 @@ mod tests {
         let (a, b, c) = (Vec3::ZERO, Vec3::X, Vec3::Z);
         let h = Hierarchy::build(&[triangle(a, b, c), triangle(a, c, b)]);
         let r = h.representatives[0];
-        assert!(r.normal_area[3] * r.v2[3] <= 1e-3 * h.clusters[0].lo[3], "sends next to nothing");
+        assert!(r.v2[3] <= 1e-3 * h.clusters[0].lo[3], "no vector area");
+        assert!((r.v1[3] - 1.0).abs() < 1e-5, "all of it faces along the normal, both ways");
         assert!(r.normal_area.iter().all(|x| x.is_finite()));
     }
 

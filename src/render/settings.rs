@@ -111,7 +111,9 @@ pub struct Settings {
     pub reference_samples_per_frame: u32,
     /// Seeds the reference's random numbers: two seeds give independent estimates.
     pub reference_seed: u32,
-    /// Per-tile culling of reflector triangles with budget ε (`wgsl/cull.wgsl`), or off.
+    /// The per-tile cut of the reflector hierarchy with budget ε (`wgsl/cull.wgsl`,
+    /// docs/method.md §2.7): each cluster left in a tile's cut is estimated within ε of the
+    /// tile's total; or off (every triangle at every pixel).
     pub cull: Option<f32>,
     /// The SG chain's approximations the `reference` mode makes (for the error budget);
     /// none by default.

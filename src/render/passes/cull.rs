@@ -10,7 +10,7 @@ use crate::gpu::GpuError;
 /// The culling pass's shader.
 pub const SHADER: ShaderSpec = ShaderSpec::new("cull");
 /// Side of a culling tile in pixels (`CULL_TILE` in `wgsl/scene_types.wgsl`).
-pub const CULL_TILE: u32 = 16;
+pub const CULL_TILE: u32 = 8;
 /// Most entries a tile can list (`CUT_HEAP` in `wgsl/cull.wgsl`; less when the hierarchy has
 /// fewer, or when the lists would pass a 128 MiB storage binding).
 pub const CULL_CAPACITY: u32 = 512;
