@@ -232,6 +232,16 @@ var<private> heap_entry: array<u32, CUT_HEAP>;
 var<private> heap_bound: array<f32, CUT_HEAP>;
 var<private> heap_size: u32;
 
+fn heap_set(i: u32, key: f32, entry: u32, bound: f32) {
+    heap_key[i] = key;
+    heap_entry[i] = entry;
+    heap_bound[i] = bound;
+}
+
+fn heap_copy(to: u32, source: u32) {
+    heap_set(to, heap_key[source], heap_entry[source], heap_bound[source]);
+}
+
 fn heap_push(key: f32, entry: u32, bound: f32) {
     var i = heap_size;
     heap_size++;
@@ -243,22 +253,16 @@ fn heap_push(key: f32, entry: u32, bound: f32) {
         if (heap_key[parent] >= key) {
             break;
         }
-        heap_key[i] = heap_key[parent];
-        heap_entry[i] = heap_entry[parent];
-        heap_bound[i] = heap_bound[parent];
+        heap_copy(i, parent);
         i = parent;
     }
-    heap_key[i] = key;
-    heap_entry[i] = entry;
-    heap_bound[i] = bound;
+    heap_set(i, key, entry, bound);
 }
 
 // Removes the top (read it first at index 0).
 fn heap_pop() {
     heap_size--;
-    let key = heap_key[heap_size];
-    let entry = heap_entry[heap_size];
-    let bound = heap_bound[heap_size];
+    let last = heap_size;
     var i = 0u;
     loop {
         var child = 2u * i + 1u;
@@ -268,17 +272,13 @@ fn heap_pop() {
         if (child + 1u < heap_size && heap_key[child + 1u] > heap_key[child]) {
             child++;
         }
-        if (heap_key[child] <= key) {
+        if (heap_key[child] <= heap_key[last]) {
             break;
         }
-        heap_key[i] = heap_key[child];
-        heap_entry[i] = heap_entry[child];
-        heap_bound[i] = heap_bound[child];
+        heap_copy(i, child);
         i = child;
     }
-    heap_key[i] = key;
-    heap_entry[i] = entry;
-    heap_bound[i] = bound;
+    heap_copy(i, last);
 }
 
 // The cut's running state: where its list starts and how much is written, Σ of the listed
