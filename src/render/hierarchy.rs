@@ -182,12 +182,8 @@ impl Hierarchy {
         Hierarchy { clusters, representatives, levels }
     }
 
-    /// Entries in all: `N` triangles and `N − 1` clusters (`N` when `N < 2`).
-    pub fn entries(&self, triangles: u32) -> u32 {
-        triangles + self.clusters.len() as u32
-    }
-
-    /// The entry the cut starts from: the root cluster, or triangle 0 when there is none.
+    /// The entry the cut starts from (as `wgsl/cull.wgsl` picks it): the root cluster, or
+    /// triangle 0 when there is none.
     pub fn root(&self, triangles: u32) -> u32 {
         if self.clusters.is_empty() {
             0
