@@ -66,6 +66,9 @@ fn bench_refuses_bad_arguments() {
         (vec!["bench", "--cull", "2", "--json", j], "--cull"),
         (vec!["bench", "--size", "0x4", "--json", j], "--size"),
         (vec!["bench", "--modes", "reference", "--json", j], "--modes"),
+        // The quick profile checks its budget like the full one, before measuring anything.
+        (vec!["bench", "--quick", "--cull", "NaN", "--json", j], "--cull"),
+        (vec!["bench", "--quick=yes", "--json", j], "--quick"),
     ] {
         let out = sgltc(&args);
         let stderr = String::from_utf8_lossy(&out.stderr);

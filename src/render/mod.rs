@@ -6,7 +6,7 @@
 //! 2. outgoing radiance of every reflector triangle, a diffuse part and one SG per light,
 //!    and of every cluster of the reflector hierarchy ([`hierarchy`]);
 //! 3. the G-buffer of all receivers;
-//! 4. with [`Settings::cull`], per 16×16 tile a cut of the hierarchy: the triangles, and the
+//! 4. with [`Settings::cull`], per 8×8 tile a cut of the hierarchy: the triangles, and the
 //!    clusters standing for many, whose bounded contributions meet the budget ε;
 //! 5. for `reference`, more Monte Carlo samples; otherwise the receiver passes: the SG chain
 //!    summed over the reflector triangles (or the tile's list) in chunks;

@@ -1,5 +1,5 @@
 //! The per-tile cut of the reflector hierarchy (`wgsl/cull.wgsl`, compute, one invocation per
-//! 16×16-pixel tile): the lists of triangles and clusters the receiver passes then walk
+//! 8×8-pixel tile): the lists of triangles and clusters the receiver passes then walk
 //! instead of every triangle, and per tile a bound on what the clusters may be off by.
 
 use super::storage_buffer;
