@@ -85,6 +85,8 @@ fn bad_input_is_reported_without_output() {
     fails(&["render", "--size", "0x10", "--out", o], "--size", &png);
     fails(&["render", "--size", "big", "--out", o], "--size", &png);
     fails(&["render", "--mode", "magic", "--out", o], "invalid value 'magic' for '--mode", &png);
+    fails(&["render", "--indirect-scale", "0.25", "--out", o], "--indirect-scale", &png);
+    fails(&["render", "--indirect-scale", "nan", "--out", o], "possible values: 1, 0.5", &png);
     let nowhere = Path::new("/no/such/dir/out.png");
     fails(&["render", "--size", "8x8", "--out", nowhere.to_str().unwrap()], "cannot write", nowhere);
     let pfm = write("x.pfm", "not a pfm");

@@ -355,3 +355,44 @@ fn gltf_files_never_panic_and_accepted_ones_render_finite_pixels() {
     assert!(accepted >= 8 && rejected >= 8, "{accepted} accepted, {rejected} rejected: the generator is lopsided");
     renders_finite("glTF", to_render.into_inner(), &[Mode::Taylor, Mode::Reference]);
 }
+
+/// The browser page's options (`ViewerOptions::from_json`, JSON the page's URL carries) and
+/// the `--indirect-scale` value: any text is refused with a reason or gives options that
+/// validate; the scale is 1 or 0.5 and nothing else.
+#[test]
+fn page_options_and_indirect_scale_never_panic() {
+    use sgltc::app::options::ViewerOptions;
+    use sgltc::render::IndirectScale;
+    const FIELDS: [&str; 10] =
+        ["width", "height", "mode", "output", "reference", "exposure", "animate", "cull", "indirect_scale", "colour"];
+    let fields = proptest::collection::vec((0..FIELDS.len(), json_value()), 0..4);
+    let scale = prop_oneof![
+        Just("0.5".to_string()),
+        Just("1".to_string()),
+        Just("1.0".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just(String::new()),
+        (-2.0f64..2.0).prop_map(|v| v.to_string()),
+        ".{0,6}",
+    ];
+    runner(count(256), 7)
+        .run(&(fields, scale), |(fields, scale)| {
+            let object: serde_json::Map<String, serde_json::Value> =
+                fields.into_iter().map(|(k, v)| (FIELDS[k].to_string(), v)).collect();
+            let text = serde_json::Value::Object(object).to_string();
+            match ViewerOptions::from_json(&text) {
+                Ok(o) => prop_assert!(o.validate().is_ok(), "{text}: accepted options must validate"),
+                Err(e) => prop_assert!(!e.to_string().is_empty(), "{text}: a refusal says why"),
+            }
+            match IndirectScale::parse(&scale) {
+                Some(s) => {
+                    let v: f64 = scale.trim().parse().unwrap();
+                    prop_assert!(v == s.value() as f64 && (v == 1.0 || v == 0.5), "{scale:?} gave {s:?}");
+                }
+                None => prop_assert!(!matches!(scale.trim().parse::<f64>(), Ok(v) if v == 1.0 || v == 0.5)),
+            }
+            Ok(())
+        })
+        .unwrap();
+}

@@ -59,7 +59,7 @@ fn host_structs_match_wgsl_layouts() {
             indirect_source,
             reference_approx,
             reference_mis,
-            _pad
+            indirect_step
         }),
     );
     check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0, emission, base_metallic, maps }));

@@ -21,7 +21,7 @@ new MutationObserver(() => {
 function options() {
   const params = new URLSearchParams(location.search);
   const o = {};
-  for (const k of ['width', 'height', 'exposure']) if (params.has(k)) o[k] = Number(params.get(k));
+  for (const k of ['width', 'height', 'exposure', 'cull', 'indirect_scale']) if (params.has(k)) o[k] = Number(params.get(k));
   for (const k of ['mode', 'output', 'reference', 'animate']) if (params.has(k)) o[k] = params.get(k);
   return JSON.stringify(o);
 }

@@ -1,14 +1,51 @@
 // #import fullscreen
 // #import surface
 // #import direct
+// #import upsample
 //
 // The compose pass: emission and direct lighting plus the interreflection — the receiver passes' sum, or
 // in reference mode the Monte Carlo running mean of reference_accumulate.wgsl — as linear
-// HDR radiance, by `frame.output`.
+// HDR radiance, by `frame.output`. At half resolution (frame.indirect_step = 2) the sum holds
+// one pixel in four and `indirect_at` upsamples it (upsample.wgsl).
 
 @group(3) @binding(0) var<storage, read> indirect_sum: array<vec4f>;
 // rgb: summed samples, w: their count.
 @group(3) @binding(1) var<storage, read> reference_sum: array<vec4f>;
+
+// The receiver passes' interreflection at pixel `px` (surface `s`).
+fn indirect_at(s: Surface, px: vec2i) -> vec3f {
+    let step = frame.indirect_step;
+    if (step <= 1u) {
+        return indirect_sum[s.index].rgb;
+    }
+    let last = (vec2u(frame.size) - 1u) / step;
+    let base = vec2u(px) / step;
+    let f = vec2f(vec2u(px) - base * step) / f32(step);
+    var sum = vec3f(0.0);
+    var weight = 0.0;
+    var fallback = vec3f(0.0);
+    var fallback_rank = -1e9;
+    for (var k = 0u; k < 4u; k++) {
+        let corner = vec2u(k & 1u, k >> 1u);
+        let grid = min(base + corner, last);
+        let sample = vec2i(grid * step);
+        let bilinear = select(1.0 - f.x, f.x, corner.x == 1u) * select(1.0 - f.y, f.y, corner.y == 1u);
+        let value = indirect_sum[indirect_index(grid)].rgb;
+        let w = bilinear * upsample_similarity(px, sample);
+        sum += w * value;
+        weight += w;
+        let rank = upsample_rank(px, sample) + bilinear;
+        if (rank > fallback_rank) {
+            fallback_rank = rank;
+            fallback = value;
+        }
+    }
+    if (weight > 1e-4) {
+        return sum / weight;
+    }
+    // No alike neighbour (a silhouette, a thin object): the most alike one.
+    return fallback;
+}
 
 @fragment
 fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
@@ -26,7 +63,7 @@ fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
             let r = reference_sum[s.index];
             indirect = r.rgb / max(r.w, 1.0);
         } else {
-            indirect = indirect_sum[s.index].rgb;
+            indirect = indirect_at(s, vec2i(pixel.xy));
         }
     }
     return vec4f(direct + indirect, 1.0);

@@ -1,5 +1,6 @@
 // #import surface
 // #import interreflection
+// #import upsample
 //
 // The receiver pass (compute, one invocation per pixel): adds the one-bounce
 // interreflection from reflector triangles [chunk.first, chunk.last) — or from those entries
@@ -8,7 +9,9 @@
 // renderer dispatches it once per chunk of triangles (src/render/passes/receiver.rs): lavapipe
 // (Mesa's llvmpipe) silently ends every loop of an invocation once their iterations together
 // reach 65535. It is a compute pass because it only accumulates into a buffer; the compose
-// pass (compose.wgsl) then turns the sum into the image.
+// pass (compose.wgsl) then turns the sum into the image. At half resolution
+// (frame.indirect_step = 2) an invocation shades the top-left pixel of its 2×2 block and the
+// compose pass upsamples (upsample.wgsl).
 
 // Pixels per workgroup side.
 const RECEIVER_WORKGROUP: u32 = 8u;
@@ -49,18 +52,19 @@ fn receiver_culled(s: Surface, pixel: vec2u, first: u32, last: u32) -> vec3f {
 
 @compute @workgroup_size(RECEIVER_WORKGROUP, RECEIVER_WORKGROUP)
 fn main(@builtin(global_invocation_id) id: vec3u) {
-    if (id.x >= u32(frame.size.x) || id.y >= u32(frame.size.y)) {
+    let pixel = id.xy * frame.indirect_step;
+    if (pixel.x >= u32(frame.size.x) || pixel.y >= u32(frame.size.y)) {
         return;
     }
-    let s = surface_at(vec2i(id.xy));
+    let s = surface_at(vec2i(pixel));
     if (s.background) {
         return;
     }
     var add: vec3f;
     if (frame.culling != 0u) {
-        add = receiver_culled(s, id.xy, chunk.first, chunk.last);
+        add = receiver_culled(s, pixel, chunk.first, chunk.last);
     } else {
         add = receiver_all(s, chunk.first, chunk.last);
     }
-    indirect_sum[s.index] += vec4f(add, 0.0);
+    indirect_sum[indirect_index(id.xy)] += vec4f(add, 0.0);
 }

@@ -128,4 +128,7 @@ struct Frame {
     reference_approx: u32,
     // 1 when the reference also samples the receiver's BRDF (multiple importance sampling).
     reference_mis: u32,
+    // Image pixels per pixel the receiver passes shade, along each axis: 1, or 2 for
+    // half-resolution indirect (upsample.wgsl).
+    indirect_step: u32,
 }

@@ -4,7 +4,7 @@
 
 use super::options::{ViewOutput, ViewerOptions};
 use super::orbit::Orbit;
-use crate::render::{Mode, Output, Settings};
+use crate::render::{IndirectScale, Mode, Output, Settings};
 use crate::scene::{Material, PointLight, Scene};
 
 /// Everything the panel edits; the viewport turns each change into the renderer calls it needs.
@@ -45,7 +45,13 @@ pub struct Controls {
     pub fit_to_view: bool,
     /// The per-tile cut of the reflector hierarchy with this budget ε, or none.
     pub cull: Option<f32>,
+    /// The interreflection's resolution.
+    pub indirect_scale: IndirectScale,
 }
+
+/// The cost reductions of a frame ([`Controls::reductions`]): the cut's ε (as bits) and the
+/// indirect scale. A frame made with others is out of date.
+pub type Reductions = (Option<u32>, IndirectScale);
 
 impl Controls {
     /// The start state for `scene`: view settings from `options`; lights, materials and camera from the scene.
@@ -68,6 +74,7 @@ impl Controls {
             plot_lambda: 10.0,
             fit_to_view: false,
             cull: options.cull,
+            indirect_scale: options.indirect_scale,
         };
         c.take_scene(scene);
         c
@@ -92,7 +99,13 @@ impl Controls {
             exposure: self.exposure,
             reference_samples_per_frame: self.samples_per_frame.max(1),
             cull: self.cull,
+            indirect_scale: self.indirect_scale,
             ..Default::default()
         }
+    }
+
+    /// The cost reductions the frames are made with.
+    pub fn reductions(&self) -> Reductions {
+        (self.cull.map(f32::to_bits), self.indirect_scale)
     }
 }

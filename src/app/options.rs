@@ -98,6 +98,8 @@ pub struct ViewerOptions {
     pub animate: Animate,
     /// Budget ε of the per-tile cut of the reflector hierarchy (as `sgltc render --cull`), or none.
     pub cull: Option<f32>,
+    /// The interreflection's resolution (as `sgltc render --indirect-scale`).
+    pub indirect_scale: crate::render::IndirectScale,
 }
 
 impl Default for ViewerOptions {
@@ -116,6 +118,7 @@ impl Default for ViewerOptions {
             window_shot: None,
             animate: Animate::None,
             cull: crate::render::Settings::default().cull,
+            indirect_scale: crate::render::IndirectScale::Full,
         }
     }
 }
@@ -133,6 +136,7 @@ struct PageOptions {
     exposure: Option<f32>,
     animate: Option<String>,
     cull: Option<f32>,
+    indirect_scale: Option<f32>,
 }
 
 impl ViewerOptions {
@@ -189,6 +193,12 @@ impl ViewerOptions {
         }
         o.exposure = page.exposure.unwrap_or(o.exposure);
         o.cull = page.cull.or(o.cull);
+        if let Some(x) = page.indirect_scale {
+            o.indirect_scale = crate::render::IndirectScale::parse(&x.to_string()).ok_or_else(|| AppError::Option {
+                option: "indirect_scale",
+                problem: format!("must be 1 or 0.5, got {x}"),
+            })?;
+        }
         o.validate()?;
         Ok(o)
     }
@@ -215,5 +225,8 @@ mod tests {
         assert!(ViewerOptions::from_json(r#"{"mode": "fast"}"#).unwrap_err().to_string().contains("fast"));
         assert!(ViewerOptions::from_json(r#"{"width": 0}"#).is_err());
         assert!(ViewerOptions::from_json(r#"{"colour": 1}"#).is_err());
+        let half = ViewerOptions::from_json(r#"{"indirect_scale": 0.5}"#).unwrap();
+        assert_eq!(half.indirect_scale, crate::render::IndirectScale::Half);
+        assert!(ViewerOptions::from_json(r#"{"indirect_scale": 0.3}"#).unwrap_err().to_string().contains("0.3"));
     }
 }

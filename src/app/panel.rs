@@ -2,7 +2,7 @@
 
 use super::options::ViewOutput;
 use super::{lobe_plot, CaptureUse, ViewerApp};
-use crate::render::Mode;
+use crate::render::{IndirectScale, Mode};
 
 fn mode_label(m: Mode) -> &'static str {
     match m {
@@ -131,16 +131,22 @@ impl ViewerApp {
             ui.label("");
             ui.checkbox(&mut c.fit_to_view, "scale the image to the window");
             ui.end_row();
-            ui.label("culling");
+            ui.label("cost");
             ui.horizontal(|ui| {
                 let mut on = c.cull.is_some();
-                if ui.checkbox(&mut on, "per tile, ε").changed() {
+                if ui.checkbox(&mut on, "hierarchy cut, ε").changed() {
                     c.cull = on.then_some(c.cull.unwrap_or(1e-3));
                 }
                 if let Some(e) = &mut c.cull {
                     ui.add(egui::Slider::new(e, 1e-5..=0.1).logarithmic(true));
                 }
             });
+            ui.end_row();
+            ui.label("");
+            let mut half = c.indirect_scale == IndirectScale::Half;
+            if ui.checkbox(&mut half, "half-resolution indirect").changed() {
+                c.indirect_scale = if half { IndirectScale::Half } else { IndirectScale::Full };
+            }
             ui.end_row();
             if c.mode == Mode::Reference || c.error_reference == Mode::Reference {
                 ui.label("samples/frame");

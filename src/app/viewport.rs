@@ -6,7 +6,7 @@
 //! `reference` mode adds samples only until it reaches its cap.
 
 use super::clock;
-use super::controls::Controls;
+use super::controls::{Controls, Reductions};
 use super::error::AppError;
 use super::error_view::{ErrorView, Slot};
 use super::options::ViewOutput;
@@ -42,7 +42,7 @@ struct LightKey {
     generation: u64,
     mode: Mode,
     output: Output,
-    cull: Option<u32>,
+    reductions: Reductions,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,7 +50,7 @@ struct ErrorKey {
     generation: u64,
     a: Mode,
     b: Mode,
-    cull: Option<u32>,
+    reductions: Reductions,
 }
 
 /// A step submitted in the browser, where completion arrives by callback.
@@ -199,8 +199,7 @@ impl Viewport {
         }
         match c.output {
             ViewOutput::Light(output) => {
-                let key =
-                    LightKey { generation: self.generation, mode: c.mode, output, cull: c.cull.map(f32::to_bits) };
+                let key = LightKey { generation: self.generation, mode: c.mode, output, reductions: c.reductions() };
                 self.light_key != Some(key)
                     || self.shown != Shown::Display
                     || self.accumulating(c, c.mode, output)
@@ -211,7 +210,7 @@ impl Viewport {
                     generation: self.generation,
                     a: c.mode,
                     b: c.error_reference,
-                    cull: c.cull.map(f32::to_bits),
+                    reductions: c.reductions(),
                 };
                 self.error_key != Some(key)
                     || self.shown != Shown::Error
@@ -285,7 +284,7 @@ impl Viewport {
     }
 
     fn step_light(&mut self, c: &Controls, output: Output, stats: &mut FrameStats) -> Result<(), AppError> {
-        let key = LightKey { generation: self.generation, mode: c.mode, output, cull: c.cull.map(f32::to_bits) };
+        let key = LightKey { generation: self.generation, mode: c.mode, output, reductions: c.reductions() };
         let settings = c.settings(c.mode, output);
         if self.light_key != Some(key) || self.accumulating(c, c.mode, output) {
             self.frame(&settings, stats)?;
@@ -307,8 +306,7 @@ impl Viewport {
             self.targets_generation += 1;
             self.error_key = None;
         }
-        let key =
-            ErrorKey { generation: self.generation, a: c.mode, b: c.error_reference, cull: c.cull.map(f32::to_bits) };
+        let key = ErrorKey { generation: self.generation, a: c.mode, b: c.error_reference, reductions: c.reductions() };
         let progressive = progressive(c.mode, c.error_reference);
         let mut drew = false;
         if self.error_key != Some(key) {

@@ -14,7 +14,7 @@ use super::Failure;
 use sgltc::gpu::Gpu;
 use sgltc::plot::{write_png_atomic, LinePlot, Series};
 use sgltc::progress::Progress;
-use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
+use sgltc::render::{IndirectScale, Mode, Output, Renderer, RendererOptions, Settings};
 use sgltc::scene::{default_scene, synthetic, Scene};
 use std::path::Path;
 use std::time::Duration;
@@ -48,6 +48,9 @@ struct Row {
     evaluations: f64,
     error: Option<f64>,
     error_vs_exact: Option<f64>,
+    /// The interreflection's resolution; at half, `error` is against the full-resolution
+    /// frame with the same cut.
+    scale: IndirectScale,
 }
 
 fn fail(e: impl std::fmt::Display) -> Failure {
@@ -89,7 +92,9 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         for (name, scene) in scenes {
             bar.note(&format!("bench: {name} at {w}x{h} ..."));
             let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h)).map_err(fail)?;
-            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles };
+            // Half resolution on the real scenes (the synthetic field only measures the cut).
+            let half = !name.starts_with("synthetic");
+            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles, half };
             rows.extend(bench_scene(&gpu, &mut r, &name, &plan, &bar)?);
         }
     }
@@ -109,7 +114,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             "ms_per_frame": r.ms, "pixel_triangle_evaluations": r.evaluations,
             "evaluations_per_pixel": r.evaluations / (w as f64 * h as f64),
             "evaluations_per_second": r.evaluations / (r.ms * 1e-3), "relative_rmse_vs_unculled": r.error,
-            "relative_rmse_vs_unculled_exact": r.error_vs_exact,
+            "relative_rmse_vs_unculled_exact": r.error_vs_exact, "indirect_scale": r.scale.value(),
         })).collect::<Vec<_>>(),
         "reference_equal_error": reference,
     });
@@ -124,6 +129,11 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
 
 fn settings(mode: Mode, cull: Option<f32>) -> Settings {
     Settings { mode, output: Output::Full, cull, ..Default::default() }
+}
+
+/// The `indirect` output of `mode` at `scale`, cut with `cull`.
+fn indirect(mode: Mode, cull: Option<f32>, scale: IndirectScale) -> Settings {
+    Settings { output: Output::Indirect, indirect_scale: scale, ..settings(mode, cull) }
 }
 
 /// Whether frames are timed by GPU timestamps: where the device has them, except on a CPU
@@ -150,11 +160,10 @@ fn median_ms(gpu: &Gpu, r: &mut Renderer, s: &Settings, frames: usize) -> Result
 fn timed_indirect(
     gpu: &Gpu,
     r: &mut Renderer,
-    mode: Mode,
-    cull: Option<f32>,
+    s: &Settings,
     frames: usize,
 ) -> Result<(f64, sgltc::render::output::HdrImage), Failure> {
-    let ms = median_ms(gpu, r, &Settings { output: Output::Indirect, ..settings(mode, cull) }, frames)?;
+    let ms = median_ms(gpu, r, s, frames)?;
     gpu.wait().map_err(fail)?;
     Ok((ms, r.read_hdr().map_err(fail)?))
 }
@@ -165,10 +174,12 @@ struct Plan<'a> {
     modes: &'a [Mode],
     eps: f32,
     exact_max_triangles: u32,
+    /// Also measure half-resolution indirect, cut and uncut.
+    half: bool,
 }
 
 fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progress) -> Result<Vec<Row>, Failure> {
-    let Plan { frames, modes, eps, exact_max_triangles } = *plan;
+    let Plan { frames, modes, eps, exact_max_triangles, half } = *plan;
     let with_exact = r.reflector_count() <= exact_max_triangles;
     let n = r.reflector_count();
     let (w, h) = r.size();
@@ -178,8 +189,8 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
     let mut rows = Vec::new();
     let mut exact = None;
     for &mode in modes {
-        let (unculled_ms, full) = timed_indirect(gpu, r, mode, None, frames)?;
-        let (culled_ms, culled) = timed_indirect(gpu, r, mode, Some(eps), frames)?;
+        let (unculled_ms, full) = timed_indirect(gpu, r, &indirect(mode, None, IndirectScale::Full), frames)?;
+        let (culled_ms, culled) = timed_indirect(gpu, r, &indirect(mode, Some(eps), IndirectScale::Full), frames)?;
         let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let error = super::compare::rmse(&culled, &full).1;
         if mode == Mode::Exact {
@@ -187,7 +198,7 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
         }
         if exact.is_none() && with_exact {
             // One uncut `exact` frame, the chain's best image, for the error of the cut frames.
-            r.render(&Settings { output: Output::Indirect, ..settings(Mode::Exact, None) }).map_err(fail)?;
+            r.render(&indirect(Mode::Exact, None, IndirectScale::Full)).map_err(fail)?;
             gpu.wait().map_err(fail)?;
             exact = Some(r.read_hdr().map_err(fail)?);
         }
@@ -207,6 +218,7 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
             evaluations: all,
             error: None,
             error_vs_exact: exact.as_ref().filter(|_| mode != Mode::Exact).map(|e| super::compare::rmse(&full, e).1),
+            scale: IndirectScale::Full,
         });
         rows.push(Row {
             scene: name.into(),
@@ -217,13 +229,39 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
             evaluations: kept,
             error: Some(error),
             error_vs_exact,
+            scale: IndirectScale::Full,
         });
+        if half {
+            // A quarter of the pixels shaded: the evaluations scale with the shaded pixels.
+            let shaded = (w.div_ceil(2) * h.div_ceil(2)) as f64 / (w * h) as f64;
+            for (cull, whole, evaluations) in [(None, &full, all), (Some(eps), &culled, kept)] {
+                let (ms, image) = timed_indirect(gpu, r, &indirect(mode, cull, IndirectScale::Half), frames)?;
+                let error = super::compare::rmse(&image, whole).1;
+                bar.note(&format!(
+                    "bench: {name} {} at half resolution{}: {ms:.1} ms (error vs full {error:.2e})",
+                    mode.name(),
+                    if cull.is_some() { ", cut" } else { "" }
+                ));
+                rows.push(Row {
+                    scene: name.into(),
+                    triangles: n,
+                    mode,
+                    culled: cull.is_some(),
+                    ms,
+                    evaluations: evaluations * shaded,
+                    error: Some(error),
+                    error_vs_exact: exact.as_ref().map(|e| super::compare::rmse(&image, e).1),
+                    scale: IndirectScale::Half,
+                });
+            }
+        }
     }
     Ok(rows)
 }
 
+/// The full-resolution row of `scene`, `mode`, cut or not.
 fn find<'a>(rows: &'a [Row], scene: &str, mode: Mode, culled: bool) -> Option<&'a Row> {
-    rows.iter().find(|r| r.scene == scene && r.mode == mode && r.culled == culled)
+    rows.iter().find(|r| r.scene == scene && r.mode == mode && r.culled == culled && r.scale == IndirectScale::Full)
 }
 
 fn print_rows(rows: &[Row], to_stderr: bool) {
@@ -233,7 +271,7 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
         "{:<16} {:>6} {:<7} {:>11} {:>10} {:>9} {:>9} {:>10} {:>10}",
         "scene", "N", "mode", "ms/frame", "cut ms", "speed-up", "evals/px", "cut err", "vs exact"
     ));
-    for r in rows.iter().filter(|r| !r.culled) {
+    for r in rows.iter().filter(|r| !r.culled && r.scale == IndirectScale::Full) {
         let c = find(rows, &r.scene, r.mode, true);
         let px = r.evaluations / r.triangles.max(1) as f64;
         out(format!(
@@ -248,6 +286,27 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
             c.and_then(|c| c.error).unwrap_or(f64::NAN),
             c.and_then(|c| c.error_vs_exact).unwrap_or(f64::NAN)
         ));
+    }
+    if rows.iter().any(|r| r.scale == IndirectScale::Half) {
+        out(String::new());
+        out("half-resolution indirect (--indirect-scale 0.5) against full resolution, same cut, same run:".into());
+        out(format!(
+            "{:<16} {:<7} {:<5} {:>11} {:>11} {:>9} {:>12}",
+            "scene", "mode", "cut", "full ms", "half ms", "speed-up", "err vs full"
+        ));
+        for h in rows.iter().filter(|r| r.scale == IndirectScale::Half) {
+            let f = find(rows, &h.scene, h.mode, h.culled);
+            out(format!(
+                "{:<16} {:<7} {:<5} {:>11.1} {:>11.1} {:>9.2} {:>12.2e}",
+                h.scene,
+                h.mode.name(),
+                if h.culled { "yes" } else { "no" },
+                f.map_or(f64::NAN, |f| f.ms),
+                h.ms,
+                f.map_or(f64::NAN, |f| f.ms / h.ms),
+                h.error.unwrap_or(f64::NAN)
+            ));
+        }
     }
     out(String::new());
     out("cost per pixel-triangle evaluation, unculled, same run:".into());
@@ -277,7 +336,12 @@ fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(),
         for culled in [false, true] {
             let pts: Vec<(f64, f64)> = rows
                 .iter()
-                .filter(|r| r.scene.starts_with("synthetic") && r.mode == *mode && r.culled == culled)
+                .filter(|r| {
+                    r.scene.starts_with("synthetic")
+                        && r.mode == *mode
+                        && r.culled == culled
+                        && r.scale == IndirectScale::Full
+                })
                 .map(|r| (r.triangles as f64, r.ms))
                 .collect();
             let label = format!("{}{}", mode.name(), if culled { ", culled" } else { "" });

@@ -15,7 +15,7 @@ mod view;
 use clap::{Parser, Subcommand, ValueEnum};
 use sgltc::app::options::{Animate, ViewOutput};
 use sgltc::math::method::Method;
-use sgltc::render::{Mode, Output};
+use sgltc::render::{IndirectScale, Mode, Output};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -95,6 +95,10 @@ enum Command {
         /// reflector triangle
         #[arg(long)]
         mis: bool,
+        /// Resolution of the interreflection: 1, or 0.5 (one pixel in four shaded, the rest
+        /// upsampled with depth- and normal-aware weights)
+        #[arg(long, value_parser = indirect_scale, default_value = "1")]
+        indirect_scale: IndirectScale,
         /// The PNG to write
         #[arg(long)]
         out: PathBuf,
@@ -174,6 +178,10 @@ enum Command {
         /// The per-tile cut of the reflector hierarchy with budget ε (as for render); off by default
         #[arg(long)]
         cull: Option<f32>,
+        /// Resolution of the interreflection: 1, or 0.5 (one pixel in four shaded, the rest
+        /// upsampled with depth- and normal-aware weights)
+        #[arg(long, value_parser = indirect_scale, default_value = "1")]
+        indirect_scale: IndirectScale,
     },
     /// Write the built-in scene (OBJ, MTL, scene.json) into a folder
     MakeDefaultScene { dir: PathBuf },
@@ -215,6 +223,10 @@ enum Command {
 }
 
 /// `--output` of `view`: a light output or `error`.
+fn indirect_scale(s: &str) -> Result<IndirectScale, String> {
+    IndirectScale::parse(s).ok_or_else(|| format!("invalid value {s:?} (possible values: 1, 0.5)"))
+}
+
 fn view_output(s: &str) -> Result<ViewOutput, sgltc::app::AppError> {
     ViewOutput::parse(s).ok_or_else(|| sgltc::app::AppError::Option {
         option: "--output",
@@ -260,7 +272,7 @@ pub fn main() -> ExitCode {
         Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
             bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
         }
-        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis } => {
+        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis, indirect_scale } => {
             render::run(render::RenderArgs {
                 scene: scene.as_deref(),
                 mode,
@@ -272,6 +284,7 @@ pub fn main() -> ExitCode {
                 hdr: hdr.as_deref(),
                 cull,
                 mis,
+                indirect_scale,
             })
         }
         Command::MakeDefaultScene { dir } => scene_files::run(&dir),
@@ -288,6 +301,7 @@ pub fn main() -> ExitCode {
             window_shot,
             animate,
             cull,
+            indirect_scale,
         } => view::run(view::ViewArgs {
             scene: scene.as_deref(),
             size: &size,
@@ -300,6 +314,7 @@ pub fn main() -> ExitCode {
             window_shot: window_shot.as_deref(),
             animate,
             cull,
+            indirect_scale,
         }),
         Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference, quick } => {
             if modes.contains(&Mode::Reference) {

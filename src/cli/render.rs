@@ -4,7 +4,7 @@ use super::Failure;
 use sgltc::gpu::Gpu;
 use sgltc::plot::write_png_atomic;
 use sgltc::render::output::write_atomic;
-use sgltc::render::{Mode, Output, Renderer, RendererOptions, Settings};
+use sgltc::render::{IndirectScale, Mode, Output, Renderer, RendererOptions, Settings};
 use sgltc::scene::{default_scene, file, Scene};
 use std::path::Path;
 use std::time::Instant;
@@ -20,6 +20,7 @@ pub struct RenderArgs<'a> {
     pub hdr: Option<&'a Path>,
     pub cull: Option<f32>,
     pub mis: bool,
+    pub indirect_scale: IndirectScale,
 }
 
 pub fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
@@ -131,6 +132,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         reference_samples_per_frame: 16.min(args.spp.max(1)),
         cull: args.cull,
         reference_mis: args.mis,
+        indirect_scale: args.indirect_scale,
         ..Default::default()
     };
     renderer.render(&settings).map_err(|e| Failure::Runtime(e.to_string()))?;

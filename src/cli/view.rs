@@ -6,7 +6,7 @@ use super::render::{check_writable, load_scene, parse_size};
 use super::Failure;
 use sgltc::app::options::{Animate, ViewOutput, ViewerOptions};
 use sgltc::app::{wgpu_options, Outcome, ViewerApp};
-use sgltc::render::Mode;
+use sgltc::render::{IndirectScale, Mode};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
@@ -22,6 +22,7 @@ pub struct ViewArgs<'a> {
     pub window_shot: Option<&'a Path>,
     pub animate: Animate,
     pub cull: Option<f32>,
+    pub indirect_scale: IndirectScale,
 }
 
 pub fn run(args: ViewArgs) -> Result<(), Failure> {
@@ -53,6 +54,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         window_shot: args.window_shot.map(Path::to_path_buf),
         animate: args.animate,
         cull: args.cull,
+        indirect_scale: args.indirect_scale,
     };
     options.validate().map_err(|e| Failure::Input(e.to_string()))?;
     // Room for the panel beside the image at its pixel size.

@@ -37,6 +37,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("surface", include_str!("../../wgsl/surface.wgsl")),
     ("polygon_light", include_str!("../../wgsl/polygon_light.wgsl")),
     ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
+    ("upsample", include_str!("../../wgsl/upsample.wgsl")),
     ("cluster", include_str!("../../wgsl/cluster.wgsl")),
     ("cluster_radiance", include_str!("../../wgsl/cluster_radiance.wgsl")),
     ("reference", include_str!("../../wgsl/reference.wgsl")),

@@ -43,8 +43,8 @@ pub struct FrameUniform {
     pub reference_approx: u32,
     /// 1 when the reference also samples the receiver's BRDF.
     pub reference_mis: u32,
-    /// Up to WGSL's struct size (a multiple of 16 bytes).
-    pub _pad: [u32; 1],
+    /// Image pixels per shaded pixel of the receiver passes, along each axis (1 or 2).
+    pub indirect_step: u32,
 }
 
 /// What the frame uniform is made from besides the settings.
@@ -94,7 +94,7 @@ impl FrameUniform {
             indirect_source: (settings.mode == Mode::Reference) as u32,
             reference_approx: settings.reference_approximations.bits(),
             reference_mis: settings.reference_mis as u32,
-            _pad: [0; 1],
+            indirect_step: settings.indirect_scale.step(),
         }
     }
 }

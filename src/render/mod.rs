@@ -44,7 +44,7 @@ pub use error::RenderError;
 pub use passes::cull::{TileCut, CULL_CAPACITY, CULL_TILE};
 pub use passes::receiver::CHUNK;
 pub use resources::RendererOptions;
-pub use settings::{Approximations, FrameTime, Mode, Output, Settings};
+pub use settings::{Approximations, FrameTime, IndirectScale, Mode, Output, Settings};
 
 use crate::gpu::context::Timer;
 use crate::gpu::errors::checked;
@@ -322,7 +322,7 @@ impl Renderer {
             } else {
                 let total = if settings.cull.is_some() { res.tiles.capacity } else { res.gpu_scene.reflector_count };
                 let chunks = res.receiver.write_chunks(&res.queue, total);
-                res.receiver.encode(&mut encoder, &sets, settings.mode, size, chunks, &mut begin)?;
+                res.receiver.encode(&mut encoder, &sets, settings, size, chunks, &mut begin)?;
             }
         }
         let started = begin.is_none();

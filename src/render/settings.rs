@@ -122,6 +122,47 @@ pub struct Settings {
     /// multiple importance sampling: converges where glossy receivers see glossy reflectors,
     /// but each sample tests every reflector triangle (slow on a software adapter).
     pub reference_mis: bool,
+    /// The resolution the receiver passes shade at (the SG modes; the reference is always
+    /// full): half shades one pixel of each 2×2 block and the compose pass upsamples.
+    pub indirect_scale: IndirectScale,
+}
+
+/// The resolution of the interreflection, relative to the image (`--indirect-scale`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum IndirectScale {
+    /// Every pixel shaded.
+    #[default]
+    Full,
+    /// One pixel of each 2×2 block shaded (a quarter of the receiver work); the others
+    /// rebuilt from the nearest shaded pixels on alike surfaces (`wgsl/upsample.wgsl`).
+    Half,
+}
+
+impl IndirectScale {
+    /// `1` or `0.5`, as the command line writes it.
+    pub fn parse(s: &str) -> Option<IndirectScale> {
+        match s.trim().parse::<f64>().ok()? {
+            1.0 => Some(IndirectScale::Full),
+            0.5 => Some(IndirectScale::Half),
+            _ => None,
+        }
+    }
+
+    /// The scale as a number (1 or 0.5).
+    pub fn value(self) -> f32 {
+        match self {
+            IndirectScale::Full => 1.0,
+            IndirectScale::Half => 0.5,
+        }
+    }
+
+    /// Image pixels per shaded pixel along each axis (`Frame::indirect_step`).
+    pub fn step(self) -> u32 {
+        match self {
+            IndirectScale::Full => 1,
+            IndirectScale::Half => 2,
+        }
+    }
 }
 
 /// A set of the SG chain's approximations (docs/method.md §2.4), which the `reference` mode
@@ -193,6 +234,7 @@ impl Default for Settings {
             cull: None,
             reference_approximations: Approximations::NONE,
             reference_mis: false,
+            indirect_scale: IndirectScale::Full,
         }
     }
 }

@@ -14,7 +14,7 @@ use super::reference::pixel_sums;
 use crate::gpu::bind::{GroupLayout, SetGroups, SetLayouts, Shader};
 use crate::gpu::shader::ShaderSpec;
 use crate::gpu::GpuError;
-use crate::render::settings::Mode;
+use crate::render::settings::Settings;
 
 /// One shader per `SG_METHOD` (ltc, taylor, exact: [`Mode::sg_method`]), each for triangles.
 pub const SHADERS: [ShaderSpec; 3] = [
@@ -100,20 +100,22 @@ impl ReceiverPass {
     }
 
     /// Clears the sum and adds `chunks` chunks (from [`ReceiverPass::write_chunks`]) of a
-    /// `size` image, one dispatch each; the first dispatch takes `timestamps`.
+    /// `size` image in `settings`' mode and indirect scale, one dispatch each; the first
+    /// dispatch takes `timestamps`.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         sets: &SetGroups<'_>,
-        mode: Mode,
+        settings: &Settings,
         size: (u32, u32),
         chunks: u32,
         timestamps: &mut Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        let Some(method) = mode.sg_method() else { return Ok(()) };
+        let Some(method) = settings.mode.sg_method() else { return Ok(()) };
+        let step = settings.indirect_scale.step();
         let (shader, pipeline) = &self.shaders[method as usize];
         encoder.clear_buffer(&self.indirect_sum, 0, None);
-        let [x, y, _] = shader.workgroups("main", [size.0, size.1, 1])?;
+        let [x, y, _] = shader.workgroups("main", [size.0.div_ceil(step), size.1.div_ceil(step), 1])?;
         for k in 0..chunks {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some("receiver"),
