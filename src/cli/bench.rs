@@ -22,6 +22,8 @@ use std::time::Duration;
 /// Default budget ε of the benchmark's cut (`Settings::cull`).
 pub const CULL_EPSILON: f32 = 1e-3;
 const COUNTS: [u32; 6] = [64, 256, 1024, 4096, 16384, 65536];
+/// Smallest image half-resolution indirect is measured at.
+const HALF_MIN_SIZE: (u32, u32) = (320, 240);
 
 /// What `sgltc bench` measures.
 pub struct BenchArgs<'a> {
@@ -39,8 +41,10 @@ pub struct BenchArgs<'a> {
     pub exact_max_triangles: u32,
 }
 
+#[derive(Clone)]
 struct Row {
     scene: String,
+    size: (u32, u32),
     triangles: u32,
     mode: Mode,
     culled: bool,
@@ -79,7 +83,9 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     }
     let mut rows = Vec::new();
     let counts: Vec<u32> = COUNTS.iter().copied().filter(|&n| n <= max_triangles).collect();
-    let bar = Progress::new((sizes.len() * (counts.len() + 1) * modes.len()) as u64, "scene × mode measurements");
+    let studies = if w * h < HALF_MIN_SIZE.0 * HALF_MIN_SIZE.1 { 2 } else { 0 };
+    let bar =
+        Progress::new((sizes.len() * (counts.len() + 2 + studies) * modes.len()) as u64, "scene × mode measurements");
     for &(w, h) in &sizes {
         let cornell = super::render::load_scene(Some(Path::new("assets/cornell/glossy.json"))).or_else(|_| {
             super::render::load_scene(Some(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/cornell/glossy.json")))
@@ -89,17 +95,27 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         for &n in &counts {
             scenes.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7)));
         }
+        // Half resolution on the real scenes (the synthetic field only measures the cut),
+        // at no less than HALF_MIN_SIZE: its error is that of pixels twice as large, and
+        // grows as they coarsen.
+        let big_enough = w * h >= HALF_MIN_SIZE.0 * HALF_MIN_SIZE.1;
+        let mut studies = Vec::new();
         for (name, scene) in scenes {
-            bar.note(&format!("bench: {name} at {w}x{h} ..."));
-            let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h)).map_err(fail)?;
-            // Half resolution on the real scenes (the synthetic field only measures the cut).
-            let half = !name.starts_with("synthetic");
-            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles, half };
-            rows.extend(bench_scene(&gpu, &mut r, &name, &plan, &bar)?);
+            let real = !name.starts_with("synthetic");
+            if real && !big_enough {
+                studies.push((name.clone(), scene.clone()));
+            }
+            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles, half: real && big_enough };
+            rows.extend(bench_scene(&gpu, scene, &name, (w, h), &plan, &bar)?);
+        }
+        for (name, scene) in studies {
+            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles, half: true };
+            rows.extend(bench_scene(&gpu, scene, &name, HALF_MIN_SIZE, &plan, &bar)?);
         }
     }
     bar.finish();
     print_rows(&rows, json_stdout);
+    let bounding = loop_bounding_study(&gpu, (w, h), &counts, &modes, cull, frames, json_stdout)?;
     let reference =
         if reference { reference_equal_error(&gpu, w.min(256), h.min(256))? } else { serde_json::Value::Null };
     plot(&rows, &modes, w, h, &plot_path)?;
@@ -110,13 +126,14 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         "frames": frames,
         "cull_epsilon": cull,
         "rows": rows.iter().map(|r| serde_json::json!({
-            "scene": r.scene, "reflector_triangles": r.triangles, "mode": r.mode.name(), "culled": r.culled,
+            "scene": r.scene, "size": [r.size.0, r.size.1], "reflector_triangles": r.triangles, "mode": r.mode.name(), "culled": r.culled,
             "ms_per_frame": r.ms, "pixel_triangle_evaluations": r.evaluations,
             "evaluations_per_pixel": r.evaluations / (w as f64 * h as f64),
             "evaluations_per_second": r.evaluations / (r.ms * 1e-3), "relative_rmse_vs_unculled": r.error,
             "relative_rmse_vs_unculled_exact": r.error_vs_exact, "indirect_scale": r.scale.value(),
         })).collect::<Vec<_>>(),
         "reference_equal_error": reference,
+        "loop_bounding": bounding,
     });
     let text = serde_json::to_string_pretty(&doc).map_err(fail)?;
     super::write_atomic(json, text.as_bytes())?;
@@ -163,6 +180,13 @@ fn timed_indirect(
     s: &Settings,
     frames: usize,
 ) -> Result<(f64, sgltc::render::output::HdrImage), Failure> {
+    if s.cull.is_some() || s.indirect_scale != IndirectScale::Full {
+        // One frame untimed first: a software adapter may compile a pipeline's code path on
+        // its first use (seen: a first cut frame of 28 s where the next took 2.6 s), and
+        // these frames are cheap.
+        r.render(s).map_err(fail)?;
+        gpu.wait().map_err(fail)?;
+    }
     let ms = median_ms(gpu, r, s, frames)?;
     gpu.wait().map_err(fail)?;
     Ok((ms, r.read_hdr().map_err(fail)?))
@@ -178,8 +202,17 @@ struct Plan<'a> {
     half: bool,
 }
 
-fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progress) -> Result<Vec<Row>, Failure> {
+fn bench_scene(
+    gpu: &Gpu,
+    scene: Scene,
+    name: &str,
+    size: (u32, u32),
+    plan: &Plan,
+    bar: &Progress,
+) -> Result<Vec<Row>, Failure> {
     let Plan { frames, modes, eps, exact_max_triangles, half } = *plan;
+    bar.note(&format!("bench: {name} at {}x{} ...", size.0, size.1));
+    let r = &mut Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, size.0, size.1)).map_err(fail)?;
     let with_exact = r.reflector_count() <= exact_max_triangles;
     let n = r.reflector_count();
     let (w, h) = r.size();
@@ -211,6 +244,7 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
         let all = (w * h) as f64 * n as f64;
         rows.push(Row {
             scene: name.into(),
+            size,
             triangles: n,
             mode,
             culled: false,
@@ -222,6 +256,7 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
         });
         rows.push(Row {
             scene: name.into(),
+            size,
             triangles: n,
             mode,
             culled: true,
@@ -244,6 +279,7 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
                 ));
                 rows.push(Row {
                     scene: name.into(),
+                    size,
                     triangles: n,
                     mode,
                     culled: cull.is_some(),
@@ -259,24 +295,29 @@ fn bench_scene(gpu: &Gpu, r: &mut Renderer, name: &str, plan: &Plan, bar: &Progr
     Ok(rows)
 }
 
-/// The full-resolution row of `scene`, `mode`, cut or not.
-fn find<'a>(rows: &'a [Row], scene: &str, mode: Mode, culled: bool) -> Option<&'a Row> {
-    rows.iter().find(|r| r.scene == scene && r.mode == mode && r.culled == culled && r.scale == IndirectScale::Full)
+/// The full-resolution row of `like`'s scene, size and mode, cut or not.
+fn find<'a>(rows: &'a [Row], like: &Row, culled: bool) -> Option<&'a Row> {
+    rows.iter().find(|r| {
+        (&r.scene, r.size, r.mode) == (&like.scene, like.size, like.mode)
+            && r.culled == culled
+            && r.scale == IndirectScale::Full
+    })
 }
 
 fn print_rows(rows: &[Row], to_stderr: bool) {
     let out = |line: String| if to_stderr { eprintln!("{line}") } else { println!("{line}") };
     out(String::new());
     out(format!(
-        "{:<16} {:>6} {:<7} {:>11} {:>10} {:>9} {:>9} {:>10} {:>10}",
-        "scene", "N", "mode", "ms/frame", "cut ms", "speed-up", "evals/px", "cut err", "vs exact"
+        "{:<16} {:>9} {:>6} {:<7} {:>11} {:>10} {:>9} {:>9} {:>10} {:>10}",
+        "scene", "size", "N", "mode", "ms/frame", "cut ms", "speed-up", "evals/px", "cut err", "vs exact"
     ));
     for r in rows.iter().filter(|r| !r.culled && r.scale == IndirectScale::Full) {
-        let c = find(rows, &r.scene, r.mode, true);
+        let c = find(rows, r, true);
         let px = r.evaluations / r.triangles.max(1) as f64;
         out(format!(
-            "{:<16} {:>6} {:<7} {:>11.1} {:>10.1} {:>9.2} {:>9.1} {:>10.2e} {:>10.2e}",
+            "{:<16} {:>9} {:>6} {:<7} {:>11.1} {:>10.1} {:>9.2} {:>9.1} {:>10.2e} {:>10.2e}",
             r.scene,
+            format!("{}x{}", r.size.0, r.size.1),
             r.triangles,
             r.mode.name(),
             r.ms,
@@ -291,14 +332,15 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
         out(String::new());
         out("half-resolution indirect (--indirect-scale 0.5) against full resolution, same cut, same run:".into());
         out(format!(
-            "{:<16} {:<7} {:<5} {:>11} {:>11} {:>9} {:>12}",
-            "scene", "mode", "cut", "full ms", "half ms", "speed-up", "err vs full"
+            "{:<16} {:>9} {:<7} {:<5} {:>11} {:>11} {:>9} {:>12}",
+            "scene", "size", "mode", "cut", "full ms", "half ms", "speed-up", "err vs full"
         ));
         for h in rows.iter().filter(|r| r.scale == IndirectScale::Half) {
-            let f = find(rows, &h.scene, h.mode, h.culled);
+            let f = find(rows, h, h.culled);
             out(format!(
-                "{:<16} {:<7} {:<5} {:>11.1} {:>11.1} {:>9.2} {:>12.2e}",
+                "{:<16} {:>9} {:<7} {:<5} {:>11.1} {:>11.1} {:>9.2} {:>12.2e}",
                 h.scene,
+                format!("{}x{}", h.size.0, h.size.1),
                 h.mode.name(),
                 if h.culled { "yes" } else { "no" },
                 f.map_or(f64::NAN, |f| f.ms),
@@ -310,13 +352,12 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
     }
     out(String::new());
     out("cost per pixel-triangle evaluation, unculled, same run:".into());
-    let mut scenes: Vec<&str> = rows.iter().map(|r| r.scene.as_str()).collect();
-    scenes.dedup();
-    for s in scenes {
-        let per = |m| find(rows, s, m, false).map(|r| r.ms * 1e6 / r.evaluations);
+    for r in rows.iter().filter(|r| !r.culled && r.scale == IndirectScale::Full && r.mode == Mode::Ltc) {
+        let s = format!("{} {}x{}", r.scene, r.size.0, r.size.1);
+        let per = |mode| find(rows, &Row { mode, ..r.clone() }, false).map(|r| r.ms * 1e6 / r.evaluations);
         if let (Some(l), Some(t), Some(e)) = (per(Mode::Ltc), per(Mode::Taylor), per(Mode::Exact)) {
             out(format!(
-                "  {s:<18} ltc {l:.2} ns, taylor {t:.2} ns, exact {e:.2} ns; ltc/exact {:.3}, best/ltc {:.2}",
+                "  {s:<26} ltc {l:.2} ns, taylor {t:.2} ns, exact {e:.2} ns; ltc/exact {:.3}, best/ltc {:.2}",
                 l / e,
                 t / l
             ));
@@ -338,6 +379,7 @@ fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(),
                 .iter()
                 .filter(|r| {
                     r.scene.starts_with("synthetic")
+                        && r.size == (w, h)
                         && r.mode == *mode
                         && r.culled == culled
                         && r.scale == IndirectScale::Full
@@ -350,6 +392,54 @@ fn plot(rows: &[Row], modes: &[Mode], w: u32, h: u32, path: &Path) -> Result<(),
         }
     }
     write_png_atomic(path, &plot.render(820, 520)).map_err(Failure::from)
+}
+
+/// What wgpu's runtime loop bounding costs: the same frames from shader modules made with and
+/// without it (`shader::without_loop_bounding`), back to back, on the default scene (cut and
+/// uncut) and on the largest synthetic field up to 16384 triangles (cut); and whether the
+/// images agree (they must: every loop ends by its own bound before wgpu's would).
+fn loop_bounding_study(
+    gpu: &Gpu,
+    size: (u32, u32),
+    counts: &[u32],
+    modes: &[Mode],
+    eps: f32,
+    frames: usize,
+    to_stderr: bool,
+) -> Result<serde_json::Value, Failure> {
+    let mode = if modes.contains(&Mode::Taylor) { Mode::Taylor } else { modes[0] };
+    let mut cases = vec![("default".to_string(), default_scene::load().map_err(fail)?, None)];
+    cases.push(("default".to_string(), default_scene::load().map_err(fail)?, Some(eps)));
+    if let Some(&n) = counts.iter().filter(|&&n| n <= 16384).max() {
+        cases.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7), Some(eps)));
+    }
+    let out = |line: String| if to_stderr { eprintln!("{line}") } else { println!("{line}") };
+    out(format!("\nwgpu's runtime loop bounding ({}, {}x{}), same frames, back to back:", mode.name(), size.0, size.1));
+    let mut results = Vec::new();
+    for (name, scene, cull) in cases {
+        let s = indirect(mode, cull, IndirectScale::Full);
+        let mut timed = Vec::new();
+        for bounded in [true, false] {
+            let make = || Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene.clone(), size.0, size.1));
+            let mut r = if bounded { make() } else { sgltc::gpu::shader::without_loop_bounding(make) }.map_err(fail)?;
+            r.render(&s).map_err(fail)?;
+            gpu.wait().map_err(fail)?;
+            timed.push(timed_indirect(gpu, &mut r, &s, frames)?);
+        }
+        let ((on_ms, on), (off_ms, off)) = (&timed[0], &timed[1]);
+        let same = on.rgb == off.rgb;
+        out(format!(
+            "  {name:<16} {:<5} bounded {on_ms:>9.1} ms, unbounded {off_ms:>9.1} ms, bounded/unbounded {:.3}, images {}",
+            if cull.is_some() { "cut" } else { "uncut" },
+            on_ms / off_ms,
+            if same { "identical" } else { "DIFFER" }
+        ));
+        results.push(serde_json::json!({
+            "scene": name, "culled": cull.is_some(), "mode": mode.name(), "bounded_ms": on_ms, "unbounded_ms": off_ms,
+            "ratio": on_ms / off_ms, "identical": same,
+        }));
+    }
+    Ok(serde_json::Value::Array(results))
 }
 
 /// On the default scene: the error of `best` against a converged reference, and how long

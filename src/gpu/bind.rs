@@ -400,10 +400,18 @@ impl Shader {
             bind_group_layouts: &layouts,
             immediate_size: 0,
         });
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(label),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
+        let descriptor =
+            wgpu::ShaderModuleDescriptor { label: Some(label), source: wgpu::ShaderSource::Wgsl(source.into()) };
+        let module = if super::shader::loop_bounding() {
+            device.create_shader_module(descriptor)
+        } else {
+            let mut checks = wgpu::ShaderRuntimeChecks::checked();
+            checks.force_loop_bounding = false;
+            // SAFETY: only bounds checks are kept on; every loop in wgsl/ ends by its own
+            // bound (see `shader::without_loop_bounding`), which is what an unbounded module
+            // must guarantee.
+            unsafe { device.create_shader_module_trusted(descriptor, checks) }
+        };
         Ok(Shader { label: label.to_string(), module, reflection, own, pipeline_layout, uses })
     }
 

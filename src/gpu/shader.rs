@@ -147,6 +147,27 @@ impl ShaderSpec {
 thread_local! {
     /// Module sources that replace the embedded ones on this thread (see [`with_module_source`]).
     static OVERRIDES: std::cell::RefCell<Vec<(&'static str, String)>> = const { std::cell::RefCell::new(Vec::new()) };
+    /// Whether wgpu bounds the loops of the shader modules made on this thread (see
+    /// [`without_loop_bounding`]).
+    static LOOP_BOUNDING: std::cell::Cell<bool> = const { std::cell::Cell::new(true) };
+}
+
+/// Runs `f` with the shader modules it makes on this thread compiled without wgpu's runtime
+/// loop bounding (`ShaderRuntimeChecks::force_loop_bounding`; bounds checks stay on), for
+/// `sgltc bench` to measure what the bounding costs. Every loop in `wgsl/` ends by its own
+/// bound (a count, a list length, a fixed number of iterations), which is what wgpu asks of
+/// an unbounded module; the renderer itself always keeps the bounding on, since a driver may
+/// miscompile a loop it cannot prove finite.
+pub fn without_loop_bounding<T>(f: impl FnOnce() -> T) -> T {
+    let before = LOOP_BOUNDING.with(|b| b.replace(false));
+    let out = f();
+    LOOP_BOUNDING.with(|b| b.set(before));
+    out
+}
+
+/// Whether modules made now on this thread get wgpu's runtime loop bounding.
+pub fn loop_bounding() -> bool {
+    LOOP_BOUNDING.with(|b| b.get())
 }
 
 /// Runs `f` with module `name` composed from `source` instead of its embedded text, on this
