@@ -21,7 +21,13 @@ new MutationObserver(() => {
 function options() {
   const params = new URLSearchParams(location.search);
   const o = {};
-  for (const k of ['width', 'height', 'exposure', 'cull', 'indirect_scale']) if (params.has(k)) o[k] = Number(params.get(k));
+  // A value that is not a number goes as text, so that the viewer refuses it by name
+  // rather than JSON turning it into null (the default).
+  for (const k of ['width', 'height', 'exposure', 'cull', 'indirect_scale']) {
+    if (!params.has(k)) continue;
+    const v = Number(params.get(k));
+    o[k] = Number.isFinite(v) ? v : params.get(k);
+  }
   for (const k of ['mode', 'output', 'reference', 'animate']) if (params.has(k)) o[k] = params.get(k);
   return JSON.stringify(o);
 }

@@ -168,7 +168,8 @@ impl ViewerOptions {
         let page: PageOptions = if text.trim().is_empty() {
             PageOptions::default()
         } else {
-            serde_json::from_str(text).map_err(|e| AppError::OptionsJson(e.to_string()))?
+            serde_json::from_str(text)
+                .map_err(|e| AppError::OptionsJson(culprit(text).unwrap_or_default() + &e.to_string()))?
         };
         let mut o = ViewerOptions::default();
         o.width = page.width.unwrap_or(o.width);
@@ -204,6 +205,16 @@ impl ViewerOptions {
     }
 }
 
+/// Which field of the page's options JSON is wrong, as `"name": ` (serde names a field only
+/// when it is unknown, not when its value has the wrong type): each field parsed alone.
+fn culprit(text: &str) -> Option<String> {
+    let serde_json::Value::Object(fields) = serde_json::from_str(text).ok()? else { return None };
+    fields.into_iter().find_map(|(k, v)| {
+        let alone = serde_json::Value::Object([(k.clone(), v)].into_iter().collect());
+        serde_json::from_value::<PageOptions>(alone).is_err().then(|| format!("{k:?}: "))
+    })
+}
+
 /// A mode by name, for option `option`.
 pub fn parse_mode(option: &'static str, s: &str) -> Result<Mode, AppError> {
     Mode::parse(s).ok_or_else(|| AppError::Option {
@@ -228,5 +239,7 @@ mod tests {
         let half = ViewerOptions::from_json(r#"{"indirect_scale": 0.5}"#).unwrap();
         assert_eq!(half.indirect_scale, crate::render::IndirectScale::Half);
         assert!(ViewerOptions::from_json(r#"{"indirect_scale": 0.3}"#).unwrap_err().to_string().contains("0.3"));
+        let text = ViewerOptions::from_json(r#"{"width": 64, "cull": "abc"}"#).unwrap_err().to_string();
+        assert!(text.contains("\"cull\"") && text.contains("abc"), "{text}");
     }
 }

@@ -183,7 +183,9 @@ fn gauss_kronrod(f: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
     (kronrod * h, ((kronrod - gauss) * h).abs())
 }
 
-fn adaptive(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64, depth: u32) -> f64 {
+/// `∫_lo^hi f` by adaptive Gauss–Kronrod 7–15, halving until the estimated error is within
+/// `tol` (also used by [`super::asg`]).
+pub(crate) fn adaptive(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64, depth: u32) -> f64 {
     let (value, err) = gauss_kronrod(f, lo, hi);
     if err <= tol || depth >= 40 || hi - lo < 1e-15 {
         return value;

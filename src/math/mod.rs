@@ -6,6 +6,8 @@
 //! `tests/render_chain.rs`). The pieces, each beside the WGSL module of the same name:
 //!
 //! - [`sg`]: spherical Gaussians (evaluation, product, sphere integral, NDF warp);
+//! - [`asg`]: anisotropic spherical Gaussians, their total and their integral over a
+//!   polygon to rounding (a boundary form; no table or GPU code yet);
 //! - [`frame`]: the orthonormal frame whose z axis is a lobe axis;
 //! - [`polygon`]: input validation, orientation and horizon clipping of polygons;
 //! - [`ltc`]: the clamped-cosine integral of a polygon under `M = diag(a, a, 1)`, with
@@ -19,6 +21,7 @@
 //!   integral over a uniform polygonal light through it;
 //! - [`jet`]: truncated Taylor series arithmetic, for the LTC expansion.
 
+pub mod asg;
 pub mod brdf;
 pub mod broad;
 pub mod exact;

@@ -184,3 +184,17 @@ test('without WebGPU the page says so', async () => {
     await context.close();
   }
 });
+
+test('a bad option in the URL is refused on the page, by name', async () => {
+  const { context, page } = await launch();
+  try {
+    for (const [query, name] of [['indirect_scale=0.3', 'indirect_scale'], ['cull=abc', 'cull']]) {
+      await page.goto(`${baseUrl}?${query}`);
+      await page.waitForFunction(() => document.body.dataset.fatal, null, { timeout: 60_000 });
+      const text = await page.locator('#notice').innerText();
+      assert.ok(text.includes(name), `?${query}: the notice should name ${name}: ${text}`);
+    }
+  } finally {
+    await context.close();
+  }
+});

@@ -16,7 +16,7 @@ use crate::gpu::shader::ShaderSpec;
 use crate::gpu::GpuError;
 use crate::render::settings::Settings;
 
-/// One shader per `SG_METHOD` (ltc, taylor, exact: [`Mode::sg_method`]), each for triangles.
+/// One shader per `SG_METHOD` (ltc, taylor, exact: [`crate::render::Mode::sg_method`]), each for triangles.
 pub const SHADERS: [ShaderSpec; 3] = [
     ShaderSpec::with("receiver", &[("SG_METHOD", "0u"), ("MAX_POLY_VERTS", "3u")]),
     ShaderSpec::with("receiver", &[("SG_METHOD", "1u"), ("MAX_POLY_VERTS", "3u")]),

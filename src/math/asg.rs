@@ -1,0 +1,317 @@
+//! Anisotropic spherical Gaussians (Xu et al. 2013) and their integral over a spherical
+//! polygon, exact to rounding.
+//!
+//! In the lobe's frame (x the tangent, y = z × x, z the axis)
+//!
+//! ```text
+//! A(v) = max(v·z, 0) · exp(−λ (v·x)² − μ (v·y)²),   λ ≥ μ > 0,
+//! ```
+//!
+//! the smooth term `max(v·z, 0)` makes the lobe vanish on the lower hemisphere and, with it,
+//! lets the integral along a meridian close: at azimuth φ the exponent is `−k(φ) ρ²` with
+//! `k(φ) = λ cos²φ + μ sin²φ` and `ρ² = x² + y² = sin²θ`, so
+//!
+//! ```text
+//! F(θ, φ) = ∫₀^θ cos θ' e^{−k sin²θ'} sin θ' dθ' = (1 − e^{−k ρ²}) / (2k) = ρ² φ₁(k ρ²) / 2,
+//! ```
+//!
+//! `φ₁(q) = (1 − e^{−q})/q`, zero at the axis. By Green's theorem in `(θ, φ)` the integral over
+//! a polygon in the upper hemisphere is the boundary integral `∮ F dφ`, and along a great arc
+//! of unit normal `n`, `dφ/dt = n_z / ρ²` (t the arc length), so
+//!
+//! ```text
+//! ∫_P A dω = Σ_arcs ∫ (n_z / 2) · φ₁(λ x(t)² + μ y(t)²) dt,
+//! ```
+//!
+//! a smooth one-dimensional integrand on every edge — the polygon first clipped to `z ≥ 0`
+//! (where `A` is zero below), whose horizon segments are arcs of the equator like any other.
+//! Each arc is integrated by the adaptive Gauss–Kronrod rule of [`super::exact`], split where
+//! it passes nearest the axis. The same boundary form over the whole equator gives the lobe's
+//! total, `2 ∫₀^{π/2} φ₁(k(φ)) dφ` (`π φ₁(λ)` when λ = μ).
+
+use super::exact::adaptive;
+use super::polygon::{clip_upper, oriented_directions};
+use glam::DVec3;
+use std::f64::consts::FRAC_PI_2;
+
+/// An anisotropic spherical Gaussian of unit amplitude.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Asg {
+    /// Unit tangent: the direction of the larger sharpness `lambda`.
+    pub x: DVec3,
+    /// `z × x`.
+    pub y: DVec3,
+    /// Unit lobe axis.
+    pub z: DVec3,
+    /// Sharpness along `x`.
+    pub lambda: f64,
+    /// Sharpness along `y`, at most `lambda`.
+    pub mu: f64,
+}
+
+/// Why an ASG could not be made. Each message names the offending value.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum AsgError {
+    /// λ or μ is NaN, infinite, zero or negative.
+    #[error("the sharpnesses must be finite and positive, got lambda = {0}, mu = {1}")]
+    BadSharpness(f64, f64),
+    /// The axis is zero or not finite.
+    #[error("the axis must be a finite nonzero vector")]
+    BadAxis,
+    /// The tangent is zero, not finite, or parallel to the axis.
+    #[error("the tangent must be a finite vector not parallel to the axis")]
+    BadTangent,
+}
+
+impl Asg {
+    /// The lobe with `axis` (any length) and sharpness `lambda` along `tangent` (projected
+    /// across the axis; any length), `mu` across both. If `mu > lambda` the two are swapped
+    /// with the tangent turned a quarter round the axis: the same lobe, with `λ ≥ μ`.
+    pub fn new(axis: DVec3, tangent: DVec3, lambda: f64, mu: f64) -> Result<Asg, AsgError> {
+        let positive = |s: f64| s.is_finite() && s > 0.0;
+        if !positive(lambda) || !positive(mu) {
+            return Err(AsgError::BadSharpness(lambda, mu));
+        }
+        if !axis.is_finite() || axis == DVec3::ZERO {
+            return Err(AsgError::BadAxis);
+        }
+        let z = (axis / axis.abs().max_element()).normalize();
+        if !tangent.is_finite() || tangent == DVec3::ZERO {
+            return Err(AsgError::BadTangent);
+        }
+        let t = tangent / tangent.abs().max_element();
+        let across = t - t.dot(z) * z;
+        if across.length() <= 1e-9 * t.length() {
+            return Err(AsgError::BadTangent);
+        }
+        let x = across.normalize();
+        let y = z.cross(x);
+        Ok(if mu > lambda { Asg { x: y, y: -x, z, lambda: mu, mu: lambda } } else { Asg { x, y, z, lambda, mu } })
+    }
+
+    /// `v` (unit) in the lobe's frame.
+    pub fn to_local(&self, v: DVec3) -> DVec3 {
+        DVec3::new(v.dot(self.x), v.dot(self.y), v.dot(self.z))
+    }
+
+    /// `A(v)` for a unit `v`.
+    pub fn eval(&self, v: DVec3) -> f64 {
+        let l = self.to_local(v);
+        if l.z <= 0.0 {
+            return 0.0;
+        }
+        l.z * (-self.lambda * l.x * l.x - self.mu * l.y * l.y).exp()
+    }
+
+    /// `∫_{S²} A dω`.
+    pub fn total(&self) -> f64 {
+        let (lambda, mu) = (self.lambda, self.mu);
+        if lambda == mu {
+            return std::f64::consts::PI * phi1(lambda);
+        }
+        let f = move |phi: f64| {
+            let (s, c) = phi.sin_cos();
+            phi1(lambda * c * c + mu * s * s)
+        };
+        2.0 * adaptive(&f, 0.0, FRAC_PI_2, 1e-15 * std::f64::consts::PI * phi1(mu), 0)
+    }
+
+    /// `∫_P A dω` over the spherical polygon `vertices` subtend (points relative to the
+    /// shading point, either winding, any distance, none at the origin), to about 1e-13 of
+    /// the total.
+    pub fn polygon_integral(&self, vertices: &[DVec3]) -> f64 {
+        let local: Vec<DVec3> = oriented_directions(vertices).iter().map(|&u| self.to_local(u)).collect();
+        if local.len() < 3 {
+            return 0.0;
+        }
+        let upper = clip_upper(&local);
+        if upper.len() < 3 {
+            return 0.0;
+        }
+        let tol = 1e-14 * self.total();
+        let n = upper.len();
+        let sum: f64 = (0..n).map(|i| self.arc_integral(upper[i], upper[(i + 1) % n], tol)).sum();
+        sum.max(0.0)
+    }
+
+    /// `∫ (n_z / 2) φ₁(λx² + μy²) dt` along the great arc from local `a` to local `b`,
+    /// parametrised from its circle's point nearest the axis and split there (where the
+    /// integrand peaks).
+    fn arc_integral(&self, a: DVec3, b: DVec3, tol: f64) -> f64 {
+        let (a, b) = (a.normalize(), b.normalize());
+        let c = a.cross(b);
+        let sin_len = c.length();
+        if sin_len.is_nan() || sin_len <= 0.0 {
+            return 0.0;
+        }
+        let len = sin_len.atan2(a.dot(b));
+        let n = c / sin_len;
+        let m_z = (n.x * n.x + n.y * n.y).sqrt();
+        let m = if m_z > 1e-12 { (DVec3::Z - n.z * n) / m_z } else { a };
+        let e = n.cross(m);
+        let tau_a = a.dot(e).atan2(a.dot(m));
+        let (lambda, mu, nz) = (self.lambda, self.mu, n.z);
+        let f = move |tau: f64| {
+            let (s, co) = tau.sin_cos();
+            let v = m * co + e * s;
+            0.5 * nz * phi1(lambda * v.x * v.x + mu * v.y * v.y)
+        };
+        let (lo, hi) = (tau_a, tau_a + len);
+        let mut cuts = vec![lo, hi];
+        for tp in [0.0, std::f64::consts::PI, -std::f64::consts::PI, 2.0 * std::f64::consts::PI] {
+            if tp > lo && tp < hi {
+                cuts.push(tp);
+            }
+        }
+        cuts.sort_by(|x, y| x.total_cmp(y));
+        cuts.windows(2).map(|w| adaptive(&f, w[0], w[1], tol, 0)).sum()
+    }
+}
+
+/// `(1 − e^{−q})/q`, accurate for small `q`.
+fn phi1(q: f64) -> f64 {
+    if q < 1e-8 {
+        1.0 - 0.5 * q
+    } else {
+        -(-q).exp_m1() / q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::accuracy::Rng;
+
+    fn asg(lambda: f64, mu: f64) -> Asg {
+        Asg::new(DVec3::new(0.2, 0.3, 1.0), DVec3::new(1.0, -0.4, 0.1), lambda, mu).unwrap()
+    }
+
+    #[test]
+    fn rejects_bad_lobes_by_name() {
+        let z = DVec3::Z;
+        assert!(matches!(Asg::new(z, DVec3::X, f64::NAN, 1.0), Err(AsgError::BadSharpness(..))));
+        assert!(matches!(Asg::new(z, DVec3::X, 0.0, 1.0), Err(AsgError::BadSharpness(..))));
+        assert!(matches!(Asg::new(z, DVec3::X, 1.0, -1.0), Err(AsgError::BadSharpness(..))));
+        assert_eq!(Asg::new(DVec3::ZERO, DVec3::X, 1.0, 1.0), Err(AsgError::BadAxis));
+        assert_eq!(Asg::new(z, DVec3::new(0.0, 0.0, -3.0), 1.0, 1.0), Err(AsgError::BadTangent));
+        assert_eq!(Asg::new(z, DVec3::ZERO, 1.0, 1.0), Err(AsgError::BadTangent));
+        // The tangent is projected; a larger μ swaps the roles of the two axes.
+        let a = Asg::new(z, DVec3::new(1.0, 0.0, 5.0), 4.0, 9.0).unwrap();
+        assert!((a.x - DVec3::Y).length() < 1e-15 && (a.y + DVec3::X).length() < 1e-15);
+        assert_eq!((a.lambda, a.mu), (9.0, 4.0));
+        let v = DVec3::new(0.3, 0.2, 0.9).normalize();
+        let b = Asg::new(z, DVec3::X, 4.0, 9.0).unwrap();
+        assert!((a.eval(v) - b.eval(v)).abs() < 1e-15, "the same lobe");
+    }
+
+    #[test]
+    fn total_matches_the_closed_form_and_monte_carlo() {
+        for lambda in [0.5, 3.0, 40.0] {
+            let iso = asg(lambda, lambda);
+            let expected = std::f64::consts::PI * (1.0 - (-lambda).exp()) / lambda;
+            assert!((iso.total() - expected).abs() < 1e-14 * expected);
+            // The quadrature path, a hair away from isotropic.
+            let near = asg(lambda, lambda * (1.0 - 1e-12));
+            assert!((near.total() - expected).abs() < 1e-10 * expected);
+        }
+        // Large sharpness: the total tends to π / √(λμ).
+        let sharp = asg(1e4, 1e3);
+        let limit = std::f64::consts::PI / (1e4f64 * 1e3).sqrt();
+        assert!((sharp.total() / limit - 1.0).abs() < 1e-3, "{} vs {limit}", sharp.total());
+        let mut rng = Rng::new(5);
+        let a = asg(6.0, 1.5);
+        let n = 400_000;
+        let mc = (0..n).map(|_| a.eval(rng.unit_vector())).sum::<f64>() * 4.0 * std::f64::consts::PI / n as f64;
+        assert!((mc - a.total()).abs() < 4e-3 * a.total(), "{mc} vs {}", a.total());
+    }
+
+    #[test]
+    fn polygon_integral_agrees_with_monte_carlo_and_adds_up() {
+        let mut rng = Rng::new(11);
+        for (lambda, mu) in [(2.0, 2.0), (8.0, 1.0), (40.0, 6.0), (300.0, 20.0)] {
+            let a = asg(lambda, mu);
+            // A quad around a point near the axis, seen from the shading point at the origin.
+            let w = 1.0 / lambda.sqrt();
+            let centre = (a.z + 0.6 * w * a.x - 0.4 * w * a.y).normalize();
+            let (u, v) = (centre.cross(DVec3::Z).normalize(), centre.cross(centre.cross(DVec3::Z)).normalize());
+            let s = (1.5 * w).min(0.6);
+            let quad =
+                [centre - s * u - s * v, centre + s * u - s * v, centre + 1.3 * s * u + s * v, centre - s * u + s * v];
+            let exact = a.polygon_integral(&quad);
+            // Monte Carlo over the quad's plane, by area, with the solid-angle Jacobian.
+            let n = 200_000;
+            let normal = (quad[1] - quad[0]).cross(quad[3] - quad[0]).normalize();
+            let mut sum = 0.0;
+            let mut sum2 = 0.0;
+            let tri = [(quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])];
+            let areas: Vec<f64> = tri.iter().map(|(a, b, c)| 0.5 * (*b - *a).cross(*c - *a).length()).collect();
+            let total_area: f64 = areas.iter().sum();
+            for _ in 0..n {
+                let k = if rng.uniform() * total_area < areas[0] { 0 } else { 1 };
+                let (ta, tb, tc) = tri[k];
+                let (mut r1, mut r2) = (rng.uniform(), rng.uniform());
+                if r1 + r2 > 1.0 {
+                    (r1, r2) = (1.0 - r1, 1.0 - r2);
+                }
+                let p = ta + r1 * (tb - ta) + r2 * (tc - ta);
+                let d2 = p.length_squared();
+                let w = p.normalize();
+                let f = a.eval(w) * normal.dot(w).abs() / d2 * total_area;
+                sum += f;
+                sum2 += f * f;
+            }
+            let mean = sum / n as f64;
+            let sigma = ((sum2 / n as f64 - mean * mean) / n as f64).sqrt();
+            assert!(
+                sigma < 0.01 * mean,
+                "λ {lambda}: the Monte Carlo estimate must be sharp enough to test ({mean} ± {sigma})"
+            );
+            assert!((exact - mean).abs() < 4.0 * sigma, "λ {lambda} μ {mu}: exact {exact}, MC {mean} ± {sigma}");
+            // Much of the lobe, not a sliver of it.
+            assert!(exact > 0.05 * a.total(), "λ {lambda}: {exact} of {}", a.total());
+            // Split into its two triangles: the parts add up to the whole.
+            let parts =
+                a.polygon_integral(&[quad[0], quad[1], quad[2]]) + a.polygon_integral(&[quad[0], quad[2], quad[3]]);
+            assert!((parts - exact).abs() < 1e-12 * a.total(), "λ {lambda}: {parts} vs {exact}");
+            // Either winding.
+            let reversed: Vec<DVec3> = quad.iter().rev().copied().collect();
+            assert!((a.polygon_integral(&reversed) - exact).abs() < 1e-14 * a.total());
+        }
+    }
+
+    #[test]
+    fn a_polygon_around_the_hemisphere_holds_the_whole_lobe() {
+        // The plane z = 1, as a square of half-side 1e7, subtends all but 1e-7 of the upper
+        // hemisphere, where the whole lobe is.
+        for (lambda, mu) in [(1.0, 0.5), (30.0, 3.0), (1e4, 600.0)] {
+            let a = Asg::new(DVec3::Z, DVec3::X, lambda, mu).unwrap();
+            let h = 1e7;
+            let square =
+                [DVec3::new(-h, -h, 1.0), DVec3::new(h, -h, 1.0), DVec3::new(h, h, 1.0), DVec3::new(-h, h, 1.0)];
+            let whole = a.polygon_integral(&square);
+            assert!((whole / a.total() - 1.0).abs() < 1e-6, "λ {lambda} μ {mu}: {whole} of {}", a.total());
+            // And a polygon straddling the horizon is clipped to it: its lower part adds nothing.
+            let tilted = [
+                DVec3::new(-1.0, -1.0, -0.5),
+                DVec3::new(1.0, -1.0, -0.5),
+                DVec3::new(1.0, 1.0, 0.8),
+                DVec3::new(-1.0, 1.0, 0.8),
+            ];
+            let v = a.polygon_integral(&tilted);
+            assert!(v >= 0.0 && v <= a.total());
+        }
+    }
+
+    #[test]
+    fn isotropic_lobes_do_not_depend_on_the_tangent() {
+        let quad = [
+            DVec3::new(0.1, -0.2, 1.0),
+            DVec3::new(0.4, -0.1, 1.0),
+            DVec3::new(0.3, 0.3, 1.0),
+            DVec3::new(-0.1, 0.2, 1.0),
+        ];
+        let a = Asg::new(DVec3::Z, DVec3::X, 12.0, 12.0).unwrap().polygon_integral(&quad);
+        let b = Asg::new(DVec3::Z, DVec3::new(1.0, 1.0, 0.0), 12.0, 12.0).unwrap().polygon_integral(&quad);
+        assert!((a - b).abs() < 1e-14, "{a} vs {b}");
+    }
+}
