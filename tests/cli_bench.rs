@@ -24,6 +24,8 @@ fn bench_writes_consistent_figures() {
         "--max-triangles",
         "256",
         "--no-reference",
+        "--half-size",
+        "32x24",
         "--json",
         json.to_str().unwrap(),
     ]);
@@ -31,9 +33,27 @@ fn bench_writes_consistent_figures() {
     assert!(out.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
     assert!(stdout.contains("ltc/exact"), "prints the cost ratios: {stdout}");
     let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
-    let rows = doc["rows"].as_array().unwrap();
+    let all_rows = doc["rows"].as_array().unwrap();
+    let (rows, half): (Vec<_>, Vec<_>) = all_rows.iter().cloned().partition(|r| r["indirect_scale"] == 1.0);
     // default, cornell-glossy, synthetic-64, synthetic-256; ltc, taylor, exact; uncut and cut.
     assert_eq!(rows.len(), 4 * 3 * 2, "{rows:#?}");
+    // Half resolution on the two real scenes (at 32x24, as asked by --half-size), cut and uncut.
+    assert_eq!(half.len(), 2 * 3 * 2, "{half:#?}");
+    for h in &half {
+        assert_eq!(h["indirect_scale"], 0.5);
+        assert!(h["scene"] == "default" || h["scene"] == "cornell-glossy", "{h}");
+        let full = rows
+            .iter()
+            .find(|r| r["scene"] == h["scene"] && r["mode"] == h["mode"] && r["culled"] == h["culled"])
+            .unwrap();
+        let quarter = (16.0 * 12.0) / (32.0 * 24.0);
+        let (he, fe) =
+            (h["pixel_triangle_evaluations"].as_f64().unwrap(), full["pixel_triangle_evaluations"].as_f64().unwrap());
+        assert!((he - quarter * fe).abs() <= 1e-9 * fe, "a quarter of the pixels shaded: {h}");
+        let err = h["relative_rmse_vs_unculled"].as_f64().unwrap();
+        assert!(err > 0.0 && err < 0.5, "half against full resolution at 32x24: {err} in {h}");
+        assert!(h["ms_per_frame"].as_f64().unwrap() > 0.0, "{h}");
+    }
     for pair in rows.chunks(2) {
         let (full, culled) = (&pair[0], &pair[1]);
         assert_eq!(full["culled"], false);
@@ -69,6 +89,7 @@ fn bench_refuses_bad_arguments() {
         // The quick profile checks its budget like the full one, before measuring anything.
         (vec!["bench", "--quick", "--cull", "NaN", "--json", j], "--cull"),
         (vec!["bench", "--quick=yes", "--json", j], "--quick"),
+        (vec!["bench", "--half-size", "big", "--json", j], "--half-size"),
     ] {
         let out = sgltc(&args);
         let stderr = String::from_utf8_lossy(&out.stderr);

@@ -22,8 +22,8 @@ use std::time::Duration;
 /// Default budget ε of the benchmark's cut (`Settings::cull`).
 pub const CULL_EPSILON: f32 = 1e-3;
 const COUNTS: [u32; 6] = [64, 256, 1024, 4096, 16384, 65536];
-/// Smallest image half-resolution indirect is measured at.
-const HALF_MIN_SIZE: (u32, u32) = (320, 240);
+/// Smallest image half-resolution indirect is measured at, by default (`--half-size`).
+pub const HALF_MIN_SIZE: &str = "320x240";
 
 /// What `sgltc bench` measures.
 pub struct BenchArgs<'a> {
@@ -39,6 +39,8 @@ pub struct BenchArgs<'a> {
     /// Largest scene for which an uncut `exact` frame is rendered when `exact` is not among
     /// the modes (the error of the cut frames against it).
     pub exact_max_triangles: u32,
+    /// Smallest image half-resolution indirect is measured at (`WxH`).
+    pub half_size: &'a str,
 }
 
 #[derive(Clone)]
@@ -62,12 +64,25 @@ fn fail(e: impl std::fmt::Display) -> Failure {
 }
 
 pub fn run(args: BenchArgs) -> Result<(), Failure> {
-    let BenchArgs { json, frames, size, max_triangles, modes, cull, reference, json_stdout, exact_max_triangles } =
-        args;
+    let BenchArgs {
+        json,
+        frames,
+        size,
+        max_triangles,
+        modes,
+        cull,
+        reference,
+        json_stdout,
+        exact_max_triangles,
+        half_size,
+    } = args;
     if !(cull.is_finite() && (0.0..1.0).contains(&cull)) {
         return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {cull}")));
     }
     let (w, h) = parse_size(size)?;
+    let half_min = parse_size(half_size).map_err(|_| {
+        Failure::Input(format!("--half-size must be WIDTHxHEIGHT with both at least 1 (got {half_size:?})"))
+    })?;
     let frames = frames.max(1);
     super::render::check_writable(json)?;
     let plot_path = json.with_extension("png");
@@ -83,7 +98,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     }
     let mut rows = Vec::new();
     let counts: Vec<u32> = COUNTS.iter().copied().filter(|&n| n <= max_triangles).collect();
-    let studies = if w * h < HALF_MIN_SIZE.0 * HALF_MIN_SIZE.1 { 2 } else { 0 };
+    let studies = if w * h < half_min.0 * half_min.1 { 2 } else { 0 };
     let bar =
         Progress::new((sizes.len() * (counts.len() + 2 + studies) * modes.len()) as u64, "scene × mode measurements");
     for &(w, h) in &sizes {
@@ -96,9 +111,9 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             scenes.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7)));
         }
         // Half resolution on the real scenes (the synthetic field only measures the cut),
-        // at no less than HALF_MIN_SIZE: its error is that of pixels twice as large, and
+        // at no less than `half_min`: its error is that of pixels twice as large, and
         // grows as they coarsen.
-        let big_enough = w * h >= HALF_MIN_SIZE.0 * HALF_MIN_SIZE.1;
+        let big_enough = w * h >= half_min.0 * half_min.1;
         let mut studies = Vec::new();
         for (name, scene) in scenes {
             let real = !name.starts_with("synthetic");
@@ -110,7 +125,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         }
         for (name, scene) in studies {
             let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles, half: true };
-            rows.extend(bench_scene(&gpu, scene, &name, HALF_MIN_SIZE, &plan, &bar)?);
+            rows.extend(bench_scene(&gpu, scene, &name, half_min, &plan, &bar)?);
         }
     }
     bar.finish();

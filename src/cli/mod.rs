@@ -135,6 +135,10 @@ enum Command {
         /// Budget ε of the cut measurements
         #[arg(long, default_value_t = bench::CULL_EPSILON)]
         cull: f32,
+        /// Smallest image half-resolution indirect is measured at (its error is that of
+        /// pixels twice as large)
+        #[arg(long, default_value = bench::HALF_MIN_SIZE)]
+        half_size: String,
         /// Skip the reference's equal-error measurement
         #[arg(long)]
         no_reference: bool,
@@ -316,7 +320,7 @@ pub fn main() -> ExitCode {
             cull,
             indirect_scale,
         }),
-        Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference, quick } => {
+        Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference, quick, half_size } => {
             if modes.contains(&Mode::Reference) {
                 Err(Failure::Input("--modes takes ltc, taylor, best, exact (the reference is measured apart)".into()))
             } else if quick {
@@ -330,6 +334,7 @@ pub fn main() -> ExitCode {
                     reference: false,
                     json_stdout: true,
                     exact_max_triangles: 16384,
+                    half_size: &half_size,
                 })
             } else {
                 bench::run(bench::BenchArgs {
@@ -342,6 +347,7 @@ pub fn main() -> ExitCode {
                     reference: !no_reference,
                     json_stdout: false,
                     exact_max_triangles: u32::MAX,
+                    half_size: &half_size,
                 })
             }
         }

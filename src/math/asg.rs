@@ -29,7 +29,7 @@
 //! it passes nearest the axis. The same boundary form over the whole equator gives the lobe's
 //! total, `2 ∫₀^{π/2} φ₁(k(φ)) dφ` (`π φ₁(λ)` when λ = μ).
 
-use super::exact::adaptive;
+use super::exact::{adaptive, split_at_poles};
 use super::polygon::{clip_upper, oriented_directions};
 use glam::DVec3;
 use std::f64::consts::FRAC_PI_2;
@@ -156,15 +156,7 @@ impl Asg {
             let v = m * co + e * s;
             0.5 * nz * phi1(lambda * v.x * v.x + mu * v.y * v.y)
         };
-        let (lo, hi) = (tau_a, tau_a + len);
-        let mut cuts = vec![lo, hi];
-        for tp in [0.0, std::f64::consts::PI, -std::f64::consts::PI, 2.0 * std::f64::consts::PI] {
-            if tp > lo && tp < hi {
-                cuts.push(tp);
-            }
-        }
-        cuts.sort_by(|x, y| x.total_cmp(y));
-        cuts.windows(2).map(|w| adaptive(&f, w[0], w[1], tol, 0)).sum()
+        split_at_poles(&f, tau_a, tau_a + len, tol)
     }
 }
 

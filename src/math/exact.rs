@@ -84,8 +84,13 @@ fn arc_integral(a: DVec3, b: DVec3, tol: f64, kernel: impl Fn(f64, f64) -> f64 +
         let (z, rho2) = arc.at(tau);
         arc.nz * kernel(z, rho2)
     };
-    // Split where the arc is nearest a pole (τ = 0 or ±π), where the integrand peaks.
-    let (lo, hi) = (arc.tau_a, arc.tau_a + arc.len);
+    split_at_poles(&integrand, arc.tau_a, arc.tau_a + arc.len, tol)
+}
+
+/// `∫_lo^hi f(τ) dτ` over an arc parametrised from its circle's point nearest the lobe axis:
+/// split where it is nearest a pole (τ = 0 or ±π, where such integrands peak), each piece by
+/// [`adaptive`].
+pub(crate) fn split_at_poles(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> f64 {
     let mut cuts = vec![lo, hi];
     for tp in [0.0, std::f64::consts::PI, -std::f64::consts::PI, 2.0 * std::f64::consts::PI] {
         if tp > lo && tp < hi {
@@ -93,7 +98,7 @@ fn arc_integral(a: DVec3, b: DVec3, tol: f64, kernel: impl Fn(f64, f64) -> f64 +
         }
     }
     cuts.sort_by(|x, y| x.total_cmp(y));
-    cuts.windows(2).map(|w| adaptive(&integrand, w[0], w[1], tol, 0)).sum()
+    cuts.windows(2).map(|w| adaptive(f, w[0], w[1], tol, 0)).sum()
 }
 
 /// A great arc in the parametrisation of `arc_integral`.
