@@ -99,3 +99,33 @@ fn bad_input_is_named_and_rejected() {
     fails_with(&["--method", "magic"], "[]", "invalid value 'magic' for '--method");
     fails_with(&["--input", "/no/such/file.json"], "", "cannot read /no/such/file.json");
 }
+
+#[test]
+fn asg_cases_integrate_exactly_on_the_cpu() {
+    // The plane z = 1 as a huge square holds all but 1e-12 of an isotropic lobe (π φ₁(λ));
+    // the same square tilted so that only its half z > 0 faces the lobe, and an anisotropic
+    // lobe over a small quad, whose tangent need be neither unit nor across the axis.
+    let cases = r#"[
+      {"lambda": 8, "mu": 8, "axis": [0, 0, 1], "tangent": [1, 0, 0],
+       "vertices": [[-1e6, -1e6, 1], [1e6, -1e6, 1], [1e6, 1e6, 1], [-1e6, 1e6, 1]]},
+      {"lambda": 40, "mu": 8, "axis": [0, 0, 3], "tangent": [2, 0, 5],
+       "vertices": [[-0.1, -0.1, 1], [0.1, -0.1, 1], [0.1, 0.1, 1], [-0.1, 0.1, 1]]},
+      {"lambda": 8, "mu": 40, "axis": [0, 0, 1], "tangent": [0, 1, 0],
+       "vertices": [[-0.1, -0.1, 1], [0.1, -0.1, 1], [0.1, 0.1, 1], [-0.1, 0.1, 1]]}
+    ]"#;
+    let v = numbers(&integrate(&["--lobe", "asg", "--method", "exact"], cases));
+    assert_eq!(v.len(), 3);
+    let whole = std::f64::consts::PI * (1.0 - (-8f64).exp()) / 8.0;
+    assert!((v[0] / whole - 1.0).abs() < 1e-9, "{} vs {whole}", v[0]);
+    // The third is the second with λ and μ given the other way round and the tangent turned
+    // a quarter: the same lobe.
+    assert!(v[1] > 0.0 && (v[1] - v[2]).abs() < 1e-14, "{v:?}");
+    fails_with(&["--lobe", "asg", "--method", "best"], "[]", "--method exact only");
+    fails_with(
+        &["--lobe", "asg", "--method", "exact"],
+        r#"[{"lambda": 4, "axis": [0, 0, 1], "vertices": []}]"#,
+        "case 0: missing field \"mu\"",
+    );
+    let parallel = r#"[{"lambda": 4, "mu": 2, "axis": [0, 0, 1], "tangent": [0, 0, -2], "vertices": [[0, 0, 1], [1, 0, 1], [0, 1, 1]]}]"#;
+    fails_with(&["--lobe", "asg", "--method", "exact"], parallel, "case 0: the tangent");
+}

@@ -5,7 +5,8 @@
 //!   axes of any length, and polygons from a sliver near the axis to a huge one near the
 //!   horizon, at distances from 1e-6 to 1e6;
 //! - invalid input through the command line: exit code 2, nothing on stdout, the first bad
-//!   case's index on stderr, never a panic.
+//!   case's index on stderr, never a panic; the same for ASG cases (`--lobe asg`), whose
+//!   accepted values are finite and within [0, the ASG's total].
 //!
 //! Counts: `SGLTC_FUZZ_CASES` valid cases (default 4096) and `SGLTC_FUZZ_RUNS` command-line
 //! runs (default 48). The maintainers' long run, `SGLTC_FUZZ_CASES=100000 SGLTC_FUZZ_RUNS=2000
@@ -230,28 +231,8 @@ fn invalid_input_is_rejected_with_its_case_index() {
         .run(&strategy, |cases| {
             let text = format!("[{}]", cases.iter().map(|(t, _)| t.as_str()).collect::<Vec<_>>().join(", "));
             let first_bad = cases.iter().position(|(_, valid)| !valid);
-            let (code, stdout, stderr) = run("cpu", &text);
-            prop_assert!(!stderr.contains("panicked"), "{stderr}");
-            match first_bad {
-                Some(i) => {
-                    rejected.set(rejected.get() + 1);
-                    prop_assert_eq!(code, Some(2), "{} for {}", stderr, text);
-                    prop_assert!(stdout.is_empty(), "printed {} for {}", stdout, text);
-                    prop_assert!(
-                        stderr.contains(&format!("case {i}")),
-                        "{} should name case {} of {}",
-                        stderr,
-                        i,
-                        text
-                    );
-                }
-                None => {
-                    prop_assert_eq!(code, Some(0), "{} for {}", stderr, text);
-                    let v: Vec<f64> =
-                        serde_json::from_str(&stdout).map_err(|e| TestCaseError::fail(format!("{e}: {stdout}")))?;
-                    prop_assert_eq!(v.len(), cases.len());
-                    prop_assert!(v.iter().all(|x| x.is_finite()), "{}", stdout);
-                }
+            if expect_outcome(first_bad, cases.len(), &text, run("cpu", &text))?.is_none() {
+                rejected.set(rejected.get() + 1);
             }
             Ok(())
         })
@@ -266,10 +247,146 @@ fn invalid_input_is_rejected_with_its_case_index() {
     }
 }
 
+/// One ASG case as JSON text (an SG case's fields plus `mu` and `tangent`), or something
+/// invalid in its place, and whether it is valid — decided apart from the CLI: a valid SG
+/// case, μ in [1e-9, 1e100] and at least 1e-6 of λ (or λ of μ), a finite tangent clearly not
+/// parallel to the axis.
+fn asg_case_text() -> impl Strategy<Value = (String, bool)> {
+    let mu = prop_oneof![
+        4 => log_uniform(1e-2, 1e4).prop_map(|x| format!("{x:e}")),
+        1 => Just("0".to_string()),
+        1 => Just("NaN".to_string()),
+        1 => Just("1e-30".to_string()),
+        1 => Just("\"2\"".to_string()),
+    ];
+    let tangent = prop_oneof![
+        4 => (-2.0f64..2.0, -2.0f64..2.0, -2.0f64..2.0).prop_map(|(a, b, c)| format!("[{a}, {b}, {c}]")),
+        1 => Just("axis".to_string()),
+        1 => Just("[0, 0, 0]".to_string()),
+        1 => Just("[1, 2]".to_string()),
+    ];
+    let p3 = || (-2.0f64..2.0, -2.0f64..2.0, -2.0f64..2.0).prop_map(|(a, b, c)| format!("[{a}, {b}, {c}]"));
+    let clean = (log_uniform(0.5, 1e4), log_uniform(1e-2, 1.0), p3(), p3(), proptest::collection::vec(p3(), 3..6))
+        .prop_map(|(l, ratio, axis, tangent, verts)| {
+            format!(
+                r#"{{"lambda": {l:e}, "axis": {axis}, "vertices": [{}], "mu": {:e}, "tangent": {tangent}}}"#,
+                verts.join(", "),
+                l * ratio
+            )
+        })
+        .prop_map(|text| {
+            let valid = asg_parses_as_valid(&text);
+            (text, valid)
+        });
+    let mutated = (case_text(), mu, tangent, 0u8..12).prop_map(|((sg, _), mu, tangent, drop)| {
+        let Ok(serde_json::Value::Object(mut o)) = serde_json::from_str::<serde_json::Value>(&sg) else {
+            return (sg, false);
+        };
+        let axis = o.get("axis").cloned().unwrap_or(serde_json::Value::Null);
+        let tangent = if tangent == "axis" { axis.to_string() } else { tangent };
+        let mut text = serde_json::Value::Object(o.clone()).to_string();
+        text.pop();
+        let sep = if o.is_empty() { "" } else { ", " };
+        let text = match drop {
+            0 => format!("{text}{sep}\"tangent\": {tangent}}}"),
+            1 => format!("{text}{sep}\"mu\": {mu}}}"),
+            _ => format!("{text}{sep}\"mu\": {mu}, \"tangent\": {tangent}}}"),
+        };
+        o.clear();
+        let valid = asg_parses_as_valid(&text);
+        (text, valid)
+    });
+    prop_oneof![3 => clean, 1 => mutated]
+}
+
+fn asg_parses_as_valid(text: &str) -> bool {
+    if !parses_as_valid(text) {
+        return false;
+    }
+    let v: serde_json::Value = serde_json::from_str(text).unwrap();
+    let vec3 = |v: &serde_json::Value| -> Option<DVec3> {
+        let a = v.as_array()?;
+        (a.len() == 3).then_some(())?;
+        let f = |i: usize| a[i].as_f64().filter(|x| x.is_finite());
+        Some(DVec3::new(f(0)?, f(1)?, f(2)?))
+    };
+    let (Some(l), Some(mu)) = (v["lambda"].as_f64(), v.get("mu").and_then(|m| m.as_f64())) else { return false };
+    let (Some(axis), Some(t)) = (vec3(&v["axis"]), v.get("tangent").and_then(vec3)) else { return false };
+    let sine = t.normalize_or_zero().cross(axis.normalize()).length();
+    (1e-9..=1e100).contains(&mu) && mu.min(l) >= 1e-6 * mu.max(l) && sine > 1e-6
+}
+
+#[test]
+fn asg_input_is_validated_with_its_case_index() {
+    use sgltc::math::asg::Asg;
+    let runs = count("SGLTC_FUZZ_RUNS", 48);
+    let strategy = proptest::collection::vec(asg_case_text(), 1..4);
+    let (rejected, accepted) = (std::cell::Cell::new(0u32), std::cell::Cell::new(0u32));
+    runner(runs, 23)
+        .run(&strategy, |cases| {
+            let text = format!("[{}]", cases.iter().map(|(t, _)| t.as_str()).collect::<Vec<_>>().join(", "));
+            let first_bad = cases.iter().position(|(_, valid)| !valid);
+            match expect_outcome(first_bad, cases.len(), &text, run_with(&["--lobe", "asg"], "cpu", &text))? {
+                None => rejected.set(rejected.get() + 1),
+                Some(v) => {
+                    accepted.set(accepted.get() + 1);
+                    for ((t, _), x) in cases.iter().zip(&v) {
+                        let c: serde_json::Value = serde_json::from_str(t).unwrap();
+                        let d = |k: &str| {
+                            DVec3::new(c[k][0].as_f64().unwrap(), c[k][1].as_f64().unwrap(), c[k][2].as_f64().unwrap())
+                        };
+                        let (l, mu) = (c["lambda"].as_f64().unwrap(), c["mu"].as_f64().unwrap());
+                        let total = Asg::new(d("axis"), d("tangent"), l, mu).unwrap().total();
+                        prop_assert!(*x >= 0.0 && *x <= total * (1.0 + 1e-9), "{x} of {total} for {t}");
+                    }
+                }
+            }
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (rejected, accepted) = (rejected.get(), accepted.get());
+    assert!(
+        rejected * 4 >= runs && accepted * 8 >= runs,
+        "{rejected} rejected, {accepted} accepted of {runs}: the generator is lopsided"
+    );
+    // Only the exact integral on the CPU exists for ASGs: the others are refused by name.
+    let one = r#"[{"lambda": 40, "mu": 8, "axis": [0, 0, 1], "tangent": [1, 0, 0], "vertices": [[0, 0, 1], [1, 0, 1], [0, 1, 1]]}]"#;
+    let (code, _, stderr) = run_with(&["--lobe", "asg"], "gpu", one);
+    assert!(code == Some(2) && stderr.contains("GPU"), "{stderr}");
+}
+
+/// What a run of `text` (`n` cases) must do: refuse the first bad case by its index — exit 2,
+/// nothing on stdout — or print one finite value per case, which it returns. Never panic.
+fn expect_outcome(
+    first_bad: Option<usize>,
+    n: usize,
+    text: &str,
+    (code, stdout, stderr): (Option<i32>, String, String),
+) -> Result<Option<Vec<f64>>, TestCaseError> {
+    prop_assert!(!stderr.contains("panicked"), "{stderr}");
+    if let Some(i) = first_bad {
+        prop_assert_eq!(code, Some(2), "{} for {}", stderr, text);
+        prop_assert!(stdout.is_empty(), "printed {} for {}", stdout, text);
+        prop_assert!(stderr.contains(&format!("case {i}")), "{} should name case {} of {}", stderr, i, text);
+        return Ok(None);
+    }
+    prop_assert_eq!(code, Some(0), "{} for {}", stderr, text);
+    let v: Vec<f64> = serde_json::from_str(&stdout).map_err(|e| TestCaseError::fail(format!("{e}: {stdout}")))?;
+    prop_assert_eq!(v.len(), n);
+    prop_assert!(v.iter().all(|x| x.is_finite()), "{}", stdout);
+    Ok(Some(v))
+}
+
 fn run(backend: &str, stdin: &str) -> (Option<i32>, String, String) {
+    run_with(&[], backend, stdin)
+}
+
+/// `sgltc integrate --method exact --backend BACKEND EXTRA...` with `stdin`.
+fn run_with(extra: &[&str], backend: &str, stdin: &str) -> (Option<i32>, String, String) {
     use std::io::Write;
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_sgltc"))
         .args(["integrate", "--method", "exact", "--backend", backend])
+        .args(extra)
         .env("XDG_RUNTIME_DIR", std::env::temp_dir())
         .stdin(std::process::Stdio::piped())
         .stdout(std::process::Stdio::piped())

@@ -5,13 +5,30 @@ use super::{Backend, Failure};
 use glam::DVec3;
 use sgltc::gpu::batch::BatchIntegrator;
 use sgltc::gpu::Gpu;
-use sgltc::math::method::{integrate, Method};
+use sgltc::math::asg::{Asg, AsgError};
+use sgltc::math::method::{integrate, Method, MAX_LAMBDA, MIN_LAMBDA};
 use sgltc::math::polygon::Case;
 use sgltc::math::sg_table::SgTable;
 use std::io::Read;
 use std::path::Path;
 
-pub fn run(method: Method, backend: Backend, input: Option<&Path>) -> Result<(), Failure> {
+/// The lobe the cases integrate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Lobe {
+    /// `exp(λ(μ·ω − 1))`.
+    Sg,
+    /// An anisotropic SG, `max(ω·z, 0) exp(−λ(ω·x)² − μ(ω·y)²)` (`src/math/asg.rs`).
+    Asg,
+}
+
+/// Smallest μ/λ an ASG case may have: sharper ridges than this are beyond the boundary
+/// quadrature's resolution.
+pub const ASG_MIN_RATIO: f64 = 1e-6;
+
+pub fn run(method: Method, backend: Backend, input: Option<&Path>, lobe: Lobe) -> Result<(), Failure> {
+    if lobe == Lobe::Asg {
+        return run_asg(method, backend, input);
+    }
     let gpu = backend == Backend::Gpu;
     let text = read_input(input)?;
     let cases = parse_cases(&text)?;
@@ -28,6 +45,23 @@ pub fn run(method: Method, backend: Backend, input: Option<&Path>) -> Result<(),
         cases.iter().map(|c| integrate(method, c, &table)).collect()
     };
     let out: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
+    println!("[{}]", out.join(", "));
+    Ok(())
+}
+
+/// ASG cases: only the exact integral, on the CPU, exists so far.
+fn run_asg(method: Method, backend: Backend, input: Option<&Path>) -> Result<(), Failure> {
+    if method != Method::Exact {
+        return Err(Failure::Input(
+            "--lobe asg takes --method exact only: the fitted LTC and best for ASGs are not built yet".into(),
+        ));
+    }
+    if backend == Backend::Gpu {
+        return Err(Failure::Input("--lobe asg has no GPU integrator yet: use --backend cpu".into()));
+    }
+    let text = read_input(input)?;
+    let cases = parse_all(&text, parse_asg_case)?;
+    let out: Vec<String> = cases.iter().map(|(asg, vertices)| format!("{}", asg.polygon_integral(vertices))).collect();
     println!("[{}]", out.join(", "));
     Ok(())
 }
@@ -84,6 +118,12 @@ fn read_input(input: Option<&Path>) -> Result<String, Failure> {
 
 /// Parses and validates every case; all problems are reported, each with its case index.
 pub fn parse_cases(text: &str) -> Result<Vec<Case>, Failure> {
+    parse_all(text, parse_case)
+}
+
+/// Every case of the JSON array `text` through `parse`; all problems reported, each with its
+/// case index.
+fn parse_all<T>(text: &str, parse: impl Fn(&Value) -> Result<T, CaseInputError>) -> Result<Vec<T>, Failure> {
     let doc = json::parse(text).map_err(|e| Failure::Input(e.to_string()))?;
     let Value::Array(items) = doc else {
         return Err(Failure::Input(format!("input must be a JSON array of cases, not {}", doc.kind())));
@@ -91,7 +131,7 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>, Failure> {
     let mut cases = Vec::with_capacity(items.len());
     let mut errors = Vec::new();
     for (i, item) in items.iter().enumerate() {
-        match parse_case(item) {
+        match parse(item) {
             Ok(c) => cases.push(c),
             Err(e) => errors.push(format!("case {i}: {e}")),
         }
@@ -111,6 +151,9 @@ enum CaseInputError {
     /// Well-formed, but not a valid integration case.
     #[error(transparent)]
     Case(#[from] sgltc::math::polygon::CaseError),
+    /// Well-formed, but not a valid ASG.
+    #[error(transparent)]
+    Asg(#[from] AsgError),
 }
 
 fn shape(msg: String) -> CaseInputError {
@@ -148,4 +191,31 @@ fn parse_case(item: &Value) -> Result<Case, CaseInputError> {
         other => return Err(shape(format!("vertices must be an array of [x, y, z], not {}", other.kind()))),
     };
     Ok(Case::new(lambda, axis, vertices)?)
+}
+
+/// `{"lambda", "mu", "axis", "tangent", "vertices"}`: the axis, λ and the vertices checked as
+/// for an SG case, μ in the same range and at least `ASG_MIN_RATIO` λ, the tangent projected
+/// across the axis (an error when parallel to it).
+fn parse_asg_case(item: &Value) -> Result<(Asg, Vec<DVec3>), CaseInputError> {
+    if !matches!(item, Value::Object(_)) {
+        return Err(shape(format!(
+            "must be an object with lambda, mu, axis, tangent and vertices, not {}",
+            item.kind()
+        )));
+    }
+    let field = |k: &str| item.get(k).ok_or_else(|| shape(format!("missing field \"{k}\"")));
+    let mu = number(field("mu")?, "mu")?;
+    let tangent = vec3(field("tangent")?, "tangent")?;
+    let case = parse_case(item)?;
+    if !(MIN_LAMBDA..=MAX_LAMBDA).contains(&mu) {
+        return Err(shape(format!("mu must be in [{MIN_LAMBDA:e}, {MAX_LAMBDA:e}], got {mu}")));
+    }
+    let (lo, hi) = (mu.min(case.lambda), mu.max(case.lambda));
+    if lo < ASG_MIN_RATIO * hi {
+        return Err(shape(format!(
+            "the smaller sharpness must be at least {ASG_MIN_RATIO:e} of the larger, got lambda {} and mu {mu}",
+            case.lambda
+        )));
+    }
+    Ok((Asg::new(case.axis, tangent, case.lambda, mu)?, case.vertices))
 }

@@ -48,6 +48,10 @@ enum Command {
         /// Input file; standard input when absent
         #[arg(long)]
         input: Option<PathBuf>,
+        /// sg, or asg (anisotropic: {"lambda", "mu", "axis", "tangent", "vertices"}; exact on
+        /// the CPU only so far)
+        #[arg(long, value_enum, default_value_t = integrate::Lobe::Sg)]
+        lobe: integrate::Lobe,
     },
     /// Accuracy and cost of every method on random triangles, per λ band
     BenchAccuracy {
@@ -272,7 +276,7 @@ impl From<sgltc::plot::PlotError> for Failure {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Integrate { method, backend, input } => integrate::run(method, backend, input.as_deref()),
+        Command::Integrate { method, backend, input, lobe } => integrate::run(method, backend, input.as_deref(), lobe),
         Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
             bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
         }

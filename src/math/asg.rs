@@ -128,10 +128,14 @@ impl Asg {
         if upper.len() < 3 {
             return 0.0;
         }
-        let tol = 1e-14 * self.total();
+        let total = self.total();
         let n = upper.len();
-        let sum: f64 = (0..n).map(|i| self.arc_integral(upper[i], upper[(i + 1) % n], tol)).sum();
-        sum.max(0.0)
+        let sum: f64 = (0..n).map(|i| self.arc_integral(upper[i], upper[(i + 1) % n], 1e-14 * total)).sum();
+        // A simple polygon gives a value in [0, total] to rounding; vertices that are not a
+        // simple polygon (it crosses itself, or is not planar and winds twice) count some
+        // directions twice or negatively, so, as for SGs (`method::integrate`), the result
+        // is kept within what a part of the sphere can hold.
+        sum.clamp(0.0, total)
     }
 
     /// `∫ (n_z / 2) φ₁(λx² + μy²) dt` along the great arc from local `a` to local `b`,
