@@ -25,16 +25,17 @@ fn indirect_at(s: Surface, px: vec2i) -> vec3f {
     var weight = 0.0;
     var fallback = vec3f(0.0);
     var fallback_rank = -1e9;
+    let here = upsample_texel(px);
     for (var k = 0u; k < 4u; k++) {
         let corner = vec2u(k & 1u, k >> 1u);
         let grid = min(base + corner, last);
-        let sample = vec2i(grid * step);
         let bilinear = select(1.0 - f.x, f.x, corner.x == 1u) * select(1.0 - f.y, f.y, corner.y == 1u);
         let value = indirect_sum[indirect_index(grid)].rgb;
-        let w = bilinear * upsample_similarity(px, sample);
+        let alike = upsample_compare(here, upsample_texel(vec2i(grid * step)));
+        let w = bilinear * alike.x;
         sum += w * value;
         weight += w;
-        let rank = upsample_rank(px, sample) + bilinear;
+        let rank = alike.y + bilinear;
         if (rank > fallback_rank) {
             fallback_rank = rank;
             fallback = value;

@@ -8,7 +8,7 @@
 // close, and the shaded point near the pixel's tangent plane. At step 1 every pixel is its
 // own sample and nothing is blended.
 
-// Cosine exponent of the normal weight: 0.5 at 19° apart.
+// Cosine exponent of the normal weight: 0.5 at 17° apart.
 const UPSAMPLE_NORMAL_POWER: f32 = 16.0;
 // Distance from the pixel's tangent plane, as a fraction of the pixel's distance to the eye,
 // at which the plane weight is 1/e.
@@ -21,29 +21,30 @@ fn indirect_index(grid: vec2u) -> u32 {
     return grid.y * columns + grid.x;
 }
 
-// How well the shaded pixel `sample` stands in for pixel `px`: in [0, 1], 0 for the
-// background or another material.
-fn upsample_similarity(px: vec2i, sample: vec2i) -> f32 {
-    let p = textureLoad(gbuffer_position, px, 0);
-    let q = textureLoad(gbuffer_position, sample, 0);
-    if (q.w < 0.0 || q.w != p.w) {
-        return 0.0;
-    }
-    let n = textureLoad(gbuffer_normal, px, 0).xyz;
-    let m = textureLoad(gbuffer_normal, sample, 0).xyz;
-    let facing = pow(max(dot(n, m), 0.0), UPSAMPLE_NORMAL_POWER);
-    let off_plane = abs(dot(n, q.xyz - p.xyz)) / (UPSAMPLE_PLANE_TOLERANCE * length(frame.eye - p.xyz));
-    return facing * exp(-off_plane * off_plane);
+// A pixel's G-buffer as the upsampling compares it: world position and material index
+// (negative: background), shading normal.
+struct UpsampleTexel {
+    position: vec4f,
+    normal: vec3f,
 }
 
-// Which of two shaded pixels to fall back on when none is alike: a sample on the same
-// material first, then the closer normal; the background never.
-fn upsample_rank(px: vec2i, sample: vec2i) -> f32 {
-    let p = textureLoad(gbuffer_position, px, 0);
-    let q = textureLoad(gbuffer_position, sample, 0);
-    if (q.w < 0.0) {
-        return -10.0;
+fn upsample_texel(px: vec2i) -> UpsampleTexel {
+    return UpsampleTexel(textureLoad(gbuffer_position, px, 0), textureLoad(gbuffer_normal, px, 0).xyz);
+}
+
+// How well shaded pixel q stands in for pixel p: x, the weight in [0, 1] — 0 for the
+// background or another material; y, the rank to fall back on when no weight is left — a
+// sample on the same material first, then the closer normal, the background never.
+fn upsample_compare(p: UpsampleTexel, q: UpsampleTexel) -> vec2f {
+    if (q.position.w < 0.0) {
+        return vec2f(0.0, -10.0);
     }
-    let facing = dot(textureLoad(gbuffer_normal, px, 0).xyz, textureLoad(gbuffer_normal, sample, 0).xyz);
-    return select(0.0, 2.0, q.w == p.w) + facing;
+    let facing = dot(p.normal, q.normal);
+    let rank = select(0.0, 2.0, q.position.w == p.position.w) + facing;
+    if (q.position.w != p.position.w) {
+        return vec2f(0.0, rank);
+    }
+    let off_plane = abs(dot(p.normal, q.position.xyz - p.position.xyz))
+        / (UPSAMPLE_PLANE_TOLERANCE * length(frame.eye - p.position.xyz));
+    return vec2f(pow(max(facing, 0.0), UPSAMPLE_NORMAL_POWER) * exp(-off_plane * off_plane), rank);
 }

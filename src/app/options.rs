@@ -195,7 +195,7 @@ impl ViewerOptions {
         o.exposure = page.exposure.unwrap_or(o.exposure);
         o.cull = page.cull.or(o.cull);
         if let Some(x) = page.indirect_scale {
-            o.indirect_scale = crate::render::IndirectScale::parse(&x.to_string()).ok_or_else(|| AppError::Option {
+            o.indirect_scale = crate::render::IndirectScale::from_value(x.into()).ok_or_else(|| AppError::Option {
                 option: "indirect_scale",
                 problem: format!("must be 1 or 0.5, got {x}"),
             })?;

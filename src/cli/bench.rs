@@ -98,9 +98,13 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     }
     let mut rows = Vec::new();
     let counts: Vec<u32> = COUNTS.iter().copied().filter(|&n| n <= max_triangles).collect();
-    let studies = if w * h < half_min.0 * half_min.1 { 2 } else { 0 };
+    // Half resolution on the real scenes (the synthetic field only measures the cut), at no
+    // less than `half_min`: its error is that of pixels twice as large, and grows as they
+    // coarsen. Smaller images measure it apart, at `half_min`.
+    let big_enough = w * h >= half_min.0 * half_min.1;
+    let apart = if big_enough { 0 } else { 2 };
     let bar =
-        Progress::new((sizes.len() * (counts.len() + 2 + studies) * modes.len()) as u64, "scene × mode measurements");
+        Progress::new((sizes.len() * (counts.len() + 2 + apart) * modes.len()) as u64, "scene × mode measurements");
     for &(w, h) in &sizes {
         let cornell = super::render::load_scene(Some(Path::new("assets/cornell/glossy.json"))).or_else(|_| {
             super::render::load_scene(Some(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/cornell/glossy.json")))
@@ -110,10 +114,6 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         for &n in &counts {
             scenes.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7)));
         }
-        // Half resolution on the real scenes (the synthetic field only measures the cut),
-        // at no less than `half_min`: its error is that of pixels twice as large, and
-        // grows as they coarsen.
-        let big_enough = w * h >= half_min.0 * half_min.1;
         let mut studies = Vec::new();
         for (name, scene) in scenes {
             let real = !name.starts_with("synthetic");

@@ -141,7 +141,12 @@ pub enum IndirectScale {
 impl IndirectScale {
     /// `1` or `0.5`, as the command line writes it.
     pub fn parse(s: &str) -> Option<IndirectScale> {
-        match s.trim().parse::<f64>().ok()? {
+        IndirectScale::from_value(s.trim().parse().ok()?)
+    }
+
+    /// The scale of value 1 or 0.5 (as the page's options give it); none for any other.
+    pub fn from_value(x: f64) -> Option<IndirectScale> {
+        match x {
             1.0 => Some(IndirectScale::Full),
             0.5 => Some(IndirectScale::Half),
             _ => None,
