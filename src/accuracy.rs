@@ -2,6 +2,7 @@
 //!
 //! A deterministic generator (SplitMix64), so every run sees the same triangles.
 
+use crate::math::asg::Asg;
 use crate::math::frame;
 use crate::math::polygon::Case;
 use glam::DVec3;
@@ -95,6 +96,52 @@ pub fn band_cases(seed: u64, band: (f64, f64), count: usize) -> Vec<Case> {
         .map(|_| {
             let lambda = rng.log_uniform(band.0, band.1);
             random_triangle(&mut rng, lambda)
+        })
+        .collect()
+}
+
+/// The anisotropy bands `bench-accuracy --lobe asg` reports, in μ/λ (the last closed).
+pub const ASG_RATIO_BANDS: [(f64, f64); 3] = [(0.05, 0.2), (0.2, 0.5), (0.5, 1.0)];
+
+/// A random triangle for an ASG of sharpness λ along a random tangent and μ across it, with
+/// a random axis: as [`random_triangle`], on the lobe's scales `1/√λ` and `1/√μ` (centred
+/// within a few widths of the axis along each, sized 0.2–3 of their geometric mean; one in
+/// seven large and anywhere).
+pub fn random_asg_triangle(rng: &mut Rng, lambda: f64, mu: f64) -> (Asg, Vec<DVec3>) {
+    let axis = rng.unit_vector();
+    let (t, b) = frame::basis(axis);
+    let phi = rng.range(0.0, 2.0 * PI);
+    let tangent = t * phi.cos() + b * phi.sin() + axis * rng.range(-1.0, 1.0);
+    let asg = Asg::new(axis * rng.log_uniform(0.5, 2.0), tangent, lambda, mu).expect("generated lobes are valid");
+    let to_world = |v: DVec3| asg.x * v.x + asg.y * v.y + asg.z * v.z;
+    let (wx, wy) = ((1.0 / lambda.sqrt()).min(1.5), (1.0 / mu.sqrt()).min(1.5));
+    let (centre, radius) = if rng.uniform() < 1.0 / 7.0 {
+        (rng.unit_vector(), rng.range(0.3, 1.4))
+    } else {
+        let (x, y) = (1.5 * wx * rng.normal(), 1.5 * wy * rng.normal());
+        let c = DVec3::new(x.clamp(-3.0, 3.0), y.clamp(-3.0, 3.0), 1.0).normalize();
+        (c, ((wx * wy).sqrt() * rng.log_uniform(0.2, 3.0)).min(1.4))
+    };
+    let (ct, cb) = frame::basis(centre);
+    let vertices = (0..3)
+        .map(|_| {
+            let phi = rng.range(0.0, 2.0 * PI);
+            let r = radius.tan() * rng.range(0.5, 1.0);
+            let dir = (centre + (ct * phi.cos() + cb * phi.sin()) * r).normalize();
+            to_world(dir) * rng.log_uniform(0.1, 10.0)
+        })
+        .collect();
+    (asg, vertices)
+}
+
+/// `count` ASG cases for a λ band and an anisotropy band, both log-uniform.
+pub fn asg_band_cases(seed: u64, band: (f64, f64), ratio: (f64, f64), count: usize) -> Vec<(Asg, Vec<DVec3>)> {
+    let mut rng = Rng::new(seed);
+    (0..count)
+        .map(|_| {
+            let lambda = rng.log_uniform(band.0, band.1);
+            let mu = lambda * rng.log_uniform(ratio.0, ratio.1);
+            random_asg_triangle(&mut rng, lambda, mu)
         })
         .collect()
 }

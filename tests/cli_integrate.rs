@@ -101,7 +101,7 @@ fn bad_input_is_named_and_rejected() {
 }
 
 #[test]
-fn asg_cases_integrate_exactly_on_the_cpu() {
+fn asg_cases_integrate_by_every_method() {
     // The plane z = 1 as a huge square holds all but 1e-12 of an isotropic lobe (π φ₁(λ));
     // the same square tilted so that only its half z > 0 faces the lobe, and an anisotropic
     // lobe over a small quad, whose tangent need be neither unit nor across the axis.
@@ -120,7 +120,28 @@ fn asg_cases_integrate_exactly_on_the_cpu() {
     // The third is the second with λ and μ given the other way round and the tangent turned
     // a quarter: the same lobe.
     assert!(v[1] > 0.0 && (v[1] - v[2]).abs() < 1e-14, "{v:?}");
-    fails_with(&["--lobe", "asg", "--method", "best"], "[]", "--method exact only");
+    // The fitted methods, on the CPU and the GPU, track it (to their accuracy, and to 1e-4
+    // of each other); out of the GPU's range, named.
+    let cpu_best = numbers(&integrate(&["--lobe", "asg", "--method", "best"], cases));
+    let cpu_ltc = numbers(&integrate(&["--lobe", "asg", "--method", "ltc"], cases));
+    let gpu_best = numbers(&integrate(&["--lobe", "asg", "--method", "best", "--backend", "gpu"], cases));
+    for i in 0..3 {
+        assert!((cpu_best[i] - v[i]).abs() < 0.01 * whole, "case {i}: best {} vs exact {}", cpu_best[i], v[i]);
+        assert!((cpu_ltc[i] - v[i]).abs() < 0.2 * whole, "case {i}: ltc {} vs exact {}", cpu_ltc[i], v[i]);
+        assert!(
+            (gpu_best[i] - cpu_best[i]).abs() < 1e-4 * whole,
+            "case {i}: GPU {} vs CPU {}",
+            gpu_best[i],
+            cpu_best[i]
+        );
+    }
+    let sharp = r#"[{"lambda": 1e7, "mu": 80, "axis": [0, 0, 1], "tangent": [1, 0, 0], "vertices": [[0, 0, 1], [1, 0, 1], [0, 1, 1]]}]"#;
+    fails_with(
+        &["--lobe", "asg", "--method", "best", "--backend", "gpu"],
+        sharp,
+        "case 0: lambda 1e7 and mu 8e1 must be in",
+    );
+    fails_with(&["--lobe", "asg", "--method", "exact", "--backend", "gpu"], "[]", "exact is CPU only");
     fails_with(
         &["--lobe", "asg", "--method", "exact"],
         r#"[{"lambda": 4, "axis": [0, 0, 1], "vertices": []}]"#,

@@ -320,13 +320,16 @@ fn asg_parses_as_valid(text: &str) -> bool {
 fn asg_input_is_validated_with_its_case_index() {
     use sgltc::math::asg::Asg;
     let runs = count("SGLTC_FUZZ_RUNS", 48);
-    let strategy = proptest::collection::vec(asg_case_text(), 1..4);
+    // Every method on the CPU, one per run in turn.
+    let strategy = (proptest::collection::vec(asg_case_text(), 1..4), 0usize..3);
     let (rejected, accepted) = (std::cell::Cell::new(0u32), std::cell::Cell::new(0u32));
     runner(runs, 23)
-        .run(&strategy, |cases| {
+        .run(&strategy, |(cases, method)| {
             let text = format!("[{}]", cases.iter().map(|(t, _)| t.as_str()).collect::<Vec<_>>().join(", "));
             let first_bad = cases.iter().position(|(_, valid)| !valid);
-            match expect_outcome(first_bad, cases.len(), &text, run_with(&["--lobe", "asg"], "cpu", &text))? {
+            let method = ["exact", "ltc", "best"][method];
+            let outcome = run_with(&["--lobe", "asg", "--method", method], "cpu", &text);
+            match expect_outcome(first_bad, cases.len(), &text, outcome)? {
                 None => rejected.set(rejected.get() + 1),
                 Some(v) => {
                     accepted.set(accepted.get() + 1);
@@ -349,10 +352,10 @@ fn asg_input_is_validated_with_its_case_index() {
         rejected * 4 >= runs && accepted * 8 >= runs,
         "{rejected} rejected, {accepted} accepted of {runs}: the generator is lopsided"
     );
-    // Only the exact integral on the CPU exists for ASGs: the others are refused by name.
+    // There is no GPU exact ASG integrator: refused by name, before any device is opened.
     let one = r#"[{"lambda": 40, "mu": 8, "axis": [0, 0, 1], "tangent": [1, 0, 0], "vertices": [[0, 0, 1], [1, 0, 1], [0, 1, 1]]}]"#;
     let (code, _, stderr) = run_with(&["--lobe", "asg"], "gpu", one);
-    assert!(code == Some(2) && stderr.contains("GPU"), "{stderr}");
+    assert!(code == Some(2) && stderr.contains("exact is CPU only"), "{stderr}");
 }
 
 /// What a run of `text` (`n` cases) must do: refuse the first bad case by its index — exit 2,
@@ -384,8 +387,11 @@ fn run(backend: &str, stdin: &str) -> (Option<i32>, String, String) {
 /// `sgltc integrate --method exact --backend BACKEND EXTRA...` with `stdin`.
 fn run_with(extra: &[&str], backend: &str, stdin: &str) -> (Option<i32>, String, String) {
     use std::io::Write;
+    // `--method exact` unless `extra` names a method.
+    let method: &[&str] = if extra.contains(&"--method") { &[] } else { &["--method", "exact"] };
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_sgltc"))
-        .args(["integrate", "--method", "exact", "--backend", backend])
+        .args(["integrate", "--backend", backend])
+        .args(method)
         .args(extra)
         .env("XDG_RUNTIME_DIR", std::env::temp_dir())
         .stdin(std::process::Stdio::piped())

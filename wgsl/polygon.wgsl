@@ -26,6 +26,12 @@ struct Polygon {
 // unit `axis`, counter-clockwise seen from outside the sphere; n = 0 when the polygon's
 // plane holds the shading point.
 fn polygon_local(world: ptr<function, Polygon>, axis: vec3f) -> Polygon {
+    return polygon_in_frame(world, frame_basis(axis));
+}
+
+// The same in the orthonormal frame whose columns are `basis` (an ASG's tangent, bitangent
+// and axis).
+fn polygon_in_frame(world: ptr<function, Polygon>, basis: mat3x3f) -> Polygon {
     var out: Polygon;
     out.n = 0u;
     // Σ det(u0, u_i - u0, u_{i+1} - u0): differences first, for tiny polygons. Its sign is
@@ -34,7 +40,7 @@ fn polygon_local(world: ptr<function, Polygon>, axis: vec3f) -> Polygon {
     let n = (*world).n;
     if (POLYGON_HOST_ORIENTED) {
         for (var i = 0u; i < n; i++) {
-            out.v[i] = frame_to_local(normalize((*world).v[i]), axis);
+            out.v[i] = normalize((*world).v[i]) * basis;
         }
         out.n = n;
         return out;
@@ -54,7 +60,7 @@ fn polygon_local(world: ptr<function, Polygon>, axis: vec3f) -> Polygon {
     let flip = volume < 0.0;
     for (var i = 0u; i < n; i++) {
         let j = select(i, n - 1u - i, flip);
-        out.v[i] = frame_to_local(normalize((*world).v[j]), axis);
+        out.v[i] = normalize((*world).v[j]) * basis;
     }
     out.n = n;
     return out;

@@ -8,6 +8,8 @@
 //!   over any region of the sphere;
 //! - [`report`]: the paper's metric and error figures for both.
 
+pub mod asg;
+pub mod asg_report;
 pub mod figures;
 pub mod ggx;
 pub mod lsq;

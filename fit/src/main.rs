@@ -1,16 +1,19 @@
-//! `sgltc-fit fit [--out FILE] [--ggx-out FILE]` writes the SG→LTC table and the GGX LTC
-//! table; `sgltc-fit report [--plots DIR] [--table FILE] [--ggx-table FILE]` prints one JSON
+//! `sgltc-fit fit [--out FILE] [--ggx-out FILE] [--asg-out FILE] [--only sg,ggx,asg]` writes
+//! the SG→LTC, GGX LTC and ASG→LTC tables (or the ones named); `sgltc-fit report [--plots DIR] [--table FILE] [--ggx-table FILE]` prints one JSON
 //! object of accuracy figures and writes the figures.
 
+use sgltc::math::asg_table::AsgTable;
 use sgltc::math::ggx_table::GgxTable;
 use sgltc::math::sg_table::SgTable;
 use sgltc::progress::Progress;
-use sgltc_fit::{ggx, paper, report, taylor};
+use sgltc_fit::{asg, asg_report, ggx, paper, report, taylor};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 const DEFAULT_TABLE: &str = "assets/sg_table.json";
 const DEFAULT_GGX_TABLE: &str = "assets/ggx_table.json";
+const DEFAULT_ASG_TABLE: &str = "assets/asg_table.json";
+const TABLES: [&str; 3] = ["sg", "ggx", "asg"];
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -33,32 +36,56 @@ fn flag(args: &[String], name: &str) -> Result<Option<String>, String> {
 fn run(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("fit") => {
-            let out = PathBuf::from(flag(args, "--out")?.unwrap_or_else(|| DEFAULT_TABLE.into()));
-            let bar = Progress::new(0, "λ samples");
-            let table = sgltc_fit::fit_table(|done, total| {
-                bar.set(done as u64, total as u64);
-                if done == 1 {
-                    bar.note(&format!("fit: {total} λ samples"));
-                }
-            });
-            bar.finish();
-            write_atomic(&out, table.to_json().as_bytes())?;
-            eprintln!("fit: wrote {}", out.display());
-            let ggx_out = PathBuf::from(flag(args, "--ggx-out")?.unwrap_or_else(|| DEFAULT_GGX_TABLE.into()));
-            let start = std::time::Instant::now();
-            let bar = Progress::new(0, "GGX roughness rows");
-            let ggx_table = ggx::fit_table(|done, total| {
-                bar.set(done as u64, total as u64);
-                if done % 8 == 0 || done == total {
-                    bar.note(&format!(
-                        "fit: {done}/{total} GGX roughness rows ({:.1} s)",
-                        start.elapsed().as_secs_f64()
-                    ));
-                }
-            });
-            bar.finish();
-            write_atomic(&ggx_out, ggx_table.to_json().as_bytes())?;
-            eprintln!("fit: wrote {} in {:.1} s", ggx_out.display(), start.elapsed().as_secs_f64());
+            let only = flag(args, "--only")?.unwrap_or_else(|| TABLES.join(","));
+            let only: Vec<&str> = only.split(',').map(str::trim).collect();
+            if let Some(bad) = only.iter().find(|t| !TABLES.contains(t)) {
+                return Err(format!("--only takes a list of {}, not {bad:?}", TABLES.join(", ")));
+            }
+            if only.contains(&"sg") {
+                let out = PathBuf::from(flag(args, "--out")?.unwrap_or_else(|| DEFAULT_TABLE.into()));
+                let bar = Progress::new(0, "λ samples");
+                let table = sgltc_fit::fit_table(|done, total| {
+                    bar.set(done as u64, total as u64);
+                    if done == 1 {
+                        bar.note(&format!("fit: {total} λ samples"));
+                    }
+                });
+                bar.finish();
+                write_atomic(&out, table.to_json().as_bytes())?;
+                eprintln!("fit: wrote {}", out.display());
+            }
+            if only.contains(&"ggx") {
+                let ggx_out = PathBuf::from(flag(args, "--ggx-out")?.unwrap_or_else(|| DEFAULT_GGX_TABLE.into()));
+                let start = std::time::Instant::now();
+                let bar = Progress::new(0, "GGX roughness rows");
+                let ggx_table = ggx::fit_table(|done, total| {
+                    bar.set(done as u64, total as u64);
+                    if done % 8 == 0 || done == total {
+                        bar.note(&format!(
+                            "fit: {done}/{total} GGX roughness rows ({:.1} s)",
+                            start.elapsed().as_secs_f64()
+                        ));
+                    }
+                });
+                bar.finish();
+                write_atomic(&ggx_out, ggx_table.to_json().as_bytes())?;
+                eprintln!("fit: wrote {} in {:.1} s", ggx_out.display(), start.elapsed().as_secs_f64());
+            }
+            if only.contains(&"asg") {
+                let asg_out = PathBuf::from(flag(args, "--asg-out")?.unwrap_or_else(|| DEFAULT_ASG_TABLE.into()));
+                let start = std::time::Instant::now();
+                eprintln!("fit: the ASG table's first column (μ/λ = 1/20), then its rows");
+                let bar = Progress::new(0, "ASG rows");
+                let table = asg::fit_table(|done, total| {
+                    bar.set(done as u64, total as u64);
+                    if done % 8 == 0 || done == total {
+                        bar.note(&format!("fit: {done}/{total} ASG rows ({:.1} s)", start.elapsed().as_secs_f64()));
+                    }
+                });
+                bar.finish();
+                write_atomic(&asg_out, table.to_json().as_bytes())?;
+                eprintln!("fit: wrote {} in {:.1} s", asg_out.display(), start.elapsed().as_secs_f64());
+            }
             Ok(())
         }
         Some("report") => {
@@ -71,13 +98,17 @@ fn run(args: &[String]) -> Result<(), String> {
             let text = std::fs::read_to_string(&ggx_path).map_err(|e| format!("cannot read table {ggx_path}: {e}"))?;
             let ggx_table = GgxTable::from_json(&text).map_err(|e| format!("{ggx_path}: {e}"))?;
             json["ggx"] = ggx_report(&ggx_table, plots.as_deref())?;
+            let asg_path = flag(args, "--asg-table")?.unwrap_or_else(|| DEFAULT_ASG_TABLE.into());
+            let text = std::fs::read_to_string(&asg_path).map_err(|e| format!("cannot read table {asg_path}: {e}"))?;
+            let asg_table = AsgTable::from_json(&text).map_err(|e| format!("{asg_path}: {e}"))?;
+            json["asg"] = asg_report(&asg_table, plots.as_deref())?;
             let json = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
             use std::io::Write;
             // A closed pipe (`| head`) is not an error worth a panic.
             let _ = writeln!(std::io::stdout(), "{json}");
             Ok(())
         }
-        _ => Err("usage: sgltc-fit fit [--out FILE] [--ggx-out FILE] | report [--table FILE] [--ggx-table FILE] \
+        _ => Err("usage: sgltc-fit fit [--out FILE] [--ggx-out FILE] [--asg-out FILE] [--only sg,ggx,asg] | report [--table FILE] [--ggx-table FILE] [--asg-table FILE] \
                   [--plots DIR]"
             .into()),
     }
@@ -144,6 +175,51 @@ fn ggx_report(table: &GgxTable, plots: Option<&std::path::Path>) -> Result<serde
         "leak_below_horizon_max": stat(&acc.leak, f64::max, 0.0),
         "n1_range": [stat(&n1, f64::min, f64::INFINITY), stat(&n1, f64::max, 0.0)],
         "plots": plot,
+    }))
+}
+
+/// The ASG table's figures: the worst region error of both fits at the cells and half-way
+/// between them (interpolated), the worst per anisotropy band over λ in [2, 1e4], and with
+/// `--plots`, `asg_worst_region_error.png` and `asg_profiles.png`.
+fn asg_report(table: &AsgTable, plots: Option<&std::path::Path>) -> Result<serde_json::Value, String> {
+    let cells = asg_report::error_grid(table, false);
+    let half = asg_report::error_grid(table, true);
+    let mut bands = Vec::new();
+    for band in sgltc::accuracy::ASG_RATIO_BANDS {
+        let mut row = serde_json::json!({"ratio": [band.0, band.1]});
+        for (name, grid) in [("at_cells", &cells), ("between_cells", &half)] {
+            let (p, p_at) = asg_report::worst_in(grid, &grid.paper, band);
+            let (b, b_at) = asg_report::worst_in(grid, &grid.best, band);
+            row[name] = serde_json::json!({
+                "paper": p, "paper_at": [p_at.0, p_at.1], "best": b, "best_at": [b_at.0, b_at.1],
+            });
+        }
+        bands.push(row);
+    }
+    let mut written = Vec::new();
+    if let Some(dir) = plots {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let figures = [
+            ("asg_worst_region_error.png", asg_report::error_figure(&half, "between cells (interpolated)")?),
+            ("asg_profiles.png", asg_report::profile_figure(table, 40.0, 8.0)),
+        ];
+        for (name, img) in figures {
+            let path = dir.join(name);
+            sgltc::plot::write_png_atomic(&path, &img).map_err(|e| e.to_string())?;
+            written.push(path.display().to_string());
+        }
+    }
+    let per_cell: Vec<serde_json::Value> = cells
+        .lobes
+        .iter()
+        .enumerate()
+        .map(|(k, &(l, m))| serde_json::json!({"lambda": l, "mu": m, "paper": cells.paper[k], "best": cells.best[k]}))
+        .collect();
+    Ok(serde_json::json!({
+        "grid": [table.lambda_count, table.ratio_count],
+        "worst_region_error_lambda_2_to_1e4_by_anisotropy": bands,
+        "worst_region_error_per_cell": per_cell,
+        "plots": written,
     }))
 }
 

@@ -3,9 +3,11 @@
 use super::json::{self, Value};
 use super::{Backend, Failure};
 use glam::DVec3;
-use sgltc::gpu::batch::BatchIntegrator;
+use sgltc::gpu::batch::{BatchIntegrator, ASG_METHODS, ASG_SHARPNESS_RANGE};
 use sgltc::gpu::Gpu;
 use sgltc::math::asg::{Asg, AsgError};
+use sgltc::math::asg_method;
+use sgltc::math::asg_table::AsgTable;
 use sgltc::math::method::{integrate, Method, MAX_LAMBDA, MIN_LAMBDA};
 use sgltc::math::polygon::Case;
 use sgltc::math::sg_table::SgTable;
@@ -49,21 +51,62 @@ pub fn run(method: Method, backend: Backend, input: Option<&Path>, lobe: Lobe) -
     Ok(())
 }
 
-/// ASG cases: only the exact integral, on the CPU, exists so far.
+/// ASG cases: every method on the CPU; `ltc` and `best` on the GPU (there is no WGSL exact
+/// ASG integrator).
 fn run_asg(method: Method, backend: Backend, input: Option<&Path>) -> Result<(), Failure> {
-    if method != Method::Exact {
-        return Err(Failure::Input(
-            "--lobe asg takes --method exact only: the fitted LTC and best for ASGs are not built yet".into(),
-        ));
-    }
-    if backend == Backend::Gpu {
-        return Err(Failure::Input("--lobe asg has no GPU integrator yet: use --backend cpu".into()));
+    let gpu = backend == Backend::Gpu;
+    if gpu && !ASG_METHODS.contains(&method) {
+        return Err(Failure::Input(format!(
+            "--lobe asg --backend gpu takes --method ltc or best; {} is CPU only",
+            method.name()
+        )));
     }
     let text = read_input(input)?;
     let cases = parse_all(&text, parse_asg_case)?;
-    let out: Vec<String> = cases.iter().map(|(asg, vertices)| format!("{}", asg.polygon_integral(vertices))).collect();
+    if gpu {
+        check_asg_gpu_range(&cases)?;
+    }
+    let table = AsgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let values: Vec<f64> = if gpu {
+        let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
+        eprintln!("sgltc: adapter {}", gpu.describe());
+        let sg = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+        let batch = BatchIntegrator::new(&gpu, &sg).map_err(|e| Failure::Runtime(e.to_string()))?;
+        batch.run_asg(&gpu, method, &cases).map_err(|e| Failure::Runtime(e.to_string()))?.values
+    } else {
+        cases.iter().map(|(asg, vertices)| asg_method::integrate(method, asg, vertices, &table)).collect()
+    };
+    let out: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
     println!("[{}]", out.join(", "));
     Ok(())
+}
+
+/// The GPU ASG integrators' sharpness range and vertex limit, checked before any device is
+/// opened: every case outside them named, as bad input.
+fn check_asg_gpu_range(cases: &[(Asg, Vec<DVec3>)]) -> Result<(), Failure> {
+    let (lo, hi) = ASG_SHARPNESS_RANGE;
+    let max = sgltc::gpu::batch::MAX_POLY_VERTS;
+    let errors: Vec<String> = cases
+        .iter()
+        .enumerate()
+        .filter_map(|(i, (a, v))| {
+            if !(lo..=hi).contains(&a.lambda) || !(lo..=hi).contains(&a.mu) {
+                Some(format!(
+                    "case {i}: lambda {:e} and mu {:e} must be in the GPU ASG integrators' range [{lo:e}, {hi:e}]",
+                    a.lambda, a.mu
+                ))
+            } else if v.len() > max {
+                Some(format!("case {i}: {} vertices; the GPU backend takes at most {max}", v.len()))
+            } else {
+                None
+            }
+        })
+        .collect();
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(Failure::Input(summarise(&errors)))
+    }
 }
 
 /// The GPU integrators' λ range and vertex limit, checked before any device is opened:

@@ -2,6 +2,7 @@
 
 mod bench;
 mod bench_accuracy;
+mod bench_accuracy_asg;
 pub mod compare;
 mod debug_pixel;
 mod error_budget;
@@ -69,6 +70,9 @@ enum Command {
         /// Skip the GPU columns (for machines without an adapter)
         #[arg(long)]
         cpu_only: bool,
+        /// The lobe: SGs, or anisotropic SGs (per λ band and anisotropy band μ/λ)
+        #[arg(long, value_enum, default_value_t = integrate::Lobe::Sg)]
+        lobe: integrate::Lobe,
     },
     /// Render a scene headless to PNG (and optionally linear OpenEXR or PFM)
     Render {
@@ -277,9 +281,10 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Integrate { method, backend, input, lobe } => integrate::run(method, backend, input.as_deref(), lobe),
-        Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only } => {
-            bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only)
-        }
+        Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only, lobe } => match lobe {
+            integrate::Lobe::Sg => bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only),
+            integrate::Lobe::Asg => bench_accuracy_asg::run(count, seed, json.as_deref()),
+        },
         Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis, indirect_scale } => {
             render::run(render::RenderArgs {
                 scene: scene.as_deref(),

@@ -11,6 +11,7 @@
 //! - [`batch`] with [`dispatch`]: the WGSL integrators over batches of polygons.
 
 #[cfg(not(target_arch = "wasm32"))]
+pub mod asg_table;
 pub mod batch;
 pub mod bind;
 pub mod context;

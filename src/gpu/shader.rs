@@ -26,6 +26,9 @@ pub const MODULES: &[(&str, &str)] = &[
     ("sg_table", include_str!("../../wgsl/sg_table.wgsl")),
     ("ggx_table", include_str!("../../wgsl/ggx_table.wgsl")),
     ("sg_integrals", include_str!("../../wgsl/sg_integrals.wgsl")),
+    ("asg_ltc", include_str!("../../wgsl/asg_ltc.wgsl")),
+    ("asg_table", include_str!("../../wgsl/asg_table.wgsl")),
+    ("asg_integrals", include_str!("../../wgsl/asg_integrals.wgsl")),
     ("brdf", include_str!("../../wgsl/brdf.wgsl")),
     ("sg", include_str!("../../wgsl/sg.wgsl")),
     ("ggx_ltc", include_str!("../../wgsl/ggx_ltc.wgsl")),
@@ -54,6 +57,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("reference_accumulate", include_str!("../../wgsl/reference_accumulate.wgsl")),
     ("tonemap", include_str!("../../wgsl/tonemap.wgsl")),
     ("batch", include_str!("../../wgsl/batch.wgsl")),
+    ("asg_batch", include_str!("../../wgsl/asg_batch.wgsl")),
     ("ggx_batch", include_str!("../../wgsl/ggx_batch.wgsl")),
     ("error_view", include_str!("../../wgsl/error_view.wgsl")),
 ];

@@ -7,24 +7,27 @@
 //! `wgsl/bindings/tables.wgsl` → looked up by `wgsl/sg_table.wgsl`.
 
 use super::bind::SetLayouts;
-use super::{ggx_table, sg_table, GpuError};
+use super::{asg_table, ggx_table, sg_table, GpuError};
+use crate::math::asg_table::AsgTable;
 use crate::math::ggx_table::GgxTable;
 use crate::math::sg_table::SgTable;
 use wgpu::util::DeviceExt;
 
-/// Both tables' uniform buffers and their bind group.
+/// The tables' uniform buffers and their bind group.
 #[derive(Debug)]
 pub struct Tables {
     /// The SG→LTC table.
     pub sg: wgpu::Buffer,
     /// The GGX LTC table.
     pub ggx: wgpu::Buffer,
+    /// The ASG→LTC table (always the embedded one).
+    pub asg: wgpu::Buffer,
     /// Group 0.
     pub group: wgpu::BindGroup,
 }
 
 impl Tables {
-    /// Uploads `sg` and `ggx` and binds them.
+    /// Uploads `sg`, `ggx` and the embedded ASG table, and binds them.
     pub fn new(device: &wgpu::Device, sets: &SetLayouts, sg: &SgTable, ggx: &GgxTable) -> Result<Tables, GpuError> {
         let uniform = |label, rows: Vec<[f32; 4]>| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -35,9 +38,17 @@ impl Tables {
         };
         let sg = uniform("sg_table", sg_table::pack(sg)?);
         let ggx = uniform("ggx_table", ggx_table::pack(ggx)?);
-        let group = sets.sets[0]
-            .bind(device, &[("sg_table", sg.as_entire_binding()), ("ggx_table", ggx.as_entire_binding())])?;
-        Ok(Tables { sg, ggx, group })
+        let asg_table = AsgTable::embedded().map_err(|e| GpuError::Unsupported(e.to_string()))?;
+        let asg = uniform("asg_table", asg_table::pack(&asg_table)?);
+        let group = sets.sets[0].bind(
+            device,
+            &[
+                ("sg_table", sg.as_entire_binding()),
+                ("ggx_table", ggx.as_entire_binding()),
+                ("asg_table", asg.as_entire_binding()),
+            ],
+        )?;
+        Ok(Tables { sg, ggx, asg, group })
     }
 
     /// The embedded tables.

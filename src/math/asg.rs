@@ -116,6 +116,23 @@ impl Asg {
         2.0 * adaptive(&f, 0.0, FRAC_PI_2, 1e-15 * std::f64::consts::PI * phi1(mu), 0)
     }
 
+    /// The total by one 15-point Gauss–Kronrod panel, after `tan φ = √(λ/μ) tan ψ` turns
+    /// `φ₁(k) dφ` into `(1 − e^{−k}) dψ / √(λμ)` with `k(ψ) = λμ / (μ cos²ψ + λ sin²ψ)`:
+    ///
+    /// `total = (2/√(λμ)) ∫₀^{π/2} (1 − e^{−k(ψ)}) dψ`,
+    ///
+    /// a smooth integrand in [0, 1] (exactly `π/√(λμ)` once `μ` is large). Within 2e-7 of
+    /// [`Asg::total`] for μ/λ ≥ 0.05 (a test checks it); what the fitted methods, on the CPU and
+    /// in WGSL, normalise by.
+    pub fn total_fast(&self) -> f64 {
+        let (lambda, mu) = (self.lambda, self.mu);
+        let f = |psi: f64| {
+            let (s, c) = psi.sin_cos();
+            -(-(lambda * mu / (mu * c * c + lambda * s * s))).exp_m1()
+        };
+        2.0 / (lambda * mu).sqrt() * super::exact::gauss_kronrod(&f, 0.0, FRAC_PI_2).0
+    }
+
     /// `∫_P A dω` over the spherical polygon `vertices` subtend (points relative to the
     /// shading point, either winding, any distance, none at the origin), to about 1e-13 of
     /// the total.
@@ -219,6 +236,20 @@ mod tests {
         let n = 400_000;
         let mc = (0..n).map(|_| a.eval(rng.unit_vector())).sum::<f64>() * 4.0 * std::f64::consts::PI / n as f64;
         assert!((mc - a.total()).abs() < 4e-3 * a.total(), "{mc} vs {}", a.total());
+    }
+
+    #[test]
+    fn the_fast_total_is_within_2e7_over_the_tables_range() {
+        let mut worst = 0.0f64;
+        for i in 0..=30 {
+            let lambda = (-1.0 + 0.5 * i as f64).exp2();
+            for j in 0..=8 {
+                let mu = lambda * (0.05f64.log2() * (1.0 - j as f64 / 8.0)).exp2();
+                let a = Asg::new(DVec3::Z, DVec3::X, lambda, mu).unwrap();
+                worst = worst.max((a.total_fast() / a.total() - 1.0).abs());
+            }
+        }
+        assert!(worst < 2e-7, "{worst:e}");
     }
 
     #[test]

@@ -171,7 +171,8 @@ const WG: [f64; 4] = [
     0.417959183673469387755102040816327,
 ];
 
-fn gauss_kronrod(f: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
+/// One Gauss–Kronrod 7–15 panel on `[lo, hi]`: the 15-point value and its error estimate.
+pub(crate) fn gauss_kronrod(f: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
     let c = 0.5 * (lo + hi);
     let h = 0.5 * (hi - lo);
     let fc = f(c);

@@ -7,7 +7,9 @@
 //!
 //! - [`sg`]: spherical Gaussians (evaluation, product, sphere integral, NDF warp);
 //! - [`asg`]: anisotropic spherical Gaussians, their total and their integral over a
-//!   polygon to rounding (a boundary form; no table or GPU code yet);
+//!   polygon to rounding (a boundary form), and the fitted integrators;
+//! - [`asg_method`]: the ASG integrators by name (`exact`, `ltc`, `best`);
+//! - [`asg_table`]: the fitted ASG→LTC table (paper form and `best`) and its lookup;
 //! - [`frame`]: the orthonormal frame whose z axis is a lobe axis;
 //! - [`polygon`]: input validation, orientation and horizon clipping of polygons;
 //! - [`ltc`]: the clamped-cosine integral of a polygon under `M = diag(a, a, 1)`, with
@@ -22,6 +24,8 @@
 //! - [`jet`]: truncated Taylor series arithmetic, for the LTC expansion.
 
 pub mod asg;
+pub mod asg_method;
+pub mod asg_table;
 pub mod brdf;
 pub mod broad;
 pub mod exact;

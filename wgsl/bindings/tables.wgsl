@@ -1,6 +1,7 @@
 // Bind group 0, "tables": the fitted tables, read by every shader that integrates. The same
-// two uniforms serve the renderer and the batch integrators. Laid out by src/gpu/sg_table.rs
-// and src/gpu/ggx_table.rs, whose `MAX_ENTRIES` and `MAX_CELLS` equal the sizes below.
+// three uniforms serve the renderer and the batch integrators. Laid out by src/gpu/sg_table.rs,
+// src/gpu/ggx_table.rs and src/gpu/asg_table.rs, whose `MAX_ENTRIES` and `MAX_CELLS` equal the
+// sizes below.
 
 // The SG -> LTC table (assets/sg_table.json), three vec4 rows per λ entry i:
 //   rows[3i]     = (a √λ, u0 / λ, solid_w, moment_w)
@@ -25,5 +26,20 @@ struct GgxTable {
     rows: array<vec4f, 2u * GGX_TABLE_MAX_CELLS>,
 }
 
+// The ASG -> LTC table (assets/asg_table.json): header = (log2_lambda_min, lambda_per_octave,
+// lambda_count, ratio_count), header2 = (log2_ratio_min, 0, 0, 0); cell k = i · ratio_count + j
+// (row i of λ, column j of μ/λ) has three rows:
+//   rows[3k]     = (a_x √λ, a_y √μ, ux0 / λ, uy0 / μ)
+//   rows[3k + 1] = (w0, w1, w2, w3)
+//   rows[3k + 2] = (w4, cosine_w, 0, 0)
+const ASG_TABLE_MAX_CELLS: u32 = 320u;
+
+struct AsgTable {
+    header: vec4f,
+    header2: vec4f,
+    rows: array<vec4f, 3u * ASG_TABLE_MAX_CELLS>,
+}
+
 @group(0) @binding(0) var<uniform> sg_table: SgTable;
 @group(0) @binding(1) var<uniform> ggx_table: GgxTable;
+@group(0) @binding(2) var<uniform> asg_table: AsgTable;
