@@ -65,19 +65,43 @@ pub fn worst_in(grid: &ErrorGrid, values: &[f64], (lo, hi): (f64, f64)) -> (f64,
     worst
 }
 
-/// `log10` of both fits' errors side by side, λ down the rows and μ/λ across.
+/// `log10` of both fits' errors, one above the other: λ across (0.5 at the left), μ/λ down
+/// (1/20 at the top, isotropic at the bottom).
 pub fn error_figure(grid: &ErrorGrid, what: &str) -> Result<image::RgbImage, String> {
-    let log: Vec<Vec<f64>> =
-        [&grid.paper, &grid.best].iter().map(|v| v.iter().map(|e| e.max(1e-7).log10()).collect()).collect();
-    let map = |data: &[f64], title: &str| {
-        Heatmap::new(data, grid.cols, grid.rows)
-            .map(|h| h.colormap(Colormap::Viridis).range(-6.0, -0.5).title(title).upscale(14).render())
+    let transposed = |v: &[f64]| -> Vec<f64> {
+        let mut out = Vec::with_capacity(v.len());
+        for j in 0..grid.cols {
+            for i in 0..grid.rows {
+                out.push(v[i * grid.cols + j].max(1e-7).log10());
+            }
+        }
+        out
+    };
+    let map = |data: &[f64], title: String| {
+        Heatmap::new(data, grid.rows, grid.cols)
+            .map(|h| h.colormap(Colormap::Viridis).range(-6.0, -0.5).title(title).upscale(20).render())
             .map_err(|e| e.to_string())
     };
-    let paper = map(&log[0], "paper LTC")?;
-    let best = map(&log[1], "sgltc best")?;
-    let caption = format!("log10 worst region error {what}: rows lambda 0.5 (top) .. 16384, cols mu/lambda 0.05 .. 1");
-    Ok(side_by_side(&[(caption.as_str(), &paper), ("same scale", &best)], 16))
+    let paper = map(&transposed(&grid.paper), format!("paper LTC, log10 worst region error {what}"))?;
+    let best = map(&transposed(&grid.best), "sgltc best, same scale".to_string())?;
+    let caption = "lambda 0.5 .. 16384 across; mu/lambda 1/20 (top) .. 1 down";
+    Ok(stacked(&[&paper, &best], caption))
+}
+
+/// Images one above the other on white, with a caption line at the bottom.
+fn stacked(images: &[&image::RgbImage], caption: &str) -> image::RgbImage {
+    let gap = 12;
+    let width = images.iter().map(|i| i.width()).max().unwrap_or(1);
+    let text_h = sgltc::plot::text_height(2) + gap;
+    let height: u32 = images.iter().map(|i| i.height() + gap).sum::<u32>() + text_h;
+    let mut out = image::RgbImage::from_pixel(width, height, image::Rgb([255, 255, 255]));
+    let mut y = 0;
+    for img in images {
+        image::imageops::replace(&mut out, *img, 0, y as i64);
+        y += img.height() + gap;
+    }
+    sgltc::plot::draw_text(&mut out, 8, y as i64, caption, 2, [20, 20, 20]);
+    out
 }
 
 /// The lobe `(λ, μ)` along its tangent and across it (peak-1 ASG), against both fits times
@@ -100,23 +124,21 @@ pub fn profile_figure(table: &AsgTable, lambda: f64, mu: f64) -> image::RgbImage
             }
         };
         let curve = |f: &dyn Fn(glam::DVec3) -> f64| thetas.iter().map(|&th| (th, f(dir(th)))).collect::<Vec<_>>();
-        let axis = if along_x { "along the tangent (x)" } else { "across it (y)" };
+        let axis = if along_x { "along x" } else { "along y" };
         LinePlot::new()
-            .title(format!("ASG lambda = {lambda}, mu = {mu}, {axis}"))
+            .title(format!("lambda {lambda}, mu {mu}: {axis}"))
             .x_label("angle from the axis (rad)")
             .y_label("value (peak-1 ASG)")
             .legend(LegendPos::TopRight)
             .series(Series::new("ASG", curve(&|v| asg.eval(v))).color([0, 0, 0]))
             .series(
-                Series::new(
-                    format!("paper LTC, a = ({:.3}, {:.3})", p.ax, p.ay),
-                    curve(&|v| total * lobe_series_aniso::<1>(v, &paper_line)[0]),
-                )
-                .color([220, 60, 40]),
+                Series::new("paper LTC", curve(&|v| total * lobe_series_aniso::<1>(v, &paper_line)[0]))
+                    .color([220, 60, 40]),
             )
             .series(Series::new("sgltc best", curve(&|v| total * t.density(v))).color([30, 110, 220]).dashed())
             .render(560, 380)
     };
     let (x, y) = (cut(true, lambda), cut(false, mu));
-    side_by_side(&[("", &x), ("", &y)], 16)
+    let caption = format!("paper LTC a = ({:.3}, {:.3}); both times the ASG's total", p.ax, p.ay);
+    side_by_side(&[(caption.as_str(), &x), ("", &y)], 16)
 }

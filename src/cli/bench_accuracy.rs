@@ -112,12 +112,22 @@ fn gpu_time_per_case(
     cases: &[Case],
     n: usize,
 ) -> Result<f64, Failure> {
-    let big: Vec<Case> = cases.iter().cycle().take(n).cloned().collect();
+    median_time_per_case(cases, n, |big| batch.run(gpu, method, big))
+}
+
+/// Median over five runs (after a warm-up) of `run` on `n` cases (`cases`, repeated), in
+/// nanoseconds per case: the GPU timing of both lobes' batches.
+pub(super) fn median_time_per_case<T: Clone>(
+    cases: &[T],
+    n: usize,
+    run: impl Fn(&[T]) -> Result<sgltc::gpu::batch::BatchRun, sgltc::gpu::GpuError>,
+) -> Result<f64, Failure> {
+    let big: Vec<T> = cases.iter().cycle().take(n).cloned().collect();
     let mut times = Vec::new();
     for i in 0..6 {
-        let run = batch.run(gpu, method, &big).map_err(|e| Failure::Runtime(e.to_string()))?;
+        let r = run(&big).map_err(|e| Failure::Runtime(e.to_string()))?;
         if i > 0 {
-            times.push(run.elapsed.as_secs_f64());
+            times.push(r.elapsed.as_secs_f64());
         }
     }
     times.sort_by(f64::total_cmp);

@@ -283,7 +283,7 @@ pub fn main() -> ExitCode {
         Command::Integrate { method, backend, input, lobe } => integrate::run(method, backend, input.as_deref(), lobe),
         Command::BenchAccuracy { count, gpu_batch, seed, json, cpu_only, lobe } => match lobe {
             integrate::Lobe::Sg => bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only),
-            integrate::Lobe::Asg => bench_accuracy_asg::run(count, seed, json.as_deref()),
+            integrate::Lobe::Asg => bench_accuracy_asg::run(count, gpu_batch, seed, json.as_deref(), cpu_only),
         },
         Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis, indirect_scale } => {
             render::run(render::RenderArgs {
