@@ -76,17 +76,23 @@ pub fn random_triangle(rng: &mut Rng, lambda: f64) -> Case {
         let c = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
         (c, (width * rng.log_uniform(0.2, 3.0)).min(1.4))
     };
+    let vertices = triangle_around(rng, centre, radius, to_world);
+    // The axis is passed un-normalised on purpose: Case::new must normalise it.
+    Case::new(lambda, axis * rng.log_uniform(0.5, 2.0), vertices).expect("generated cases are valid")
+}
+
+/// Three vertices within `radius` (rad) of the local direction `centre`, at random distances
+/// (0.1–10) from the shading point, taken to the world by `to_world`.
+fn triangle_around(rng: &mut Rng, centre: DVec3, radius: f64, to_world: impl Fn(DVec3) -> DVec3) -> Vec<DVec3> {
     let (ct, cb) = frame::basis(centre);
-    let vertices = (0..3)
+    (0..3)
         .map(|_| {
             let phi = rng.range(0.0, 2.0 * PI);
             let r = radius.tan() * rng.range(0.5, 1.0);
             let dir = (centre + (ct * phi.cos() + cb * phi.sin()) * r).normalize();
             to_world(dir) * rng.log_uniform(0.1, 10.0)
         })
-        .collect();
-    // The axis is passed un-normalised on purpose: Case::new must normalise it.
-    Case::new(lambda, axis * rng.log_uniform(0.5, 2.0), vertices).expect("generated cases are valid")
+        .collect()
 }
 
 /// `count` cases per band, λ log-uniform in the band.
@@ -122,16 +128,7 @@ pub fn random_asg_triangle(rng: &mut Rng, lambda: f64, mu: f64) -> (Asg, Vec<DVe
         let c = DVec3::new(x.clamp(-3.0, 3.0), y.clamp(-3.0, 3.0), 1.0).normalize();
         (c, ((wx * wy).sqrt() * rng.log_uniform(0.2, 3.0)).min(1.4))
     };
-    let (ct, cb) = frame::basis(centre);
-    let vertices = (0..3)
-        .map(|_| {
-            let phi = rng.range(0.0, 2.0 * PI);
-            let r = radius.tan() * rng.range(0.5, 1.0);
-            let dir = (centre + (ct * phi.cos() + cb * phi.sin()) * r).normalize();
-            to_world(dir) * rng.log_uniform(0.1, 10.0)
-        })
-        .collect();
-    (asg, vertices)
+    (asg, triangle_around(rng, centre, radius, to_world))
 }
 
 /// `count` ASG cases for a λ band and an anisotropy band, both log-uniform.

@@ -75,7 +75,7 @@ fn host_structs_match_wgsl_layouts() {
     check(
         &batch,
         "BatchCase",
-        rust_layout!(sgltc::gpu::batch::GpuCase { axis_lambda, first_vertex, vertex_count, pad }),
+        rust_layout!(sgltc::gpu::batch::GpuCase { axis_lambda, tangent_mu, first_vertex, vertex_count, pad }),
     );
 }
 
@@ -84,7 +84,8 @@ fn packed_tables_fill_their_uniforms_exactly() {
     let tables = reflect("bindings/tables");
     let sg = sgltc::gpu::sg_table::pack(&sgltc::math::sg_table::SgTable::embedded().unwrap()).unwrap();
     let ggx = sgltc::gpu::ggx_table::pack(sgltc::math::ggx_table::embedded_table()).unwrap();
-    for (name, rows) in [("sg_table", sg.len()), ("ggx_table", ggx.len())] {
+    let asg = sgltc::gpu::asg_table::pack(&sgltc::math::asg_table::AsgTable::embedded().unwrap()).unwrap();
+    for (name, rows) in [("sg_table", sg.len()), ("ggx_table", ggx.len()), ("asg_table", asg.len())] {
         let b = tables.binding(name).unwrap();
         assert_eq!(b.size, Some(16 * rows as u64), "{name}: WGSL {:?} bytes, packed {} rows", b.size, rows);
     }

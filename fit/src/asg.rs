@@ -172,27 +172,7 @@ pub fn weights(asg: &Asg, total: f64, ux0: f64, uy0: f64, nodes: &Nodes) -> Tayl
             basis[i * cols + TAYLOR_TERMS - 1] = v.z / PI - b[0];
         }
     }
-    let residual = |x: &[f64], i: usize| y[i] - (0..cols).map(|j| basis[i * cols + j] * x[j]).sum::<f64>();
-    let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
-    let floor = 1e-9 * scale;
-    let mut row_w = nodes.weight.clone();
-    let mut x = vec![0.0; cols];
-    let mut a = vec![0.0; n * cols];
-    let mut rhs = vec![0.0; n];
-    for _ in 0..IRLS_ITERATIONS {
-        for i in 0..n {
-            let s = row_w[i].sqrt();
-            rhs[i] = y[i] * s;
-            for j in 0..cols {
-                a[i * cols + j] = basis[i * cols + j] * s;
-            }
-        }
-        x = lsq::solve(&a, &rhs, n, cols);
-        for (i, w) in row_w.iter_mut().enumerate() {
-            *w = nodes.weight[i] / residual(&x, i).abs().max(floor);
-        }
-    }
-    let l1: f64 = (0..n).map(|i| nodes.weight[i] * residual(&x, i).abs()).sum();
+    let (x, l1) = lsq::irls_l1(&basis, &y, &nodes.weight, cols, IRLS_ITERATIONS);
     let mut w = [0.0; TAYLOR_TERMS];
     w[1..].copy_from_slice(&x[..TAYLOR_TERMS - 1]);
     let cosine_w = if broad { x[TAYLOR_TERMS - 1] } else { 0.0 };

@@ -42,6 +42,35 @@ pub fn solve(a: &[f64], b: &[f64], rows: usize, cols: usize) -> Vec<f64> {
     x
 }
 
+/// Minimises the weighted L1 norm `Σ_i weight_i |y_i − Σ_j basis_ij x_j|` by iteratively
+/// reweighted least squares (`iterations` weighted solves, residuals floored at 1e-9 of the
+/// largest `|y|`): both Taylor fits' linear step. Returns `x` and the norm it reaches.
+pub fn irls_l1(basis: &[f64], y: &[f64], weight: &[f64], cols: usize, iterations: usize) -> (Vec<f64>, f64) {
+    let n = y.len();
+    let residual = |x: &[f64], i: usize| y[i] - (0..cols).map(|j| basis[i * cols + j] * x[j]).sum::<f64>();
+    let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
+    let floor = 1e-9 * scale;
+    let mut row_w = weight.to_vec();
+    let mut x = vec![0.0; cols];
+    let mut a = vec![0.0; n * cols];
+    let mut rhs = vec![0.0; n];
+    for _ in 0..iterations {
+        for i in 0..n {
+            let s = row_w[i].sqrt();
+            rhs[i] = y[i] * s;
+            for j in 0..cols {
+                a[i * cols + j] = basis[i * cols + j] * s;
+            }
+        }
+        x = solve(&a, &rhs, n, cols);
+        for (i, w) in row_w.iter_mut().enumerate() {
+            *w = weight[i] / residual(&x, i).abs().max(floor);
+        }
+    }
+    let l1 = (0..n).map(|i| weight[i] * residual(&x, i).abs()).sum();
+    (x, l1)
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

@@ -88,29 +88,7 @@ pub fn weights(lambda: f64, u0: f64, nodes: &Radial) -> TaylorFit {
             basis[i * cols + TAYLOR_TERMS] = z / PI;
         }
     }
-    let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
-    let floor = 1e-9 * scale;
-    let mut row_w: Vec<f64> = nodes.weight.clone();
-    let mut x = vec![0.0; cols];
-    let mut a = vec![0.0; n * cols];
-    let mut rhs = vec![0.0; n];
-    for _ in 0..IRLS_ITERATIONS {
-        for i in 0..n {
-            let s = row_w[i].sqrt();
-            rhs[i] = y[i] * s;
-            for j in 0..cols {
-                a[i * cols + j] = basis[i * cols + j] * s;
-            }
-        }
-        x = lsq::solve(&a, &rhs, n, cols);
-        for i in 0..n {
-            let r = y[i] - (0..cols).map(|j| basis[i * cols + j] * x[j]).sum::<f64>();
-            row_w[i] = nodes.weight[i] / r.abs().max(floor);
-        }
-    }
-    let l1: f64 = (0..n)
-        .map(|i| nodes.weight[i] * (y[i] - (0..cols).map(|j| basis[i * cols + j] * x[j]).sum::<f64>()).abs())
-        .sum();
+    let (x, l1) = lsq::irls_l1(&basis, &y, &nodes.weight, cols, IRLS_ITERATIONS);
     let mut w = [0.0; TAYLOR_TERMS];
     w[1..TAYLOR_TERMS].copy_from_slice(&x[..TAYLOR_TERMS - 1]);
     let (solid_w, moment_w) = if broad { (x[TAYLOR_TERMS - 1], x[TAYLOR_TERMS]) } else { (0.0, 0.0) };

@@ -85,43 +85,37 @@ fn run_asg(method: Method, backend: Backend, input: Option<&Path>) -> Result<(),
 /// opened: every case outside them named, as bad input.
 fn check_asg_gpu_range(cases: &[(Asg, Vec<DVec3>)]) -> Result<(), Failure> {
     let (lo, hi) = ASG_SHARPNESS_RANGE;
-    let max = sgltc::gpu::batch::MAX_POLY_VERTS;
-    let errors: Vec<String> = cases
-        .iter()
-        .enumerate()
-        .filter_map(|(i, (a, v))| {
-            if !(lo..=hi).contains(&a.lambda) || !(lo..=hi).contains(&a.mu) {
-                Some(format!(
-                    "case {i}: lambda {:e} and mu {:e} must be in the GPU ASG integrators' range [{lo:e}, {hi:e}]",
-                    a.lambda, a.mu
-                ))
-            } else if v.len() > max {
-                Some(format!("case {i}: {} vertices; the GPU backend takes at most {max}", v.len()))
-            } else {
-                None
-            }
-        })
-        .collect();
-    if errors.is_empty() {
-        Ok(())
-    } else {
-        Err(Failure::Input(summarise(&errors)))
-    }
+    check_gpu_cases(cases.iter().map(|(a, v)| {
+        let inside = (lo..=hi).contains(&a.lambda) && (lo..=hi).contains(&a.mu);
+        let why = format!(
+            "lambda {:e} and mu {:e} must be in the GPU ASG integrators' range [{lo:e}, {hi:e}]",
+            a.lambda, a.mu
+        );
+        (inside, why, v.len())
+    }))
 }
 
 /// The GPU integrators' λ range and vertex limit, checked before any device is opened:
 /// every case outside them named, as bad input.
 fn check_gpu_range(cases: &[Case]) -> Result<(), Failure> {
     let (lo, hi) = sgltc::gpu::batch::LAMBDA_RANGE;
+    check_gpu_cases(cases.iter().map(|c| {
+        let why = format!("lambda {:e} is outside the GPU integrators' range [{lo:e}, {hi:e}]", c.lambda);
+        ((lo..=hi).contains(&c.lambda), why, c.vertices.len())
+    }))
+}
+
+/// Each case as (whether its sharpness is in range, why not, its vertex count): an error
+/// naming every case out of range or with more vertices than the GPU takes.
+fn check_gpu_cases(cases: impl Iterator<Item = (bool, String, usize)>) -> Result<(), Failure> {
     let max = sgltc::gpu::batch::MAX_POLY_VERTS;
     let errors: Vec<String> = cases
-        .iter()
         .enumerate()
-        .filter_map(|(i, c)| {
-            if !(lo..=hi).contains(&c.lambda) {
-                Some(format!("case {i}: lambda {:e} is outside the GPU integrators' range [{lo:e}, {hi:e}]", c.lambda))
-            } else if c.vertices.len() > max {
-                Some(format!("case {i}: {} vertices; the GPU backend takes at most {max}", c.vertices.len()))
+        .filter_map(|(i, (inside, why, vertices))| {
+            if !inside {
+                Some(format!("case {i}: {why}"))
+            } else if vertices > max {
+                Some(format!("case {i}: {vertices} vertices; the GPU backend takes at most {max}"))
             } else {
                 None
             }

@@ -33,12 +33,6 @@ pub const SHADERS: [ShaderSpec; 2] = [
     ShaderSpec::with("batch", &[("POLYGON_HOST_ORIENTED", "true")]),
 ];
 
-/// The ASG batch shaders (`wgsl/asg_batch.wgsl`), for triangles and for polygons.
-pub const ASG_SHADERS: [ShaderSpec; 2] = [
-    ShaderSpec::with("asg_batch", &[("MAX_POLY_VERTS", "3u"), ("POLYGON_HOST_ORIENTED", "true")]),
-    ShaderSpec::with("asg_batch", &[("POLYGON_HOST_ORIENTED", "true")]),
-];
-
 /// The ASG methods with a GPU integrator (the exact one is CPU only).
 pub const ASG_METHODS: [Method; 2] = [Method::Ltc, Method::Taylor];
 
@@ -50,29 +44,14 @@ pub const ASG_SHARPNESS_RANGE: (f64, f64) = (1e-3, 1e6);
 /// lobe's total of the f64 one (`tests/fuzz_integrate.rs`); beyond it f32 under- or overflows.
 pub const LAMBDA_RANGE: (f64, f64) = (1e-6, 1e15);
 
-/// `BatchCase` of `wgsl/batch.wgsl`: one SG and where its polygon's vertices are.
+/// `BatchCase` of `wgsl/batch.wgsl`: one SG or ASG and where its polygon's vertices are.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct GpuCase {
     /// Unit axis and λ.
     pub axis_lambda: [f32; 4],
-    /// Index of the first vertex in the vertex buffer.
-    pub first_vertex: u32,
-    /// Vertices of the polygon.
-    pub vertex_count: u32,
-    /// Up to 16 bytes.
-    pub pad: [u32; 2],
-}
-
-/// `AsgBatchCase` of `wgsl/asg_batch.wgsl`: one ASG's frame and sharpnesses, and where its
-/// polygon's vertices are.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Pod, Zeroable)]
-pub struct GpuAsgCase {
-    /// Unit tangent and λ.
-    pub x_lambda: [f32; 4],
-    /// Unit axis and μ.
-    pub z_mu: [f32; 4],
+    /// For an ASG, its unit tangent and μ (zero for an SG).
+    pub tangent_mu: [f32; 4],
     /// Index of the first vertex in the vertex buffer.
     pub first_vertex: u32,
     /// Vertices of the polygon.
@@ -86,11 +65,11 @@ type Compiled = (Shader, Vec<(Method, wgpu::ComputePipeline)>);
 
 /// Compiled pipelines for every WGSL integrator, and the uploaded tables.
 ///
-/// Each method has two pipelines, one per shader of [`SHADERS`] (and of [`ASG_SHADERS`]).
+/// Each method has two pipelines per lobe, one per shader of [`SHADERS`].
 pub struct BatchIntegrator {
-    /// The triangle and the polygon shader, and their pipelines per method.
+    /// The triangle and the polygon shader, and their SG pipelines per method.
     shaders: Vec<Compiled>,
-    /// The same for ASGs.
+    /// The same shaders' ASG pipelines.
     asg_shaders: Vec<Compiled>,
     tables: Tables,
 }
@@ -164,7 +143,7 @@ impl BatchIntegrator {
         let sets = SetLayouts::new(device)?;
         let tables = Tables::new(device, &sets, sg_table, embedded_table())?;
         let shaders = pipelines(device, &sets, &SHADERS, &Method::ALL, entry_point)?;
-        let asg_shaders = pipelines(device, &sets, &ASG_SHADERS, &ASG_METHODS, asg_entry_point)?;
+        let asg_shaders = pipelines(device, &sets, &SHADERS, &ASG_METHODS, asg_entry_point)?;
         Ok(BatchIntegrator { shaders, asg_shaders, tables })
     }
 
@@ -188,6 +167,7 @@ impl BatchIntegrator {
             }
             gpu_cases.push(GpuCase {
                 axis_lambda: [c.axis.x as f32, c.axis.y as f32, c.axis.z as f32, c.lambda as f32],
+                tangent_mu: [0.0; 4],
                 first_vertex,
                 vertex_count,
                 pad: [0; 2],
@@ -217,9 +197,9 @@ impl BatchIntegrator {
                 )));
             }
             let (first_vertex, vertex_count) = push_polygon(i, vertices, &mut verts)?;
-            gpu_cases.push(GpuAsgCase {
-                x_lambda: [a.x.x as f32, a.x.y as f32, a.x.z as f32, a.lambda as f32],
-                z_mu: [a.z.x as f32, a.z.y as f32, a.z.z as f32, a.mu as f32],
+            gpu_cases.push(GpuCase {
+                axis_lambda: [a.z.x as f32, a.z.y as f32, a.z.z as f32, a.lambda as f32],
+                tangent_mu: [a.x.x as f32, a.x.y as f32, a.x.z as f32, a.mu as f32],
                 first_vertex,
                 vertex_count,
                 pad: [0; 2],

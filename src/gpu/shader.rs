@@ -57,7 +57,6 @@ pub const MODULES: &[(&str, &str)] = &[
     ("reference_accumulate", include_str!("../../wgsl/reference_accumulate.wgsl")),
     ("tonemap", include_str!("../../wgsl/tonemap.wgsl")),
     ("batch", include_str!("../../wgsl/batch.wgsl")),
-    ("asg_batch", include_str!("../../wgsl/asg_batch.wgsl")),
     ("ggx_batch", include_str!("../../wgsl/ggx_batch.wgsl")),
     ("error_view", include_str!("../../wgsl/error_view.wgsl")),
 ];

@@ -154,7 +154,7 @@ impl AsgTable {
             || self.lambda_per_octave == 0
             || !(self.log2_ratio_min.is_finite() && self.log2_ratio_min < 0.0)
             || !self.log2_lambda_min.is_finite()
-            || self.cells.len() != self.lambda_count * self.ratio_count
+            || self.lambda_count.checked_mul(self.ratio_count) != Some(self.cells.len())
         {
             return invalid(format!(
                 "a grid of {} × {} needs that many cells (has {}) and a ratio range below 1; the fit tool writes \
