@@ -89,6 +89,59 @@ impl Asg {
         Ok(if mu > lambda { Asg { x: y, y: -x, z, lambda: mu, mu: lambda } } else { Asg { x, y, z, lambda, mu } })
     }
 
+    /// The anisotropic GGX distribution of roughness `(α_x, α_y)` (α_x along `tangent`) around
+    /// the normal `n`, `D(h) ≈ amplitude · A(h)` with `λ = 1/α_x²`, `μ = 1/α_y²` and
+    /// `amplitude = 1/(π α_x α_y)`: the isotropic rule `D ≈ SG(2/α², 1/(πα²))` of
+    /// [`super::sg::Sg::ggx_ndf`] in each direction (the two agree near the peak). Returns
+    /// the lobe and its amplitude.
+    pub fn ggx_ndf(n: DVec3, tangent: DVec3, alpha_x: f64, alpha_y: f64) -> Result<(Asg, f64), AsgError> {
+        let lobe = Asg::new(n, tangent, 1.0 / (alpha_x * alpha_x), 1.0 / (alpha_y * alpha_y))?;
+        Ok((lobe, 1.0 / (std::f64::consts::PI * alpha_x * alpha_y)))
+    }
+
+    /// The spherical warp of an NDF lobe (axis the normal) to the lobe of reflected
+    /// directions for `o` (unit, away from the surface): the ASG about `r = 2(n·o)n − o` whose
+    /// quadratic form is the NDF's carried through the warp's Jacobian at `h = n`.
+    ///
+    /// With `e1` the tangent in the plane of incidence and `e2 = n × e1`, moving `h` by `a e1
+    /// + b e2` moves the reflected direction by `2a` along `u1` (in the plane, across `r`) and
+    /// by `2 (n·o) b` along `e2`: the NDF's form `Q` in `(a, b)` becomes `J⁻ᵀ Q J⁻¹`,
+    /// `J = diag(2, 2 n·o)`, whose eigenvectors are the warped lobe's tangent and bitangent.
+    /// For an isotropic NDF of sharpness λ that is `(λ/4, λ/(4 (n·o)²))`, whose geometric mean
+    /// is the isotropic warp's `λ/(4 n·o)` ([`super::sg::Sg::warp_ndf`]); the isotropic warp
+    /// drops the stretch, which grows at grazing angles. `n·o` is clamped at 1e-4 as there.
+    pub fn warp_ndf(&self, o: DVec3) -> Asg {
+        let n = self.z;
+        let no = n.dot(o).max(1e-4);
+        let r = (2.0 * no * n - o).normalize_or(n);
+        let across = o - n.dot(o) * n;
+        let e1 = if across.length() > 1e-9 { across.normalize() } else { self.x };
+        let e2 = n.cross(e1);
+        // The NDF's form in (e1, e2): λ (x·h)² + μ (y·h)² with x, y its frame's axes.
+        let (xa, xb) = (self.x.dot(e1), self.x.dot(e2));
+        let (ya, yb) = (self.y.dot(e1), self.y.dot(e2));
+        let q11 = self.lambda * xa * xa + self.mu * ya * ya;
+        let q12 = self.lambda * xa * xb + self.mu * ya * yb;
+        let q22 = self.lambda * xb * xb + self.mu * yb * yb;
+        // Through J⁻¹ = diag(1/2, 1/(2 n·o)).
+        let (j1, j2) = (0.5, 0.5 / no);
+        let (w11, w12, w22) = (q11 * j1 * j1, q12 * j1 * j2, q22 * j2 * j2);
+        // The larger eigenvalue and its eigenvector, in (u1, e2).
+        let mean = 0.5 * (w11 + w22);
+        let half_gap = (0.25 * (w11 - w22) * (w11 - w22) + w12 * w12).sqrt();
+        let (big, small) = (mean + half_gap, (mean - half_gap).max(1e-12 * (mean + half_gap)));
+        let (vx, vy) = if w12.abs() > 1e-300 {
+            (w12, big - w11)
+        } else if w11 >= w22 {
+            (1.0, 0.0)
+        } else {
+            (0.0, 1.0)
+        };
+        let u1 = (o.dot(e1) * n + n.dot(o) * e1).normalize_or(e1);
+        let tangent = u1 * vx + e2 * vy;
+        Asg::new(r, tangent, big, small).unwrap_or(*self)
+    }
+
     /// `v` (unit) in the lobe's frame.
     pub fn to_local(&self, v: DVec3) -> DVec3 {
         DVec3::new(v.dot(self.x), v.dot(self.y), v.dot(self.z))
@@ -250,6 +303,64 @@ mod tests {
             }
         }
         assert!(worst < 2e-7, "{worst:e}");
+    }
+
+    #[test]
+    fn the_warped_ndf_is_stretched_as_the_jacobian_says_and_fits_better_than_the_isotropic_warp() {
+        use crate::math::sg::Sg;
+        let n = DVec3::new(0.1, -0.2, 1.0).normalize();
+        let (t, _) = crate::math::frame::basis(n);
+        // Isotropic: (λ/4, λ/(4 cos²θ)), the larger across the plane of incidence.
+        let theta: f64 = 1.1;
+        let e1 = t;
+        let o = (n * theta.cos() + e1 * theta.sin()).normalize();
+        let alpha = 0.05;
+        let (ndf, _) = Asg::ggx_ndf(n, t, alpha, alpha).unwrap();
+        let w = ndf.warp_ndf(o);
+        let lambda = 1.0 / (alpha * alpha);
+        assert!((w.mu / (lambda / 4.0) - 1.0).abs() < 1e-9, "{}", w.mu);
+        assert!((w.lambda / (lambda / (4.0 * theta.cos().powi(2))) - 1.0).abs() < 1e-9, "{}", w.lambda);
+        assert!(w.x.dot(n.cross(e1)).abs() > 1.0 - 1e-9, "the sharper axis is across the plane of incidence");
+        assert!((w.z - (2.0 * n.dot(o) * n - o).normalize()).length() < 1e-12);
+        // Against the true warped lobe D(h(ω)), h = normalize(ω + o), over a grid around the
+        // mirror direction, relative to its mass: the ASG's L1 error is below the isotropic SG
+        // warp's, for an isotropic and an anisotropic NDF (measured: 0.39 against 0.60, and
+        // 0.43 against 0.81; what is left is the Gaussian's tail against GGX's).
+        let ggx = |h: DVec3, ax: f64, ay: f64, tx: DVec3| {
+            let ty = n.cross(tx);
+            let (x, y, z) = (h.dot(tx) / ax, h.dot(ty) / ay, h.dot(n));
+            if z <= 0.0 {
+                return 0.0;
+            }
+            1.0 / (std::f64::consts::PI * ax * ay * (x * x + y * y + z * z).powi(2))
+        };
+        let tx = (t + 0.7 * n.cross(t)).normalize();
+        for (ax, ay) in [(0.05, 0.05), (0.04, 0.12)] {
+            let (ndf, amp) = Asg::ggx_ndf(n, tx, ax, ay).unwrap();
+            let warped = ndf.warp_ndf(o);
+            let sg = Sg::ggx_ndf(n, (ax * ay).sqrt()).warp_ndf(o);
+            let (b1, b2) = (warped.x, warped.y);
+            let reach = 4.0 / warped.mu.sqrt();
+            let (mut e_asg, mut e_sg, mut mass) = (0.0, 0.0, 0.0);
+            let m = 200;
+            for i in 0..m {
+                for j in 0..m {
+                    let (p, q) = (
+                        reach * (2.0 * (i as f64 + 0.5) / m as f64 - 1.0),
+                        reach * (2.0 * (j as f64 + 0.5) / m as f64 - 1.0),
+                    );
+                    let v = (warped.z + p * b1 + q * b2).normalize();
+                    let h = (v + o).normalize();
+                    let truth = ggx(h, ax, ay, tx);
+                    mass += truth;
+                    e_asg += (amp * warped.eval(v) - truth).abs();
+                    e_sg += (sg.eval(v) - truth).abs();
+                }
+            }
+            let (e_asg, e_sg) = (e_asg / mass, e_sg / mass);
+            eprintln!("α ({ax}, {ay}): ASG warp L1 {e_asg:.3}, SG warp {e_sg:.3}");
+            assert!(e_asg < 0.8 * e_sg, "α ({ax}, {ay}): ASG warp L1 {e_asg:.3}, SG warp {e_sg:.3}");
+        }
     }
 
     #[test]
