@@ -5,13 +5,13 @@
 //! - [`shader`]: the WGSL modules and their composition into specialised entry shaders;
 //! - [`reflect`]: what naga reads of a composed shader (bindings, entry points, constants);
 //! - [`bind`]: bind-group layouts from that reading, resources bound by name and checked;
-//! - [`tables`] with [`sg_table`] and [`ggx_table`]: the fitted tables as uniforms;
+//! - [`tables`] with [`sg_table`], [`ggx_table`] and [`asg_table`]: the fitted tables as uniforms;
 //! - [`context`]: adapter and device, blocking readback, timestamp queries;
 //! - [`errors`]: [`GpuError`], and wgpu's validation errors caught in error scopes;
 //! - [`batch`] with [`dispatch`]: the WGSL integrators over batches of polygons.
 
-#[cfg(not(target_arch = "wasm32"))]
 pub mod asg_table;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod batch;
 pub mod bind;
 pub mod context;
