@@ -142,6 +142,88 @@ impl Asg {
         Asg::new(r, tangent, big, small).unwrap_or(*self)
     }
 
+    /// The product of this lobe with the SG `exp(λ_s (a·ω − 1))` (unit axis `a`), as
+    /// `amplitude · A'(ω)` by Laplace's method: `A'` is centred on the product's peak and has
+    /// its curvature there. (An ASG times an SG is not an ASG unless the axes agree; then this
+    /// is exact to second order: `(λ + λ_s/2, μ + λ_s/2)`.) `None` when the product has no
+    /// peak in the lobe's hemisphere or its curvature is not that of a lobe.
+    ///
+    /// The log-product `f = λ_s (a·ω − 1) + ln(z·ω) − λ (x·ω)² − μ (y·ω)²` is maximised by
+    /// Newton steps on the tangent plane (`ω = normalize(ω_k + s e1 + t e2)`, where each term's
+    /// gradient and Hessian are closed forms); at the peak, `A'`'s own `ln(z'·ω) ≈ −(s² + t²)/2`
+    /// is taken out of `−H/2`, whose eigenvalues less ½ are `A'`'s sharpnesses.
+    pub fn product_with_sg(&self, a: DVec3, sharpness: f64) -> Option<(Asg, f64)> {
+        let ls = sharpness;
+        let (x, y, z) = (self.x, self.y, self.z);
+        let weight = 0.5 * (self.lambda + self.mu);
+        let mut w = (ls * a + weight * z).normalize_or(z);
+        if w.dot(z) <= 1e-6 {
+            w = z;
+        }
+        let mut frame = (w, w, w);
+        let mut hess = [[0.0; 2]; 2];
+        for _ in 0..8 {
+            let (e1, e2) = super::frame::basis(w);
+            let proj = |c: DVec3| (c.dot(w), c.dot(e1), c.dot(e2));
+            let (a0, a1, a2) = proj(a);
+            let (x0, x1, x2) = proj(x);
+            let (y0, y1, y2) = proj(y);
+            let (z0, z1, z2) = proj(z);
+            if z0 <= 1e-9 {
+                return None;
+            }
+            let grad = [
+                ls * a1 + z1 / z0 - 2.0 * self.lambda * x0 * x1 - 2.0 * self.mu * y0 * y1,
+                ls * a2 + z2 / z0 - 2.0 * self.lambda * x0 * x2 - 2.0 * self.mu * y0 * y2,
+            ];
+            let quad = |c1: f64, c2: f64, c0: f64| {
+                [[2.0 * (c1 * c1 - c0 * c0), 2.0 * c1 * c2], [2.0 * c1 * c2, 2.0 * (c2 * c2 - c0 * c0)]]
+            };
+            let (qx, qy) = (quad(x1, x2, x0), quad(y1, y2, y0));
+            let zz = 1.0 / (z0 * z0);
+            for i in 0..2 {
+                for j in 0..2 {
+                    let (zi, zj) = ([z1, z2][i], [z1, z2][j]);
+                    let diag = if i == j { 1.0 } else { 0.0 };
+                    hess[i][j] = -ls * a0 * diag - diag - zi * zj * zz - self.lambda * qx[i][j] - self.mu * qy[i][j];
+                }
+            }
+            let det = hess[0][0] * hess[1][1] - hess[0][1] * hess[1][0];
+            if !(det > 0.0 && hess[0][0] < 0.0) {
+                return None;
+            }
+            // δ = −H⁻¹ g.
+            let d1 = -(hess[1][1] * grad[0] - hess[0][1] * grad[1]) / det;
+            let d2 = -(-hess[1][0] * grad[0] + hess[0][0] * grad[1]) / det;
+            frame = (w, e1, e2);
+            w = (w + d1 * e1 + d2 * e2).normalize();
+            if (d1 * d1 + d2 * d2) < 1e-24 {
+                break;
+            }
+        }
+        let (peak, e1, e2) = frame;
+        // −H/2 less A''s own ½ of cosine curvature: its sharpnesses and axes.
+        let (m11, m12, m22) = (-0.5 * hess[0][0] - 0.5, -0.5 * hess[0][1], -0.5 * hess[1][1] - 0.5);
+        let mean = 0.5 * (m11 + m22);
+        let half_gap = (0.25 * (m11 - m22) * (m11 - m22) + m12 * m12).sqrt();
+        let (big, small) = (mean + half_gap, mean - half_gap);
+        if small.is_nan() || small <= 0.0 {
+            return None;
+        }
+        let (vx, vy) = if m12.abs() > 1e-300 {
+            (m12, big - m11)
+        } else if m11 >= m22 {
+            (1.0, 0.0)
+        } else {
+            (0.0, 1.0)
+        };
+        let lobe = Asg::new(peak, e1 * vx + e2 * vy, big, small).ok()?;
+        let log_peak = ls * (a.dot(peak) - 1.0) + z.dot(peak).ln()
+            - self.lambda * x.dot(peak).powi(2)
+            - self.mu * y.dot(peak).powi(2);
+        Some((lobe, log_peak.exp()))
+    }
+
     /// `v` (unit) in the lobe's frame.
     pub fn to_local(&self, v: DVec3) -> DVec3 {
         DVec3::new(v.dot(self.x), v.dot(self.y), v.dot(self.z))
@@ -360,6 +442,38 @@ mod tests {
             let (e_asg, e_sg) = (e_asg / mass, e_sg / mass);
             eprintln!("α ({ax}, {ay}): ASG warp L1 {e_asg:.3}, SG warp {e_sg:.3}");
             assert!(e_asg < 0.8 * e_sg, "α ({ax}, {ay}): ASG warp L1 {e_asg:.3}, SG warp {e_sg:.3}");
+        }
+    }
+
+    #[test]
+    fn the_product_with_an_sg_is_a_lobe_at_its_peak() {
+        // Coaxial: (λ + λ_s/2, μ + λ_s/2) about the common axis, amplitude 1.
+        let a = Asg::new(DVec3::Z, DVec3::X, 40.0, 6.0).unwrap();
+        let (p, amp) = a.product_with_sg(DVec3::Z, 10.0).unwrap();
+        assert!((p.lambda - 45.0).abs() < 1e-9 && (p.mu - 11.0).abs() < 1e-9, "{p:?}");
+        assert!((amp - 1.0).abs() < 1e-12 && (p.z - DVec3::Z).length() < 1e-12);
+        // Off axis: the approximation's integral against the product's, by a fine grid over
+        // the cap θ < 0.6 that holds both (θ, φ midpoints).
+        let n = 1200;
+        for (lambda, mu, ls, off) in
+            [(200.0, 40.0, 80.0, 0.1), (60.0, 60.0, 300.0, 0.08), (500.0, 30.0, 150.0, 0.05f64)]
+        {
+            let a = Asg::new(DVec3::Z, DVec3::new(1.0, 0.3, 0.0), lambda, mu).unwrap();
+            let axis = DVec3::new(off.sin() * 0.6, off.sin() * 0.8, off.cos());
+            let (p, amp) = a.product_with_sg(axis, ls).unwrap();
+            let (mut exact, mut approx) = (0.0, 0.0);
+            for i in 0..n {
+                let theta = (i as f64 + 0.5) / n as f64 * 0.6;
+                for j in 0..n {
+                    let phi = (j as f64 + 0.5) / n as f64 * std::f64::consts::TAU;
+                    let v = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
+                    let dw = theta.sin() * 0.6 / n as f64 * std::f64::consts::TAU / n as f64;
+                    exact += a.eval(v) * (ls * (axis.dot(v) - 1.0)).exp() * dw;
+                    approx += amp * p.eval(v) * dw;
+                }
+            }
+            // Measured: 1.0016, 1.0017, 1.0015.
+            assert!((approx / exact - 1.0).abs() < 0.005, "λ {lambda} μ {mu} λ_s {ls}: {approx} vs {exact}");
         }
     }
 
