@@ -24,6 +24,10 @@ fn asg_total_pair(c: f32, d: f32, k: vec3f) -> f32 {
 // where tan φ = √(λ/μ) tan ψ: (2/√(λμ)) ∫₀^(π/2) (1 − e^(−k(ψ))) dψ (src/math/asg.rs
 // `Asg::total_fast`).
 fn asg_total(lambda: f32, mu: f32) -> f32 {
+    // Sharp across the tangent (μ > SHARP_MU of src/math/asg.rs): 1 − e^(−k) is 1 at every node.
+    if (mu > 40.0) {
+        return PI * inverseSqrt(lambda * mu);
+    }
     let k = vec3f(lambda * mu, mu, lambda);
     let c = 0.25 * PI;
     let h = 0.25 * PI;

@@ -47,10 +47,11 @@ pub fn run(count: usize, gpu_batch: usize, seed: u64, json: Option<&Path>, cpu_o
         eprintln!("band {:?}: CPU ...", band);
         let cases = band_cases(seed.wrapping_mul(1000) + b as u64, band, count);
         let totals: Vec<f64> = cases.iter().map(|c| lobe_total(c.lambda)).collect();
-        let (exact, _) = cpu_eval(Method::Exact, &cases, &table);
         // All CPU timings first (the best of three), so that GPU worker threads of a
         // software adapter cannot steal the core they run on.
         let cpu: Vec<(Vec<f64>, Duration)> = Method::ALL.iter().map(|&m| cpu_eval(m, &cases, &table)).collect();
+        // The reference is the exact method's row, computed once.
+        let exact = cpu[Method::ALL.iter().position(|&m| m == Method::Exact).unwrap_or(0)].0.clone();
         for (method, (values, cpu_time)) in Method::ALL.into_iter().zip(cpu) {
             let errors: Vec<f64> =
                 values.iter().zip(&exact).zip(&totals).map(|((v, e), t)| (v - e).abs() / t).collect();

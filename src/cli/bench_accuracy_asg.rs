@@ -62,13 +62,14 @@ pub fn run(count: usize, gpu_batch: usize, seed: u64, json: Option<&Path>, cpu_o
             eprintln!("band {band:?}, mu/lambda {ratio:?} ...");
             let cases = asg_band_cases(seed.wrapping_mul(1000) + 10 * b as u64 + r as u64, band, ratio, count);
             let totals: Vec<f64> = cases.iter().map(|(a, _)| a.total()).collect();
-            let (exact, _) = cpu_eval(Method::Exact, &cases, &table);
-            let error = |values: &[f64]| -> Vec<f64> {
-                values.iter().zip(&exact).zip(&totals).map(|((v, e), t)| (v - e).abs() / t).collect()
-            };
             // CPU timings first, so that a software adapter's worker threads cannot steal
             // the core they run on.
             let cpu: Vec<(Vec<f64>, Duration)> = Method::ALL.iter().map(|&m| cpu_eval(m, &cases, &table)).collect();
+            // The reference is the exact method's row, computed once.
+            let exact = cpu[Method::ALL.iter().position(|&m| m == Method::Exact).unwrap_or(0)].0.clone();
+            let error = |values: &[f64]| -> Vec<f64> {
+                values.iter().zip(&exact).zip(&totals).map(|((v, e), t)| (v - e).abs() / t).collect()
+            };
             for (method, (values, time)) in Method::ALL.into_iter().zip(cpu) {
                 let errors = error(&values);
                 let (rms, max) = rms_max(&errors);

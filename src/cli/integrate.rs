@@ -87,11 +87,13 @@ fn check_asg_gpu_range(cases: &[(Asg, Vec<DVec3>)]) -> Result<(), Failure> {
     let (lo, hi) = ASG_SHARPNESS_RANGE;
     check_gpu_cases(cases.iter().map(|(a, v)| {
         let inside = (lo..=hi).contains(&a.lambda) && (lo..=hi).contains(&a.mu);
-        let why = format!(
-            "lambda {:e} and mu {:e} must be in the GPU ASG integrators' range [{lo:e}, {hi:e}]",
-            a.lambda, a.mu
-        );
-        (inside, why, v.len())
+        let why = (!inside).then(|| {
+            format!(
+                "lambda {:e} and mu {:e} must be in the GPU ASG integrators' range [{lo:e}, {hi:e}]",
+                a.lambda, a.mu
+            )
+        });
+        (why, v.len())
     }))
 }
 
@@ -100,19 +102,20 @@ fn check_asg_gpu_range(cases: &[(Asg, Vec<DVec3>)]) -> Result<(), Failure> {
 fn check_gpu_range(cases: &[Case]) -> Result<(), Failure> {
     let (lo, hi) = sgltc::gpu::batch::LAMBDA_RANGE;
     check_gpu_cases(cases.iter().map(|c| {
-        let why = format!("lambda {:e} is outside the GPU integrators' range [{lo:e}, {hi:e}]", c.lambda);
-        ((lo..=hi).contains(&c.lambda), why, c.vertices.len())
+        let why = (!(lo..=hi).contains(&c.lambda))
+            .then(|| format!("lambda {:e} is outside the GPU integrators' range [{lo:e}, {hi:e}]", c.lambda));
+        (why, c.vertices.len())
     }))
 }
 
-/// Each case as (whether its sharpness is in range, why not, its vertex count): an error
+/// Each case as (why its sharpness is out of range, if it is; its vertex count): an error
 /// naming every case out of range or with more vertices than the GPU takes.
-fn check_gpu_cases(cases: impl Iterator<Item = (bool, String, usize)>) -> Result<(), Failure> {
+fn check_gpu_cases(cases: impl Iterator<Item = (Option<String>, usize)>) -> Result<(), Failure> {
     let max = sgltc::gpu::batch::MAX_POLY_VERTS;
     let errors: Vec<String> = cases
         .enumerate()
-        .filter_map(|(i, (inside, why, vertices))| {
-            if !inside {
+        .filter_map(|(i, (why, vertices))| {
+            if let Some(why) = why {
                 Some(format!("case {i}: {why}"))
             } else if vertices > max {
                 Some(format!("case {i}: {vertices} vertices; the GPU backend takes at most {max}"))

@@ -97,7 +97,7 @@ fn entry_point(method: Method) -> &'static str {
 
 fn asg_entry_point(method: Method) -> &'static str {
     match method {
-        Method::Exact => "integrate_asg_exact (none)",
+        Method::Exact => unreachable!("ASGs have no GPU exact integrator: ASG_METHODS leaves it out"),
         Method::Ltc => "integrate_asg_ltc",
         Method::Taylor => "integrate_asg_taylor",
     }

@@ -34,6 +34,10 @@ use super::polygon::{clip_upper, oriented_directions};
 use glam::DVec3;
 use std::f64::consts::FRAC_PI_2;
 
+/// Above this μ the lobe's total is `π/√(λμ)` to rounding (`e^{−40}` is below f64's and f32's
+/// epsilon), and [`Asg::total_fast`] skips its quadrature (so does `asg_total` in WGSL).
+pub const SHARP_MU: f64 = 40.0;
+
 /// An anisotropic spherical Gaussian of unit amplitude.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Asg {
@@ -109,11 +113,12 @@ impl Asg {
     /// `J = diag(2, 2 n·o)`, whose eigenvectors are the warped lobe's tangent and bitangent.
     /// For an isotropic NDF of sharpness λ that is `(λ/4, λ/(4 (n·o)²))`, whose geometric mean
     /// is the isotropic warp's `λ/(4 n·o)` ([`super::sg::Sg::warp_ndf`]); the isotropic warp
-    /// drops the stretch, which grows at grazing angles. `n·o` is clamped at 1e-4 as there.
-    pub fn warp_ndf(&self, o: DVec3) -> Asg {
+    /// drops the stretch, which grows at grazing angles. `n·o` is clamped at 1e-4 in `J` as
+    /// there (not in the axis). `None` for an NDF whose form does not survive the warp.
+    pub fn warp_ndf(&self, o: DVec3) -> Option<Asg> {
         let n = self.z;
+        let r = (2.0 * n.dot(o) * n - o).normalize_or(n);
         let no = n.dot(o).max(1e-4);
-        let r = (2.0 * no * n - o).normalize_or(n);
         let across = o - n.dot(o) * n;
         let e1 = if across.length() > 1e-9 { across.normalize() } else { self.x };
         let e2 = n.cross(e1);
@@ -123,23 +128,31 @@ impl Asg {
         let q11 = self.lambda * xa * xa + self.mu * ya * ya;
         let q12 = self.lambda * xa * xb + self.mu * ya * yb;
         let q22 = self.lambda * xb * xb + self.mu * yb * yb;
-        // Through J⁻¹ = diag(1/2, 1/(2 n·o)).
+        // Through J⁻¹ = diag(1/2, 1/(2 n·o)), in the warped lobe's tangent plane (u1, e2).
         let (j1, j2) = (0.5, 0.5 / no);
-        let (w11, w12, w22) = (q11 * j1 * j1, q12 * j1 * j2, q22 * j2 * j2);
-        // The larger eigenvalue and its eigenvector, in (u1, e2).
-        let mean = 0.5 * (w11 + w22);
-        let half_gap = (0.25 * (w11 - w22) * (w11 - w22) + w12 * w12).sqrt();
-        let (big, small) = (mean + half_gap, (mean - half_gap).max(1e-12 * (mean + half_gap)));
-        let (vx, vy) = if w12.abs() > 1e-300 {
-            (w12, big - w11)
-        } else if w11 >= w22 {
+        let u1 = (o.dot(e1) * n + n.dot(o) * e1).normalize_or(e1);
+        Asg::from_form(r, u1, e2, [q11 * j1 * j1, q12 * j1 * j2, q22 * j2 * j2])
+    }
+
+    /// The lobe about `axis` whose exponent is `−(m11 s² + 2 m12 s t + m22 t²)` in the
+    /// coordinates `(s, t)` along `e1`, `e2` (unit, across `axis`): its sharpnesses are the
+    /// form's eigenvalues, its tangent the larger one's eigenvector. `None` unless the form is
+    /// positive definite.
+    fn from_form(axis: DVec3, e1: DVec3, e2: DVec3, [m11, m12, m22]: [f64; 3]) -> Option<Asg> {
+        let mean = 0.5 * (m11 + m22);
+        let half_gap = (0.25 * (m11 - m22) * (m11 - m22) + m12 * m12).sqrt();
+        let (big, small) = (mean + half_gap, mean - half_gap);
+        if small.is_nan() || small <= 0.0 {
+            return None;
+        }
+        let (vx, vy) = if m12.abs() > 1e-300 {
+            (m12, big - m11)
+        } else if m11 >= m22 {
             (1.0, 0.0)
         } else {
             (0.0, 1.0)
         };
-        let u1 = (o.dot(e1) * n + n.dot(o) * e1).normalize_or(e1);
-        let tangent = u1 * vx + e2 * vy;
-        Asg::new(r, tangent, big, small).unwrap_or(*self)
+        Asg::new(axis, e1 * vx + e2 * vy, big, small).ok()
     }
 
     /// The product of this lobe with the SG `exp(λ_s (a·ω − 1))` (unit axis `a`), as
@@ -203,25 +216,23 @@ impl Asg {
         }
         let (peak, e1, e2) = frame;
         // −H/2 less A''s own ½ of cosine curvature: its sharpnesses and axes.
-        let (m11, m12, m22) = (-0.5 * hess[0][0] - 0.5, -0.5 * hess[0][1], -0.5 * hess[1][1] - 0.5);
-        let mean = 0.5 * (m11 + m22);
-        let half_gap = (0.25 * (m11 - m22) * (m11 - m22) + m12 * m12).sqrt();
-        let (big, small) = (mean + half_gap, mean - half_gap);
-        if small.is_nan() || small <= 0.0 {
-            return None;
-        }
-        let (vx, vy) = if m12.abs() > 1e-300 {
-            (m12, big - m11)
-        } else if m11 >= m22 {
-            (1.0, 0.0)
-        } else {
-            (0.0, 1.0)
-        };
-        let lobe = Asg::new(peak, e1 * vx + e2 * vy, big, small).ok()?;
+        let form = [-0.5 * hess[0][0] - 0.5, -0.5 * hess[0][1], -0.5 * hess[1][1] - 0.5];
+        let lobe = Asg::from_form(peak, e1, e2, form)?;
         let log_peak = ls * (a.dot(peak) - 1.0) + z.dot(peak).ln()
             - self.lambda * x.dot(peak).powi(2)
             - self.mu * y.dot(peak).powi(2);
         Some((lobe, log_peak.exp()))
+    }
+
+    /// The polygon `vertices` subtend, as oriented unit directions in the lobe's frame, clipped
+    /// to its upper hemisphere (where the lobe lives): what every ASG integrator integrates
+    /// over. Fewer than three vertices when nothing of it is there.
+    pub fn upper_polygon(&self, vertices: &[DVec3]) -> Vec<DVec3> {
+        let local: Vec<DVec3> = oriented_directions(vertices).iter().map(|&u| self.to_local(u)).collect();
+        if local.len() < 3 {
+            return Vec::new();
+        }
+        clip_upper(&local)
     }
 
     /// `v` (unit) in the lobe's frame.
@@ -261,6 +272,10 @@ impl Asg {
     /// in WGSL, normalise by.
     pub fn total_fast(&self) -> f64 {
         let (lambda, mu) = (self.lambda, self.mu);
+        if mu > SHARP_MU {
+            // k(ψ) ≥ μ, so 1 − e^{−k} is 1 to rounding at every node: the panel's value.
+            return std::f64::consts::PI / (lambda * mu).sqrt();
+        }
         let f = |psi: f64| {
             let (s, c) = psi.sin_cos();
             -(-(lambda * mu / (mu * c * c + lambda * s * s))).exp_m1()
@@ -272,11 +287,7 @@ impl Asg {
     /// shading point, either winding, any distance, none at the origin), to about 1e-13 of
     /// the total.
     pub fn polygon_integral(&self, vertices: &[DVec3]) -> f64 {
-        let local: Vec<DVec3> = oriented_directions(vertices).iter().map(|&u| self.to_local(u)).collect();
-        if local.len() < 3 {
-            return 0.0;
-        }
-        let upper = clip_upper(&local);
+        let upper = self.upper_polygon(vertices);
         if upper.len() < 3 {
             return 0.0;
         }
@@ -398,7 +409,7 @@ mod tests {
         let o = (n * theta.cos() + e1 * theta.sin()).normalize();
         let alpha = 0.05;
         let (ndf, _) = Asg::ggx_ndf(n, t, alpha, alpha).unwrap();
-        let w = ndf.warp_ndf(o);
+        let w = ndf.warp_ndf(o).unwrap();
         let lambda = 1.0 / (alpha * alpha);
         assert!((w.mu / (lambda / 4.0) - 1.0).abs() < 1e-9, "{}", w.mu);
         assert!((w.lambda / (lambda / (4.0 * theta.cos().powi(2))) - 1.0).abs() < 1e-9, "{}", w.lambda);
@@ -419,7 +430,7 @@ mod tests {
         let tx = (t + 0.7 * n.cross(t)).normalize();
         for (ax, ay) in [(0.05, 0.05), (0.04, 0.12)] {
             let (ndf, amp) = Asg::ggx_ndf(n, tx, ax, ay).unwrap();
-            let warped = ndf.warp_ndf(o);
+            let warped = ndf.warp_ndf(o).unwrap();
             let sg = Sg::ggx_ndf(n, (ax * ay).sqrt()).warp_ndf(o);
             let (b1, b2) = (warped.x, warped.y);
             let reach = 4.0 / warped.mu.sqrt();

@@ -13,7 +13,6 @@ use super::asg::Asg;
 use super::asg_table::AsgTable;
 use super::ltc::{self, AnisoLine};
 use super::method::Method;
-use super::polygon::{clip_upper, oriented_directions};
 use super::sg_table::TAYLOR_TERMS;
 use glam::DVec3;
 
@@ -23,7 +22,7 @@ pub fn integrate(method: Method, asg: &Asg, vertices: &[DVec3], table: &AsgTable
     if method == Method::Exact {
         return asg.polygon_integral(vertices);
     }
-    let poly = local_polygon(asg, vertices);
+    let poly = asg.upper_polygon(vertices);
     if poly.len() < 3 {
         return 0.0;
     }
@@ -46,17 +45,6 @@ pub fn integrate(method: Method, asg: &Asg, vertices: &[DVec3], table: &AsgTable
     };
     // As for SGs: a part of the sphere holds between nothing and the whole lobe.
     (total * v).clamp(0.0, total)
-}
-
-/// The polygon's directions in the lobe's frame, oriented, clipped to the upper hemisphere
-/// (where the lobe lives; `clipped_series_aniso` would clip again, at no cost, and the
-/// clamped-cosine term needs the same piece).
-fn local_polygon(asg: &Asg, vertices: &[DVec3]) -> Vec<DVec3> {
-    let local: Vec<DVec3> = oriented_directions(vertices).iter().map(|&u| asg.to_local(u)).collect();
-    if local.len() < 3 {
-        return local;
-    }
-    clip_upper(&local)
 }
 
 #[cfg(test)]
