@@ -399,7 +399,9 @@ fn run_with(extra: &[&str], backend: &str, stdin: &str) -> (Option<i32>, String,
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    // A run refused on its flags (an ASG `exact` on the GPU) may exit before reading: a broken
+    // pipe is fine, as in tests/cli_integrate.rs.
+    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
     let out = child.wait_with_output().unwrap();
     let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
     (out.status.code(), text(&out.stdout), text(&out.stderr))
