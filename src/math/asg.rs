@@ -156,72 +156,19 @@ impl Asg {
     }
 
     /// The product of this lobe with the SG `exp(λ_s (a·ω − 1))` (unit axis `a`), as
-    /// `amplitude · A'(ω)` by Laplace's method: `A'` is centred on the product's peak and has
-    /// its curvature there. (An ASG times an SG is not an ASG unless the axes agree; then this
-    /// is exact to second order: `(λ + λ_s/2, μ + λ_s/2)`.) `None` when the product has no
-    /// peak in the lobe's hemisphere or its curvature is not that of a lobe.
-    ///
-    /// The log-product `f = λ_s (a·ω − 1) + ln(z·ω) − λ (x·ω)² − μ (y·ω)²` is maximised by
-    /// Newton steps on the tangent plane (`ω = normalize(ω_k + s e1 + t e2)`, where each term's
-    /// gradient and Hessian are closed forms); at the peak, `A'`'s own `ln(z'·ω) ≈ −(s² + t²)/2`
-    /// is taken out of `−H/2`, whose eigenvalues less ½ are `A'`'s sharpnesses.
+    /// `amplitude · A'(ω)` by Laplace's method ([`laplace_product`]). (An ASG times an SG is
+    /// not an ASG unless the axes agree; then this is exact to second order: `(λ + λ_s/2,
+    /// μ + λ_s/2)`.) `None` when the product has no peak in the lobe's hemisphere or its
+    /// curvature is not that of a lobe.
     pub fn product_with_sg(&self, a: DVec3, sharpness: f64) -> Option<(Asg, f64)> {
-        let ls = sharpness;
-        let (x, y, z) = (self.x, self.y, self.z);
-        let weight = 0.5 * (self.lambda + self.mu);
-        let mut w = (ls * a + weight * z).normalize_or(z);
-        if w.dot(z) <= 1e-6 {
-            w = z;
-        }
-        let mut frame = (w, w, w);
-        let mut hess = [[0.0; 2]; 2];
-        for _ in 0..8 {
-            let (e1, e2) = super::frame::basis(w);
-            let proj = |c: DVec3| (c.dot(w), c.dot(e1), c.dot(e2));
-            let (a0, a1, a2) = proj(a);
-            let (x0, x1, x2) = proj(x);
-            let (y0, y1, y2) = proj(y);
-            let (z0, z1, z2) = proj(z);
-            if z0 <= 1e-9 {
-                return None;
-            }
-            let grad = [
-                ls * a1 + z1 / z0 - 2.0 * self.lambda * x0 * x1 - 2.0 * self.mu * y0 * y1,
-                ls * a2 + z2 / z0 - 2.0 * self.lambda * x0 * x2 - 2.0 * self.mu * y0 * y2,
-            ];
-            let quad = |c1: f64, c2: f64, c0: f64| {
-                [[2.0 * (c1 * c1 - c0 * c0), 2.0 * c1 * c2], [2.0 * c1 * c2, 2.0 * (c2 * c2 - c0 * c0)]]
-            };
-            let (qx, qy) = (quad(x1, x2, x0), quad(y1, y2, y0));
-            let zz = 1.0 / (z0 * z0);
-            for i in 0..2 {
-                for j in 0..2 {
-                    let (zi, zj) = ([z1, z2][i], [z1, z2][j]);
-                    let diag = if i == j { 1.0 } else { 0.0 };
-                    hess[i][j] = -ls * a0 * diag - diag - zi * zj * zz - self.lambda * qx[i][j] - self.mu * qy[i][j];
-                }
-            }
-            let det = hess[0][0] * hess[1][1] - hess[0][1] * hess[1][0];
-            if !(det > 0.0 && hess[0][0] < 0.0) {
-                return None;
-            }
-            // δ = −H⁻¹ g.
-            let d1 = -(hess[1][1] * grad[0] - hess[0][1] * grad[1]) / det;
-            let d2 = -(-hess[1][0] * grad[0] + hess[0][0] * grad[1]) / det;
-            frame = (w, e1, e2);
-            w = (w + d1 * e1 + d2 * e2).normalize();
-            if (d1 * d1 + d2 * d2) < 1e-24 {
-                break;
-            }
-        }
-        let (peak, e1, e2) = frame;
-        // −H/2 less A''s own ½ of cosine curvature: its sharpnesses and axes.
-        let form = [-0.5 * hess[0][0] - 0.5, -0.5 * hess[0][1], -0.5 * hess[1][1] - 0.5];
-        let lobe = Asg::from_form(peak, e1, e2, form)?;
-        let log_peak = ls * (a.dot(peak) - 1.0) + z.dot(peak).ln()
-            - self.lambda * x.dot(peak).powi(2)
-            - self.mu * y.dot(peak).powi(2);
-        Some((lobe, log_peak.exp()))
+        laplace_product([LogFactor::of_asg(self), LogFactor::of_sg(a, sharpness)])
+    }
+
+    /// The product of two ASGs, as `amplitude · A'(ω)` by Laplace's method, like
+    /// [`Asg::product_with_sg`]: what an anisotropic receiver's lobe times an anisotropic
+    /// reflector's is in the chain.
+    pub fn product(&self, other: &Asg) -> Option<(Asg, f64)> {
+        laplace_product([LogFactor::of_asg(self), LogFactor::of_asg(other)])
     }
 
     /// The polygon `vertices` subtend, as oriented unit directions in the lobe's frame, clipped
@@ -325,6 +272,114 @@ impl Asg {
         };
         split_at_poles(&f, tau_a, tau_a + len, tol)
     }
+}
+
+/// One factor of a product by Laplace's method, as its logarithm
+/// `c ln(z·ω) + s (z·ω − 1) − λ (x·ω)² − μ (y·ω)²`: an ASG is `c = 1, s = 0`; the SG
+/// `exp(λ_s (a·ω − 1))` is `c = 0, s = λ_s, λ = μ = 0` about `z = a`.
+#[derive(Clone, Copy, Debug)]
+struct LogFactor {
+    x: DVec3,
+    y: DVec3,
+    z: DVec3,
+    cos_power: f64,
+    linear: f64,
+    lambda: f64,
+    mu: f64,
+}
+
+impl LogFactor {
+    fn of_asg(a: &Asg) -> LogFactor {
+        LogFactor { x: a.x, y: a.y, z: a.z, cos_power: 1.0, linear: 0.0, lambda: a.lambda, mu: a.mu }
+    }
+
+    fn of_sg(axis: DVec3, sharpness: f64) -> LogFactor {
+        LogFactor { x: axis, y: axis, z: axis, cos_power: 0.0, linear: sharpness, lambda: 0.0, mu: 0.0 }
+    }
+
+    /// How strongly it pulls the start of the search toward its axis.
+    fn weight(&self) -> f64 {
+        self.linear + 0.5 * (self.lambda + self.mu)
+    }
+
+    fn value(&self, w: DVec3) -> f64 {
+        let z0 = self.z.dot(w);
+        let cos = if self.cos_power != 0.0 { self.cos_power * z0.ln() } else { 0.0 };
+        cos + self.linear * (z0 - 1.0) - self.lambda * self.x.dot(w).powi(2) - self.mu * self.y.dot(w).powi(2)
+    }
+
+    /// Its gradient and Hessian at `w` in the coordinates `(s, t)` of `ω = normalize(w + s e1 +
+    /// t e2)`; `None` where `ln(z·ω)` is not defined.
+    fn derivatives(&self, w: DVec3, e1: DVec3, e2: DVec3) -> Option<([f64; 2], [[f64; 2]; 2])> {
+        let proj = |c: DVec3| (c.dot(w), [c.dot(e1), c.dot(e2)]);
+        let (x0, x) = proj(self.x);
+        let (y0, y) = proj(self.y);
+        let (z0, z) = proj(self.z);
+        if self.cos_power != 0.0 && z0 <= 1e-9 {
+            return None;
+        }
+        // On the sphere, (c·ω) has gradient c_i and Hessian −(c·w) δ_ij at s = t = 0.
+        let c_over = if self.cos_power != 0.0 { self.cos_power / z0 } else { 0.0 };
+        let mut grad = [0.0; 2];
+        let mut hess = [[0.0; 2]; 2];
+        for i in 0..2 {
+            grad[i] = (c_over + self.linear) * z[i] - 2.0 * self.lambda * x0 * x[i] - 2.0 * self.mu * y0 * y[i];
+            for j in 0..2 {
+                let d = if i == j { 1.0 } else { 0.0 };
+                hess[i][j] = -(c_over + self.linear) * z0 * d - c_over * z[i] * z[j] / z0
+                    - 2.0 * self.lambda * (x[i] * x[j] - x0 * x0 * d)
+                    - 2.0 * self.mu * (y[i] * y[j] - y0 * y0 * d);
+            }
+        }
+        Some((grad, hess))
+    }
+}
+
+/// The product of two lobes as `amplitude · A'(ω)` by Laplace's method: `A'` is centred on the
+/// product's peak and has its curvature there. The log-product is maximised by Newton steps on
+/// the tangent plane, where each factor's gradient and Hessian are closed forms
+/// ([`LogFactor::derivatives`]); at the peak, `A'`'s own `ln(z'·ω) ≈ −(s² + t²)/2` is taken
+/// out of `−H/2`, whose eigenvalues less ½ are `A'`'s sharpnesses. The first factor must be an
+/// ASG. `None` when the product has no peak in the ASGs' hemispheres or its curvature is not
+/// that of a lobe. Mirrored by `asg_product` in `wgsl/asg.wgsl`.
+fn laplace_product(factors: [LogFactor; 2]) -> Option<(Asg, f64)> {
+    let z = factors[0].z;
+    let mut w = (factors[0].weight() * z + factors[1].weight() * factors[1].z).normalize_or(z);
+    if w.dot(z) <= 1e-6 {
+        w = z;
+    }
+    let mut frame = (w, w, w);
+    let mut hess = [[0.0; 2]; 2];
+    for _ in 0..8 {
+        let (e1, e2) = super::frame::basis(w);
+        let mut grad = [0.0; 2];
+        hess = [[0.0; 2]; 2];
+        for f in &factors {
+            let (g, h) = f.derivatives(w, e1, e2)?;
+            for i in 0..2 {
+                grad[i] += g[i];
+                for j in 0..2 {
+                    hess[i][j] += h[i][j];
+                }
+            }
+        }
+        let det = hess[0][0] * hess[1][1] - hess[0][1] * hess[1][0];
+        if !(det > 0.0 && hess[0][0] < 0.0) {
+            return None;
+        }
+        // δ = −H⁻¹ g.
+        let d1 = -(hess[1][1] * grad[0] - hess[0][1] * grad[1]) / det;
+        let d2 = -(-hess[1][0] * grad[0] + hess[0][0] * grad[1]) / det;
+        frame = (w, e1, e2);
+        w = (w + d1 * e1 + d2 * e2).normalize();
+        if (d1 * d1 + d2 * d2) < 1e-24 {
+            break;
+        }
+    }
+    let (peak, e1, e2) = frame;
+    let form = [-0.5 * hess[0][0] - 0.5, -0.5 * hess[0][1], -0.5 * hess[1][1] - 0.5];
+    let lobe = Asg::from_form(peak, e1, e2, form)?;
+    Some((lobe, (factors[0].value(peak) + factors[1].value(peak)).exp()))
 }
 
 /// `(1 − e^{−q})/q`, accurate for small `q`.
@@ -485,6 +540,36 @@ mod tests {
             }
             // Measured: 1.0016, 1.0017, 1.0015.
             assert!((approx / exact - 1.0).abs() < 0.005, "λ {lambda} μ {mu} λ_s {ls}: {approx} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn the_product_of_two_asgs_is_a_lobe_at_its_peak() {
+        // Coaxial and aligned: the sharpnesses add, plus ½ each for the second cosine.
+        let a = Asg::new(DVec3::Z, DVec3::X, 40.0, 6.0).unwrap();
+        let b = Asg::new(DVec3::Z, DVec3::X, 10.0, 3.0).unwrap();
+        let (p, amp) = a.product(&b).unwrap();
+        assert!((p.lambda - 50.5).abs() < 1e-9 && (p.mu - 9.5).abs() < 1e-9, "{p:?}");
+        assert!((amp - 1.0).abs() < 1e-12);
+        // Crossed tangents and off axis, against the product's integral on a fine cap grid.
+        let n = 1200;
+        for (l1, m1, l2, m2, off) in [(200.0, 20.0, 80.0, 8.0, 0.1), (60.0, 10.0, 300.0, 30.0, 0.05f64)] {
+            let a = Asg::new(DVec3::Z, DVec3::X, l1, m1).unwrap();
+            let axis = DVec3::new(off.sin() * 0.6, off.sin() * 0.8, off.cos());
+            let b = Asg::new(axis, DVec3::new(0.3, 1.0, 0.0), l2, m2).unwrap();
+            let (p, amp) = a.product(&b).unwrap();
+            let (mut exact, mut approx) = (0.0, 0.0);
+            for i in 0..n {
+                let theta = (i as f64 + 0.5) / n as f64 * 0.6;
+                for j in 0..n {
+                    let phi = (j as f64 + 0.5) / n as f64 * std::f64::consts::TAU;
+                    let v = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
+                    let dw = theta.sin() * 0.6 / n as f64 * std::f64::consts::TAU / n as f64;
+                    exact += a.eval(v) * b.eval(v) * dw;
+                    approx += amp * p.eval(v) * dw;
+                }
+            }
+            assert!((approx / exact - 1.0).abs() < 0.01, "{l1} {m1} x {l2} {m2}: {approx} vs {exact}");
         }
     }
 

@@ -50,6 +50,49 @@ pub fn spec_cos(i: DVec3, o: DVec3, alpha: f64) -> f64 {
     ggx_d(h.z.max(0.0), alpha) * smith_g1(i.z, alpha) * smith_g1(o.z, alpha) / (4.0 * o.z)
 }
 
+/// Anisotropic GGX NDF `D(h)` for unit `h` in the tangent frame (x the tangent, z the normal),
+/// roughness `alpha_t` along the tangent and `alpha_b` across it (`brdf_ggx_d_aniso`): `1 /
+/// (π α_t α_b ((h_x/α_t)² + (h_y/α_b)² + h_z²)²)`, [`ggx_d`] when the two agree.
+pub fn ggx_d_aniso(h: DVec3, alpha_t: f64, alpha_b: f64) -> f64 {
+    if h.z <= 0.0 {
+        return 0.0;
+    }
+    let q = (h.x / alpha_t).powi(2) + (h.y / alpha_b).powi(2) + h.z * h.z;
+    1.0 / (PI * alpha_t * alpha_b * q * q)
+}
+
+/// Smith G1 of anisotropic GGX for unit `v` in the tangent frame (`brdf_smith_g1_aniso`):
+/// [`smith_g1`] with `α² sin²θ` replaced by `α_t² v_x² + α_b² v_y²`, and the same clamp.
+pub fn smith_g1_aniso(v: DVec3, alpha_t: f64, alpha_b: f64) -> f64 {
+    let c = v.z.max(1e-4);
+    2.0 * c / (c + ((alpha_t * v.x).powi(2) + (alpha_b * v.y).powi(2) + c * c).sqrt())
+}
+
+/// `f(l, v) · (n·l)` of Lambert plus anisotropic GGX for unit `n`, `l`, `v` and the unit
+/// tangent `t` (across `n`), zero below either horizon (`brdf_eval_cos_aniso`).
+#[allow(clippy::too_many_arguments)]
+pub fn eval_cos_aniso(
+    n: DVec3,
+    t: DVec3,
+    l: DVec3,
+    v: DVec3,
+    albedo: DVec3,
+    f0: DVec3,
+    alpha_t: f64,
+    alpha_b: f64,
+) -> DVec3 {
+    let (n_l, n_v) = (n.dot(l), n.dot(v));
+    if n_l <= 0.0 || n_v <= 0.0 {
+        return DVec3::ZERO;
+    }
+    let b = n.cross(t);
+    let local = |w: DVec3| DVec3::new(w.dot(t), w.dot(b), w.dot(n));
+    let h = (l + v).normalize();
+    let g = smith_g1_aniso(local(l), alpha_t, alpha_b) * smith_g1_aniso(local(v), alpha_t, alpha_b);
+    let spec = ggx_d_aniso(local(h), alpha_t, alpha_b) * g / (4.0 * n_v);
+    albedo * (n_l / PI) + schlick(f0, h.dot(v)) * spec
+}
+
 /// Samples a half vector from the distribution of visible normals for view `o` (unit,
 /// `o.z > 0`), Heitz 2018 ("Sampling the GGX Distribution of Visible Normals", JCGT 7(4)),
 /// from `(u1, u2) ∈ [0, 1)²`. Its density is [`vndf_pdf`].
@@ -94,4 +137,42 @@ pub fn eval_cos(n: DVec3, l: DVec3, v: DVec3, albedo: DVec3, f0: DVec3, alpha: f
     let h = (l + v).normalize();
     let spec = ggx_d(n.dot(h).max(0.0), alpha) * smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
     albedo * (n_l / PI) + schlick(f0, h.dot(v)) * spec
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn anisotropic_ggx_is_isotropic_ggx_when_the_roughnesses_agree() {
+        let (n, t) = (DVec3::Z, DVec3::X);
+        let (l, v) = (DVec3::new(0.3, -0.5, 0.8).normalize(), DVec3::new(-0.2, 0.4, 0.9).normalize());
+        let (albedo, f0) = (DVec3::new(0.2, 0.3, 0.4), DVec3::splat(0.6));
+        let iso = eval_cos(n, l, v, albedo, f0, 0.3);
+        let aniso = eval_cos_aniso(n, t, l, v, albedo, f0, 0.3, 0.3);
+        assert!((iso - aniso).abs().max_element() < 1e-12 * iso.max_element(), "{iso} vs {aniso}");
+        assert!((smith_g1_aniso(v, 0.3, 0.3) - smith_g1(v.z, 0.3)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn anisotropic_ggx_projects_to_unit_area_and_stretches_along_the_tangent() {
+        // ∫ D(h) h_z dω = 1, by the midpoint rule in (cos θ, φ) on a grid dense near the pole.
+        let (at, ab) = (0.5, 0.1);
+        let (nu, nphi) = (4000, 256);
+        let mut sum = 0.0;
+        for i in 0..nu {
+            // θ = (π/2) s², so that the sharp peak gets many cells.
+            let s0 = (i as f64 + 0.5) / nu as f64;
+            let theta = 0.5 * PI * s0 * s0;
+            let dtheta = PI * s0 / nu as f64;
+            for j in 0..nphi {
+                let phi = 2.0 * PI * (j as f64 + 0.5) / nphi as f64;
+                let h = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
+                sum += ggx_d_aniso(h, at, ab) * h.z * theta.sin() * dtheta * 2.0 * PI / nphi as f64;
+            }
+        }
+        assert!((sum - 1.0).abs() < 1e-3, "projected area {sum}");
+        let tilt = |d: DVec3| ggx_d_aniso((DVec3::Z + 0.2 * d).normalize(), at, ab);
+        assert!(tilt(DVec3::X) > 10.0 * tilt(DVec3::Y), "rougher along the tangent: slower falloff there");
+    }
 }
