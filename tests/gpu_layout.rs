@@ -62,11 +62,11 @@ fn host_structs_match_wgsl_layouts() {
             indirect_step
         }),
     );
-    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0, emission, base_metallic, maps }));
+    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0, emission, base_metallic, maps, anisotropy }));
     check(&scene, "Reflector", rust_layout!(GpuReflector { v0, v1, v2, normal_area }));
     check(&scene, "Light", rust_layout!(GpuLight { position, intensity, area }));
     check(&scene, "EmitterTriangle", rust_layout!(GpuEmitterTriangle { v0, v1, v2 }));
-    check(&scene, "Lobe", rust_layout!(GpuLobe { axis_sharpness, amplitude }));
+    check(&scene, "Lobe", rust_layout!(GpuLobe { axis_sharpness, amplitude, tangent_mu }));
     check(&scene, "ReflectorRadiance", rust_layout!(GpuRadiance { diffuse, lobes }));
     check(&scene, "IndexRange", rust_layout!(sgltc::render::passes::ranges::IndexRange { first, last }));
     check(&scene, "TileCut", rust_layout!(sgltc::render::TileCut { count, error_bound, bound_total, opened }));

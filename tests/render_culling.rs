@@ -81,6 +81,7 @@ fn lit_speck_and_dark_sheet() -> Scene {
         indices: vec![0, 1, 2, 3, 4, 5],
         reflector: true,
         uvs: Vec::new(),
+        tangents: Vec::new(),
     };
     let f = 5.0;
     let floor = common::quad("floor", 1, [v(-f, 0.0, f), v(f, 0.0, f), v(f, 0.0, -f), v(-f, 0.0, -f)], false);
@@ -91,6 +92,7 @@ fn lit_speck_and_dark_sheet() -> Scene {
         roughness: 1.0,
         emission: Vec3::ZERO,
         maps: None,
+        anisotropy: None,
     };
     Scene {
         meshes: vec![pair, floor],

@@ -17,6 +17,7 @@ fn material(name: &str, albedo: f32, emission: f32) -> Material {
         roughness: 1.0,
         emission: Vec3::splat(emission),
         maps: None,
+        anisotropy: None,
     }
 }
 

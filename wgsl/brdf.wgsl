@@ -49,6 +49,46 @@ fn brdf_eval_cos(n: vec3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: 
     return albedo * (n_l / PI) + brdf_schlick(f0, dot(h, v)) * spec;
 }
 
+// Anisotropic GGX D(h) for unit h in the tangent frame (x the tangent, z the normal), α_t
+// along the tangent and α_b across (brdf::ggx_d_aniso).
+fn brdf_ggx_d_aniso(h: vec3f, alpha_t: f32, alpha_b: f32) -> f32 {
+    if (h.z <= 0.0) {
+        return 0.0;
+    }
+    let s = h.x / alpha_t;
+    let t = h.y / alpha_b;
+    let q = s * s + t * t + h.z * h.z;
+    return 1.0 / (PI * alpha_t * alpha_b * q * q);
+}
+
+// Smith G1 of anisotropic GGX, v unit in the tangent frame (brdf::smith_g1_aniso).
+fn brdf_smith_g1_aniso(v: vec3f, alpha_t: f32, alpha_b: f32) -> f32 {
+    let c = max(v.z, 1e-4);
+    let s = alpha_t * v.x;
+    let t = alpha_b * v.y;
+    return 2.0 * c / (c + sqrt(s * s + t * t + c * c));
+}
+
+// The tangent frame (columns: tangent, n × tangent, n) of normal n and tangent t (unit,
+// across n).
+fn brdf_tangent_frame(n: vec3f, t: vec3f) -> mat3x3f {
+    return mat3x3f(t, cross(n, t), n);
+}
+
+// f(l, v) · (n·l) of Lambert plus anisotropic GGX in the tangent frame `tf`
+// (brdf::eval_cos_aniso); zero below either horizon.
+fn brdf_eval_cos_aniso(tf: mat3x3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha_t: f32, alpha_b: f32) -> vec3f {
+    let ll = l * tf;
+    let vl = v * tf;
+    if (ll.z <= 0.0 || vl.z <= 0.0) {
+        return vec3f(0.0);
+    }
+    let h = normalize(ll + vl);
+    let g = brdf_smith_g1_aniso(ll, alpha_t, alpha_b) * brdf_smith_g1_aniso(vl, alpha_t, alpha_b);
+    let spec = brdf_ggx_d_aniso(h, alpha_t, alpha_b) * g / (4.0 * vl.z);
+    return albedo * (ll.z / PI) + brdf_schlick(f0, dot(h, vl)) * spec;
+}
+
 // A half vector from GGX's distribution of visible normals for view o (local frame, z = n,
 // unit, o.z > 0), Heitz 2018 (JCGT 7(4)); density brdf_vndf_pdf. Mirrors brdf::sample_vndf.
 fn brdf_sample_vndf(o: vec3f, alpha: f32, u1: f32, u2: f32) -> vec3f {

@@ -19,10 +19,16 @@ fn radiance_power_bound(rad: ReflectorRadiance, area: f32, is_cluster: bool) -> 
     return select(area * radiance_peak(rad), rad.diffuse.w, is_cluster);
 }
 
+// The sharpness of the SG a lobe is merged as: its own, or for an anisotropic reflector's ASG
+// the SG of the same solid angle, 2√(λμ) (π/√(λμ) against 2π/λ). Clusters are isotropic.
+fn lobe_sg_sharpness(l: Lobe) -> f32 {
+    return select(l.axis_sharpness.w, 2.0 * sqrt(l.axis_sharpness.w * l.tangent_mu.w), l.tangent_mu.w > 0.0);
+}
+
 // The mean sharpness of the lobes a lobe stands for, by their integrals: a triangle's own
 // (its amplitude.w is 0), a merged lobe's amplitude.w.
 fn lobe_mean_sharpness(l: Lobe) -> f32 {
-    return select(l.axis_sharpness.w, l.amplitude.w, l.amplitude.w > 0.0);
+    return select(lobe_sg_sharpness(l), l.amplitude.w, l.amplitude.w > 0.0);
 }
 
 // How well one lobe stands for the lobes it merged, in (0, 1]: its sharpness over their mean
@@ -37,20 +43,21 @@ fn lobe_coherence(l: Lobe) -> f32 {
 // Mises-Fisher distributions, whose mixture this matches in its first moment). Its
 // amplitude.w keeps the merged lobes' mean sharpness, for `lobe_coherence`.
 fn lobe_merge(a: Lobe, wa: f32, b: Lobe, wb: f32) -> Lobe {
-    let ea = a.amplitude.rgb * (wa * sg_total(a.axis_sharpness.w));
-    let eb = b.amplitude.rgb * (wb * sg_total(b.axis_sharpness.w));
+    let la = lobe_sg_sharpness(a);
+    let lb = lobe_sg_sharpness(b);
+    let ea = a.amplitude.rgb * (wa * sg_total(la));
+    let eb = b.amplitude.rgb * (wb * sg_total(lb));
     let sa = ea.r + ea.g + ea.b;
     let sb = eb.r + eb.g + eb.b;
     if (sa + sb <= 0.0) {
-        return Lobe(a.axis_sharpness, vec4f(0.0));
+        return Lobe(vec4f(a.axis_sharpness.xyz, la), vec4f(0.0), vec4f(0.0));
     }
-    let m = (sa * sg_mean_length(a.axis_sharpness.w) * a.axis_sharpness.xyz
-        + sb * sg_mean_length(b.axis_sharpness.w) * b.axis_sharpness.xyz) / (sa + sb);
+    let m = (sa * sg_mean_length(la) * a.axis_sharpness.xyz + sb * sg_mean_length(lb) * b.axis_sharpness.xyz) / (sa + sb);
     let r = length(m);
     let axis = select(select(b.axis_sharpness.xyz, a.axis_sharpness.xyz, sa >= sb), m / r, r > 1e-6);
     let lambda = sg_sharpness_for_mean_length(r);
     let mean = (sa * lobe_mean_sharpness(a) + sb * lobe_mean_sharpness(b)) / (sa + sb);
-    return Lobe(vec4f(axis, lambda), vec4f((ea + eb) / ((wa + wb) * sg_total(lambda)), mean));
+    return Lobe(vec4f(axis, lambda), vec4f((ea + eb) / ((wa + wb) * sg_total(lambda)), mean), vec4f(0.0));
 }
 
 // The record of a cluster from its children's (a of area wa, b of area wb; power bounds pa,

@@ -56,7 +56,7 @@ fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
     }
     var direct = vec3f(0.0);
     if (frame.output != OUTPUT_INDIRECT) {
-        direct = s.emission + direct_light(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
+        direct = s.emission + direct_light(s.x, s.n, s.o, s.albedo, s.f0, s.alpha, s.alpha_t, s.tangent);
     }
     var indirect = vec3f(0.0);
     if (frame.output != OUTPUT_DIRECT) {

@@ -6,14 +6,18 @@
 //
 // Direct lighting of a surface point by the lights, with shadows: point lights through the
 // true BRDF; area lights (emitting meshes) as uniform polygonal lights, exactly (the form
-// factor, the GGX LTC), shadowed by the cube map drawn from their centroid.
+// factor, the GGX LTC), shadowed by the cube map drawn from their centroid. An anisotropic
+// surface (roughness alpha_t along the unit tangent t, alpha across) takes point lights
+// through its true BRDF and area lights through the isotropic LTC of roughness √(α_t α),
+// the one approximation of direct light (docs/method.md §5.7).
 
-fn direct_light(x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> vec3f {
+fn direct_light(x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, alpha_t: f32, t: vec3f) -> vec3f {
     var sum = vec3f(0.0);
+    let tf = brdf_tangent_frame(n, t);
     for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
         if (lights[i].area.x != 0u) {
-            sum += area_light(i, x, n, v, albedo, f0, alpha);
+            sum += area_light(i, x, n, v, albedo, f0, sqrt(alpha * alpha_t));
             continue;
         }
         let d = lp - x;
@@ -23,7 +27,7 @@ fn direct_light(x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f
             continue;
         }
         let vis = shadow_visibility(i, lp, x, n, frame.shadow_bias);
-        sum += vis * lights[i].intensity.rgb / dist2 * brdf_eval_cos(n, l, v, albedo, f0, alpha);
+        sum += vis * lights[i].intensity.rgb / dist2 * brdf_eval_cos_aniso(tf, l, v, albedo, f0, alpha_t, alpha);
     }
     return sum;
 }

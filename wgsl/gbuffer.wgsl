@@ -1,13 +1,16 @@
 // #import bindings/scene
+// #import frame
 //
 // Rasterises every mesh (every mesh is a receiver) into the G-buffer: world position and
-// material index, and the shading normal. gbuffer_material.wgsl then adds the material
-// parameters over the same depth.
+// material index, and the shading normal with, in w, the anisotropy tangent's angle in the
+// normal's frame (frame_basis; 0 where there is none). gbuffer_material.wgsl then adds the
+// material parameters over the same depth.
 
 struct VertexIn {
     @location(0) position: vec3f,
     @location(1) normal: vec3f,
     @location(2) material: u32,
+    @location(4) tangent: vec3f,
 }
 
 struct VertexOut {
@@ -15,6 +18,7 @@ struct VertexOut {
     @location(0) world: vec3f,
     @location(1) normal: vec3f,
     @location(2) @interpolate(flat) material: u32,
+    @location(3) tangent: vec3f,
 }
 
 @vertex
@@ -24,6 +28,7 @@ fn vs(v: VertexIn) -> VertexOut {
     out.world = v.position;
     out.normal = v.normal;
     out.material = v.material;
+    out.tangent = v.tangent;
     return out;
 }
 
@@ -39,5 +44,8 @@ fn fs(v: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     if (!front) {
         n = -n;
     }
-    return GBuffer(vec4f(v.world, f32(v.material)), vec4f(n, 0.0));
+    let b = frame_basis(n);
+    let t = vec2f(dot(v.tangent, b[0]), dot(v.tangent, b[1]));
+    let angle = select(0.0, atan2(t.y, t.x), dot(t, t) > 1e-12);
+    return GBuffer(vec4f(v.world, f32(v.material)), vec4f(n, angle));
 }

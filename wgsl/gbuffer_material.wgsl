@@ -1,7 +1,8 @@
 // #import bindings/scene
 // #import material
 //
-// The G-buffer's material targets: every receiver's albedo, GGX α and F0 at each pixel, its
+// The G-buffer's material targets: every receiver's albedo, GGX α and F0 at each pixel (F0's w
+// the roughness along the anisotropy tangent, α where isotropic), its
 // textures sampled here (with derivatives, so mip-mapped), drawn after gbuffer.wgsl over
 // its depth (an equal test: the same vertex shader, `@invariant`). Untextured materials
 // write their values as they are.
@@ -43,10 +44,11 @@ fn fs(v: VertexOut) -> MaterialTargets {
     let base = textureSample(material_textures, material_sampler, v.uv, max(i32(m.maps.x), 0));
     let mr = textureSample(material_textures, material_sampler, v.uv, max(i32(m.maps.y), 0));
     if (m.maps.w == 0.0) {
-        return MaterialTargets(m.albedo_roughness, vec4f(m.f0.rgb, 0.0));
+        let alpha = m.albedo_roughness.w;
+        return MaterialTargets(m.albedo_roughness, vec4f(m.f0.rgb, material_alpha_t(alpha, m.anisotropy.w)));
     }
     let b = m.base_metallic.rgb * select(vec3f(1.0), base.rgb, m.maps.x >= 0.0);
     let k = select(vec2f(1.0), mr.bg, m.maps.y >= 0.0);
     let p = material_params(b, m.base_metallic.w * k.x, m.maps.z * k.y);
-    return MaterialTargets(vec4f(p.albedo, p.alpha), vec4f(p.f0, 0.0));
+    return MaterialTargets(vec4f(p.albedo, p.alpha), vec4f(p.f0, material_alpha_t(p.alpha, m.anisotropy.w)));
 }

@@ -7,6 +7,8 @@
 // #import sg_integrals
 // #import ggx_ltc
 // #import polygon_light
+// #import asg
+// #import asg_integrals
 // #import consts
 //
 // One-bounce interreflection at a receiver point from one reflector triangle: the SG chain
@@ -21,6 +23,11 @@
 //   receiver the clamped-cosine SG, for the glossy one the warped GGX lobe, whose smooth
 //   factor F G / (4 n·o) is taken at the lobe's axis. Each product is one SG, integrated
 //   over T by the chosen method.
+// Anisotropic lobes are ASGs (asg.wgsl; docs/method.md §5.7): an anisotropic receiver's GGX
+// lobe is the ASG of its NDF warped through the Jacobian (it also stands for the GGX LTC on
+// T's diffuse part), an anisotropic reflector's lobe arrives as an ASG, and a product with an
+// ASG is the ASG of Laplace's method, integrated by the ASG table (`exact` mode too: there is
+// no exact ASG integrator on the GPU).
 
 // How the chain's SG integrals are computed (src/render/settings.rs `Mode`); each pipeline
 // specialises SG_METHOD.
@@ -48,8 +55,28 @@ fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
     return lobe.amplitude * i;
 }
 
+// An ASG integral over the polygon by the chosen method, times `amplitude`.
+fn ir_asg_integral(lobe: Asg, amplitude: f32, poly: ptr<function, Polygon>) -> f32 {
+    if (!(amplitude > 0.0)) {
+        return 0.0;
+    }
+    if (SG_METHOD == SG_METHOD_LTC) {
+        return amplitude * asg_integral_ltc(lobe.lambda, lobe.mu, lobe.x, lobe.z, poly);
+    }
+    return amplitude * asg_integral_taylor(lobe.lambda, lobe.mu, lobe.x, lobe.z, poly);
+}
+
+// The integral of a Laplace product (asg_product), zero when it has no lobe.
+fn ir_product_integral(p: AsgResult, poly: ptr<function, Polygon>) -> f32 {
+    if (!p.ok) {
+        return 0.0;
+    }
+    return ir_asg_integral(p.lobe, p.amplitude, poly);
+}
+
 // What the chain needs of the receiver point, computed once per pixel: its BRDF lobes in
-// its local frame (z = n).
+// its local frame (z = n). An anisotropic one's GGX lobe is `spec_asg` times
+// `spec_asg_amplitude` (`aniso`), an isotropic one's `spec_lobe`.
 struct Receiver {
     x: vec3f,
     n: vec3f,
@@ -61,18 +88,82 @@ struct Receiver {
     spec_lobe: Sg,
     spec_h: vec3f,
     cos_lobe: Sg,
+    aniso: bool,
+    spec_asg: Asg,
+    spec_asg_amplitude: f32,
 }
 
-fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> Receiver {
+// The receiver of roughness alpha across the unit tangent t and alpha_t along it.
+fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, alpha_t: f32, t: vec3f) -> Receiver {
     let n_o = max(dot(n, o), 1e-4);
     let o_local = frame_to_local(o, n);
     let up = vec3f(0.0, 0.0, 1.0);
-    let spec_lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
-    let n_l = max(spec_lobe.axis.z, 1e-4);
-    let h = normalize(spec_lobe.axis + o_local);
-    let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(n_l, n_o, alpha) / (4.0 * n_o));
     let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
-    return Receiver(x, n, o_local, albedo, f0, alpha, glossy, spec_lobe, spec_h, sg_clamped_cosine(up));
+    let spec_lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
+    var r = Receiver(x, n, o_local, albedo, f0, alpha, glossy, spec_lobe, vec3f(0.0), sg_clamped_cosine(up), false,
+        asg_new(up, vec3f(1.0, 0.0, 0.0), 1.0, 1.0), 0.0);
+    var axis = spec_lobe.axis;
+    var g2 = 0.0;
+    if (alpha_t != alpha) {
+        let t_local = frame_to_local(t, n);
+        let w = asg_warp_ndf(asg_ggx_ndf(up, t_local, alpha_t, alpha), o_local);
+        r.aniso = true;
+        r.spec_asg = w.lobe;
+        r.spec_asg_amplitude = select(0.0, asg_ggx_amplitude(alpha_t, alpha), w.ok);
+        axis = w.lobe.z;
+        let b_local = cross(up, t_local);
+        let l_t = vec3f(dot(axis, t_local), dot(axis, b_local), max(axis.z, 1e-4));
+        let o_t = vec3f(dot(o_local, t_local), dot(o_local, b_local), o_local.z);
+        g2 = brdf_smith_g1_aniso(l_t, alpha_t, alpha) * brdf_smith_g1_aniso(o_t, alpha_t, alpha);
+    } else {
+        g2 = brdf_smith_g2(max(axis.z, 1e-4), n_o, alpha);
+    }
+    let h = normalize(axis + o_local);
+    r.spec_h = brdf_schlick(f0, dot(h, o_local)) * (g2 / (4.0 * n_o));
+    return r;
+}
+
+// One light's glossy lobe of a reflector arriving at the receiver (its local frame): what
+// left along −ω arrives along ω. An SG (`sg`), or an ASG (`asg`) when is_asg.
+struct Incoming {
+    sg: Sg,
+    asg: Asg,
+    is_asg: bool,
+}
+
+fn ir_incoming(lobe: Lobe, n: vec3f) -> Incoming {
+    let axis = -frame_to_local(lobe.axis_sharpness.xyz, n);
+    let sg = Sg(axis, lobe.axis_sharpness.w, 1.0);
+    if (lobe.tangent_mu.w > 0.0) {
+        let tangent = frame_to_local(lobe.tangent_mu.xyz, n);
+        return Incoming(sg, asg_new(axis, tangent, lobe.axis_sharpness.w, lobe.tangent_mu.w), true);
+    }
+    return Incoming(sg, asg_new(vec3f(0.0, 0.0, 1.0), vec3f(1.0, 0.0, 0.0), 1.0, 1.0), false);
+}
+
+// ∫_q incoming × the clamped-cosine SG.
+fn ir_cosine_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
+    if (inc.is_asg) {
+        let p = asg_product(asg_factor(inc.asg), asg_sg_factor(r.cos_lobe.axis, r.cos_lobe.sharpness));
+        return r.cos_lobe.amplitude * ir_product_integral(p, q);
+    }
+    return ir_sg_integral(sg_product(inc.sg, r.cos_lobe), q);
+}
+
+// ∫_q incoming × the receiver's GGX lobe (without spec_h).
+fn ir_spec_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
+    if (r.aniso) {
+        var other = asg_sg_factor(inc.sg.axis, inc.sg.sharpness);
+        if (inc.is_asg) {
+            other = asg_factor(inc.asg);
+        }
+        return r.spec_asg_amplitude * ir_product_integral(asg_product(asg_factor(r.spec_asg), other), q);
+    }
+    if (inc.is_asg) {
+        let p = asg_product(asg_factor(inc.asg), asg_sg_factor(r.spec_lobe.axis, r.spec_lobe.sharpness));
+        return r.spec_lobe.amplitude * ir_product_integral(p, q);
+    }
+    return ir_sg_integral(sg_product(inc.sg, r.spec_lobe), q);
 }
 
 // What a cluster's representative (src/render/hierarchy.rs) sends toward x, as a factor on
@@ -142,8 +233,12 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
             rad.lobes[l].amplitude *= weight;
         }
     }
-    // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl).
-    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, r.albedo, r.f0, r.alpha, r.glossy);
+    // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl); for an anisotropic
+    // receiver, its GGX part through the receiver's ASG lobe.
+    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, r.albedo, r.f0, r.alpha, r.glossy && !r.aniso);
+    if (r.glossy && r.aniso) {
+        c += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, &q);
+    }
     // Glossy part of T: light arriving along ω left T along -ω.
     for (var l = 0u; l < frame.light_count; l++) {
         let lobe = rad.lobes[l];
@@ -151,10 +246,10 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
             continue;
         }
-        let incoming = Sg(-frame_to_local(lobe.axis_sharpness.xyz, n), lobe.axis_sharpness.w, 1.0);
-        c += amp * r.albedo * (ir_sg_integral(sg_product(incoming, r.cos_lobe), &q) / PI);
+        let incoming = ir_incoming(lobe, n);
+        c += amp * r.albedo * (ir_cosine_term(incoming, r, &q) / PI);
         if (r.glossy) {
-            c += amp * r.spec_h * ir_sg_integral(sg_product(incoming, r.spec_lobe), &q);
+            c += amp * r.spec_h * ir_spec_term(incoming, r, &q);
         }
     }
     return c;

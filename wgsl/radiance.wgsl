@@ -3,11 +3,49 @@
 // #import sg
 // #import shadow
 // #import polygon_light
+// #import asg
+// #import material
 //
 // Outgoing radiance of each reflector triangle (docs/method.md §2): irradiance at its
 // centroid from each light (with its shadow), giving a diffuse part and, per light, the
-// GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis.
-// Mirrored in f64 by src/render/mirror/radiance.rs.
+// GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis;
+// an anisotropic reflector's lobe is the anisotropic GGX as an ASG (asg.wgsl) warped through
+// the Jacobian. Mirrored in f64 by src/render/mirror/radiance.rs.
+
+// The glossy lobe for light from l (n·l = cos_l), times `scale`, widened by an emitter's
+// sharpness lambda_e (0: a point light) as area_light_radiance explains.
+fn reflector_lobe(m: Material, n: vec3f, l: vec3f, cos_l: f32, scale: vec3f, lambda_e: f32) -> Lobe {
+    let alpha = m.albedo_roughness.w;
+    let f = brdf_schlick(m.f0.rgb, cos_l);
+    let an = material_aniso(m, n);
+    if (an.on) {
+        let w = asg_warp_ndf(asg_ggx_ndf(n, an.t, an.alpha_t, alpha), l);
+        if (!w.ok) {
+            return Lobe(vec4f(n, 1.0), vec4f(0.0), vec4f(0.0));
+        }
+        var lobe = w.lobe;
+        var amp = asg_ggx_amplitude(an.alpha_t, alpha);
+        if (lambda_e > 0.0) {
+            let lambda = lobe.lambda * lambda_e / (lobe.lambda + lambda_e);
+            let mu = lobe.mu * lambda_e / (lobe.mu + lambda_e);
+            // The total π/√(λμ) (sharp lobes) kept.
+            amp *= sqrt(lambda * mu / (lobe.lambda * lobe.mu));
+            lobe.lambda = lambda;
+            lobe.mu = mu;
+        }
+        let tl = vec3f(dot(l, an.t), dot(l, cross(n, an.t)), cos_l);
+        let g1 = brdf_smith_g1_aniso(tl, an.alpha_t, alpha);
+        return Lobe(vec4f(lobe.z, lobe.lambda), vec4f(amp * f * g1 * g1 / (4.0 * cos_l) * scale, 0.0), vec4f(lobe.x, lobe.mu));
+    }
+    var lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), l);
+    if (lambda_e > 0.0) {
+        let sharpness = lobe.sharpness * lambda_e / (lobe.sharpness + lambda_e);
+        lobe.amplitude *= sharpness / lobe.sharpness;
+        lobe.sharpness = sharpness;
+    }
+    let g = brdf_smith_g2(cos_l, cos_l, alpha);
+    return Lobe(vec4f(lobe.axis, lobe.sharpness), vec4f(lobe.amplitude * f * g / (4.0 * cos_l) * scale, 0.0), vec4f(0.0));
+}
 
 // One record per reflector triangle; read by later passes through bindings/derived.wgsl.
 @group(3) @binding(0) var<storage, read_write> radiance: array<ReflectorRadiance>;
@@ -22,11 +60,10 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     let m = materials[u32(tri.v0.w)];
     let n = tri.normal_area.xyz;
     let c = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
-    let alpha = m.albedo_roughness.w;
     var out: ReflectorRadiance;
     out.diffuse = vec4f(0.0);
     for (var i = 0u; i < MAX_LIGHTS; i++) {
-        out.lobes[i] = Lobe(vec4f(n, 1.0), vec4f(0.0));
+        out.lobes[i] = Lobe(vec4f(n, 1.0), vec4f(0.0), vec4f(0.0));
     }
     for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
@@ -45,11 +82,7 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         let e = vis * lights[i].intensity.rgb / dist2; // irradiance / cos
         out.diffuse += vec4f(m.albedo_roughness.rgb / PI * e * n_l, 0.0);
         // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
-        let lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), l);
-        let cos_l = max(n_l, 1e-3);
-        let f = brdf_schlick(m.f0.rgb, cos_l);
-        let g = brdf_smith_g2(cos_l, cos_l, alpha);
-        out.lobes[i] = Lobe(vec4f(lobe.axis, lobe.sharpness), vec4f(lobe.amplitude * f * g / (4.0 * cos_l) * e, 0.0));
+        out.lobes[i] = reflector_lobe(m, n, l, max(n_l, 1e-3), e, 0.0);
     }
     radiance[t] = out;
 }
@@ -68,15 +101,8 @@ fn area_light_radiance(acc: ReflectorRadiance, i: u32, m: Material, n: vec3f, c:
     if (n_l <= 0.0 || max(irradiance.r, max(irradiance.g, irradiance.b)) <= 0.0) {
         return out;
     }
-    let alpha = m.albedo_roughness.w;
     let cos_l = max(n_l, 1e-3);
-    var lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), l);
     let lambda_e = 2.0 * PI / max(a.w, 1e-6);
-    let sharpness = lobe.sharpness * lambda_e / (lobe.sharpness + lambda_e);
-    lobe.amplitude *= sharpness / lobe.sharpness;
-    lobe.sharpness = sharpness;
-    let f = brdf_schlick(m.f0.rgb, cos_l);
-    let g = brdf_smith_g2(cos_l, cos_l, alpha);
-    out.lobes[i] = Lobe(vec4f(lobe.axis, lobe.sharpness), vec4f(lobe.amplitude * f * g / (4.0 * cos_l) * irradiance / cos_l, 0.0));
+    out.lobes[i] = reflector_lobe(m, n, l, cos_l, irradiance / cos_l, lambda_e);
     return out;
 }

@@ -26,7 +26,7 @@ const RECEIVER_WORKGROUP: u32 = 8u;
 
 // Σ over reflector triangles [first, last).
 fn receiver_all(s: Surface, first: u32, last: u32) -> vec3f {
-    let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
+    let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha, s.alpha_t, s.tangent);
     var sum = vec3f(0.0);
     for (var t = first; t < min(last, frame.reflector_count); t++) {
         sum += ir_triangle(r, t);
@@ -42,7 +42,7 @@ fn receiver_culled(s: Surface, pixel: vec2u, first: u32, last: u32) -> vec3f {
     if (first >= count) {
         return vec3f(0.0);
     }
-    let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha);
+    let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha, s.alpha_t, s.tangent);
     var sum = vec3f(0.0);
     for (var i = first; i < count; i++) {
         sum += ir_triangle(r, tile_lists[tile * capacity + i]);

@@ -5,6 +5,7 @@
 // #import frame
 // #import ggx_table
 // #import polygon_light
+// #import material
 //
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
 // points y on the reflector triangles, each lit directly (with its shadow) and reflecting
@@ -87,7 +88,9 @@ fn ref_sample_spherical_triangle(a: vec3f, b: vec3f, c: vec3f, area: f32, u1: f3
 
 // The glossy radiance that reflector point y (normal nt, material m) sends along v when lit
 // from l with irradiance e per unit cos (e n·l the irradiance): the true GGX, or the chain's
-// SG lobe (radiance.wgsl), widened to sharpness λλ_e/(λ + λ_e) when lambda_e > 0.
+// SG lobe (radiance.wgsl), widened to sharpness λλ_e/(λ + λ_e) when lambda_e > 0. The true
+// GGX is anisotropic for an anisotropic material; the chain's approximations are isotropic
+// (the error budget refuses anisotropic scenes).
 fn ref_glossy(nt: vec3f, l: vec3f, v: vec3f, m: Material, e: vec3f, lambda_e: f32) -> vec3f {
     let alpha = m.albedo_roughness.w;
     let n_l = dot(nt, l);
@@ -99,6 +102,12 @@ fn ref_glossy(nt: vec3f, l: vec3f, v: vec3f, m: Material, e: vec3f, lambda_e: f3
     // F G2 / (4 n·v): with D, e n·l f_spec = e D F G2 / (4 n·v).
     var fg = brdf_schlick(m.f0.rgb, dot(h, v)) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
     if (!ref_approx(REF_APPROX_REFLECTOR_SG)) {
+        let an = material_aniso(m, nt);
+        if (an.on) {
+            let tf = brdf_tangent_frame(nt, an.t);
+            let g = brdf_smith_g1_aniso(l * tf, an.alpha_t, alpha) * brdf_smith_g1_aniso(v * tf, an.alpha_t, alpha);
+            return e * brdf_ggx_d_aniso(h * tf, an.alpha_t, alpha) * brdf_schlick(m.f0.rgb, dot(h, v)) * g / (4.0 * n_v);
+        }
         return e * brdf_ggx_d(max(dot(nt, h), 0.0), alpha) * fg;
     }
     var lobe = sg_warp_ndf(sg_ggx_ndf(nt, alpha), l);
@@ -249,7 +258,7 @@ const REF_MIS_MAX_REFLECTORS: u32 = 1024u;
 
 // The integrand in solid angle: what reflector triangle t sends to x along -w from its point
 // y, through the receiver's BRDF · cos.
-fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
+fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
     let tri = reflectors[t];
     var at = y;
     if (ref_approx(REF_APPROX_CONSTANT)) {
@@ -257,7 +266,7 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     }
     let r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], seed);
     if (frame.reference_approx == 0u) {
-        return (r.diffuse + r.glossy) * brdf_eval_cos(n, w, o, albedo, f0, alpha);
+        return (r.diffuse + r.glossy) * brdf_eval_cos_aniso(brdf_tangent_frame(n, aniso.xyz), w, o, albedo, f0, aniso.w, alpha);
     }
     return r.diffuse * ref_receiver(n, w, o, albedo, f0, alpha, false)
         + r.glossy * ref_receiver(n, w, o, albedo, f0, alpha, true);
@@ -330,7 +339,12 @@ fn ref_hit(t: u32, x: vec3f, w: vec3f) -> f32 {
 // from the receiver's BRDF (which
 // finds every reflector along it: none shadows another, as in the chain), combined by the
 // balance heuristic (multiple importance sampling, Veach 1997).
-fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, seed: ptr<function, u32>) -> vec3f {
+//
+// `aniso` is the receiver's unit tangent and its roughness α_t along it (α_t = alpha:
+// isotropic); the BRDF strategy samples the isotropic VNDF of roughness √(α α_t), any density
+// being unbiased under the balance heuristic.
+fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
+    let alpha = sqrt(alpha_b * aniso.w);
     let mis = frame.reference_mis != 0u && frame.reflector_count <= REF_MIS_MAX_REFLECTORS;
     // Only the BRDF strategy needs these (none of it runs per sample without MIS).
     var o_local = vec3f(0.0, 0.0, 1.0);
@@ -365,7 +379,7 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32
             if (mis) {
                 pdf += ref_pdf_brdf(frame_to_local(w, n), o_local, alpha, p_spec);
             }
-            sum += ref_integrand(t, y, x, n, o, w, albedo, f0, alpha, seed) / pdf;
+            sum += ref_integrand(t, y, x, n, o, w, albedo, f0, alpha_b, aniso, seed) / pdf;
         }
     }
     if (!mis) {
@@ -391,7 +405,7 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32
     for (var k = 0u; k < frame.reflector_count; k++) {
         let d = ref_hit(k, x, w);
         if (d > 0.0) {
-            let f = ref_integrand(k, x + w * d, x, n, o, w, albedo, f0, alpha, seed);
+            let f = ref_integrand(k, x + w * d, x, n, o, w, albedo, f0, alpha_b, aniso, seed);
             sum += f / (pdf_brdf + ref_pdf_reflector(k, x, w));
         }
     }

@@ -1,6 +1,7 @@
 // #import bindings/scene
 // #import bindings/derived
 // #import reference
+// #import surface
 //
 // Progressive Monte Carlo reference: each dispatch adds `frame.reference_samples` samples per
 // pixel to a running sum (rgb, sample count) that compose.wgsl divides out.
@@ -20,16 +21,12 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     if (g.w < 0.0 || frame.reflector_count == 0u) {
         return;
     }
-    let x = g.xyz;
-    let n = normalize(textureLoad(gbuffer_normal, px, 0).xyz);
-    let albedo_roughness = textureLoad(gbuffer_albedo, px, 0);
-    let f0 = textureLoad(gbuffer_f0, px, 0).rgb;
-    let o = normalize(frame.eye - x);
+    let sf = surface_at(px);
     var seed = ref_hash(index ^ ref_hash(frame.reference_seed * 9781u + 1u));
     let samples = frame.reference_samples;
     var sum = vec3f(0.0);
     for (var s = 0u; s < samples; s++) {
-        sum += ref_sample(x, n, o, albedo_roughness.rgb, f0, albedo_roughness.w, &seed);
+        sum += ref_sample(sf.x, sf.n, sf.o, sf.albedo, sf.f0, sf.alpha, vec4f(sf.tangent, sf.alpha_t), &seed);
     }
     reference_sum[index] += vec4f(sum, f32(samples));
 }

@@ -29,6 +29,7 @@ struct Material {
     emission: vec4f,         // Ke
     base_metallic: vec4f,    // glTF base colour factor, metallic factor
     maps: vec4f,             // base colour layer, metallic-roughness layer (-1: none), roughness factor, textured (1/0)
+    anisotropy: vec4f,       // tangent (scene space, unprojected), strength s (0: isotropic; material.wgsl)
 }
 
 // A (subdivided) reflector triangle; v0.w is its material index, v1.w its area.
@@ -39,11 +40,14 @@ struct Reflector {
     normal_area: vec4f,
 }
 
-// Outgoing radiance of a reflector triangle: a diffuse part, and per light one SG in the
-// outgoing direction, L(ω_o) = amplitude · exp(λ(axis·ω_o - 1)).
+// Outgoing radiance of a reflector triangle: a diffuse part, and per light one lobe in the
+// outgoing direction: an SG, L(ω_o) = amplitude · exp(λ(axis·ω_o - 1)), when tangent_mu.w is
+// 0; else an anisotropic reflector's ASG (asg.wgsl) of sharpness λ along tangent_mu.xyz and
+// μ = tangent_mu.w across it.
 struct Lobe {
     axis_sharpness: vec4f,
     amplitude: vec4f,
+    tangent_mu: vec4f,
 }
 
 struct ReflectorRadiance {

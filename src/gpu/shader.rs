@@ -26,6 +26,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("sg_table", include_str!("../../wgsl/sg_table.wgsl")),
     ("ggx_table", include_str!("../../wgsl/ggx_table.wgsl")),
     ("sg_integrals", include_str!("../../wgsl/sg_integrals.wgsl")),
+    ("asg", include_str!("../../wgsl/asg.wgsl")),
     ("asg_ltc", include_str!("../../wgsl/asg_ltc.wgsl")),
     ("asg_table", include_str!("../../wgsl/asg_table.wgsl")),
     ("asg_integrals", include_str!("../../wgsl/asg_integrals.wgsl")),

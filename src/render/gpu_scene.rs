@@ -25,12 +25,14 @@ pub struct Vertex {
     pub material: u32,
     /// Texture coordinates (zero on an untextured mesh).
     pub uv: [f32; 2],
+    /// Anisotropy tangent, not yet projected across the normal (zero on an isotropic mesh).
+    pub tangent: [f32; 3],
 }
 
 impl Vertex {
-    /// Its attributes at the shaders' locations: 0 position, 1 normal, 2 material, 3 uv.
-    /// A pipeline may list all of them whatever its shader reads.
-    pub const ATTRIBUTES: [wgpu::VertexAttribute; 4] = [
+    /// Its attributes at the shaders' locations: 0 position, 1 normal, 2 material, 3 uv,
+    /// 4 tangent. A pipeline may list all of them whatever its shader reads.
+    pub const ATTRIBUTES: [wgpu::VertexAttribute; 5] = [
         wgpu::VertexAttribute {
             format: wgpu::VertexFormat::Float32x3,
             offset: std::mem::offset_of!(Vertex, position) as u64,
@@ -50,6 +52,11 @@ impl Vertex {
             format: wgpu::VertexFormat::Float32x2,
             offset: std::mem::offset_of!(Vertex, uv) as u64,
             shader_location: 3,
+        },
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x3,
+            offset: std::mem::offset_of!(Vertex, tangent) as u64,
+            shader_location: 4,
         },
     ];
 }
@@ -83,6 +90,9 @@ pub struct GpuMaterial {
     /// Texture layers of the base colour and metallic-roughness maps (-1: none), the roughness
     /// factor, and 1 for a textured material (0: the G-buffer copies the plain values).
     pub maps: [f32; 4],
+    /// Anisotropy: the tangent in scene space (a reflector's: projected onto its plane by the
+    /// radiance pass) and the strength `s` (0: isotropic).
+    pub anisotropy: [f32; 4],
 }
 
 /// `Light` of `wgsl/scene_types.wgsl`: a point light, or an area light (an emitting mesh).
@@ -111,7 +121,7 @@ pub struct GpuEmitterTriangle {
     pub v2: [f32; 4],
 }
 
-/// `Lobe` of `wgsl/scene_types.wgsl`: one SG of a reflector's outgoing radiance.
+/// `Lobe` of `wgsl/scene_types.wgsl`: one SG, or one ASG, of a reflector's outgoing radiance.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct GpuLobe {
@@ -119,6 +129,8 @@ pub struct GpuLobe {
     pub axis_sharpness: [f32; 4],
     /// RGB amplitude.
     pub amplitude: [f32; 4],
+    /// An ASG's tangent and its sharpness μ across it; μ = 0 for an SG.
+    pub tangent_mu: [f32; 4],
 }
 
 /// `ReflectorRadiance` of `wgsl/scene_types.wgsl`: what the radiance pass writes per
@@ -218,7 +230,8 @@ fn uv_at(tri: [Vec3; 3], uv: [glam::Vec2; 3], p: Vec3) -> glam::Vec2 {
 
 /// Reflector triangles of the scene, subdivided to `scene.reflector_edge`; the face normal
 /// is oriented like the mesh's vertex normals. A triangle of a textured material gets a
-/// material of its own: the mean of albedo, F0 and α over it.
+/// material of its own: the mean of albedo, F0 and α over it; so does one of an anisotropic
+/// mesh with tangents, with their sum over the face as its direction.
 pub fn reflectors(scene: &Scene) -> Reflectors {
     let mut out = Reflectors { triangles: Vec::new(), materials: scene.materials.clone() };
     for mesh in scene.meshes.iter().filter(|m| m.reflector) {
@@ -229,6 +242,12 @@ pub fn reflectors(scene: &Scene) -> Reflectors {
             let uv = [0, 1, 2].map(|k| mesh.uvs.get(tri[k] as usize).copied().unwrap_or_default());
             let vn: Vec3 = [0, 1, 2].map(|k| mesh.normals[tri[k] as usize]).iter().sum();
             let flip = (p[1] - p[0]).cross(p[2] - p[0]).dot(vn) < 0.0;
+            // An anisotropic mesh with tangents of its own: each reflector triangle takes their
+            // sum over its face (its material of its own carries it).
+            let tangent = (base.anisotropy.is_some() && !mesh.tangents.is_empty()).then(|| {
+                let t: Vec3 = [0, 1, 2].map(|k| mesh.tangents[tri[k] as usize]).iter().sum();
+                if t == Vec3::ZERO { mesh.tangents[tri[0] as usize] } else { t }
+            });
             for piece in subdivide(p[0], p[1], p[2], scene.reflector_edge) {
                 let (a, b, c) = if flip { (piece[0], piece[2], piece[1]) } else { (piece[0], piece[1], piece[2]) };
                 let cross = (b - a).cross(c - a);
@@ -236,19 +255,19 @@ pub fn reflectors(scene: &Scene) -> Reflectors {
                 if area <= 0.0 || !area.is_finite() {
                     continue;
                 }
-                let material = match maps {
-                    Some(maps) => {
+                let material = if maps.is_some() || tangent.is_some() {
+                    let mut own = Material { maps: None, ..base.clone() };
+                    if let Some(maps) = maps {
                         let mean = maps.mean_over([a, b, c].map(|q| uv_at(p, uv, q)));
-                        out.materials.push(Material {
-                            albedo: mean.albedo,
-                            f0: mean.f0,
-                            roughness: mean.alpha,
-                            maps: None,
-                            ..base.clone()
-                        });
-                        out.materials.len() - 1
+                        (own.albedo, own.f0, own.roughness) = (mean.albedo, mean.f0, mean.alpha);
                     }
-                    None => mesh.material,
+                    if let (Some(aniso), Some(t)) = (own.anisotropy.as_mut(), tangent) {
+                        aniso.direction = t;
+                    }
+                    out.materials.push(own);
+                    out.materials.len() - 1
+                } else {
+                    mesh.material
                 };
                 let n = cross.normalize();
                 out.triangles.push(GpuReflector {
@@ -292,12 +311,14 @@ fn material_data(materials: &[Material], textures: &[std::sync::Arc<Texture>]) -
                 ),
                 None => ([0.0; 4], [-1.0, -1.0, 0.0, 0.0]),
             };
+            let anisotropy = m.anisotropy.map_or([0.0; 4], |a| [a.direction.x, a.direction.y, a.direction.z, a.strength]);
             GpuMaterial {
                 albedo_roughness: [m.albedo.x, m.albedo.y, m.albedo.z, m.roughness],
                 f0: [m.f0.x, m.f0.y, m.f0.z, 0.0],
                 emission: [m.emission.x, m.emission.y, m.emission.z, 0.0],
                 base_metallic,
                 maps,
+                anisotropy,
             }
         })
         .collect()
@@ -438,11 +459,16 @@ impl GpuScene {
             for &i in &mesh.indices {
                 let (p, n) = (mesh.positions[i as usize], mesh.normals[i as usize]);
                 let uv = mesh.uvs.get(i as usize).copied().unwrap_or_default();
+                let tangent = match &scene.materials[mesh.material].anisotropy {
+                    Some(a) => mesh.tangents.get(i as usize).copied().unwrap_or(a.direction),
+                    None => Vec3::ZERO,
+                };
                 vertices.push(Vertex {
                     position: p.into(),
                     normal: n.into(),
                     material: mesh.material as u32,
                     uv: uv.into(),
+                    tangent: tangent.into(),
                 });
             }
         }
@@ -546,8 +572,11 @@ impl GpuScene {
             .meshes
             .iter()
             .any(|m| m.reflector && scene.materials[m.material].maps.as_ref().is_some_and(|p| p.is_textured()));
-        // Only textured reflectors have materials of their own, whose means must be redone.
-        let materials = if textured_reflector { reflectors(scene).materials } else { scene.materials.clone() };
+        let own_tangents = scene.meshes.iter().any(|m| {
+            m.reflector && !m.tangents.is_empty() && scene.materials[m.material].anisotropy.is_some()
+        });
+        // Only textured or tangent-carrying reflectors have materials of their own, to redo.
+        let materials = if textured_reflector || own_tangents { reflectors(scene).materials } else { scene.materials.clone() };
         queue.write_buffer(&self.materials, 0, bytemuck::cast_slice(&material_data(&materials, &self.textures)));
         self.uploads.materials += 1;
     }

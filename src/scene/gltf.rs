@@ -362,7 +362,7 @@ impl Loader<'_> {
             || marked(prim.material().extras())
             || self.listed(prim.material().name())
             || m.name.to_ascii_lowercase().starts_with("reflector");
-        let mut mesh = Mesh { name, material, positions, normals: Vec::new(), indices, reflector, uvs };
+        let mut mesh = Mesh { name, material, positions, normals: Vec::new(), indices, reflector, uvs, tangents: Vec::new() };
         match normals {
             Some(n) if n.iter().all(|v| v.length_squared() > 0.0) => mesh.normals = n,
             _ => flatten(&mut mesh),
@@ -454,6 +454,7 @@ fn material(name: String, maps: MetallicRoughness, emission: Vec3) -> Material {
         roughness: p.alpha,
         emission,
         maps: maps.is_textured().then_some(maps),
+        anisotropy: None,
     }
 }
 

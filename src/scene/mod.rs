@@ -35,6 +35,27 @@ pub struct Material {
     /// textures: they then override `albedo`, `f0` and `roughness` point by point
     /// ([`texture`]); those fields keep the untextured values.
     pub maps: Option<texture::MetallicRoughness>,
+    /// Anisotropic roughness, or `None` for isotropic GGX.
+    pub anisotropy: Option<Anisotropy>,
+}
+
+/// Anisotropic GGX as glTF's `KHR_materials_anisotropy` defines it: along the tangent the
+/// roughness is `α_t = mix(α, 1, s²)`, across it `α` (a brushed metal's highlight stretches
+/// across the brushing). MTL: `aniso s` and sgltc's `aniso_dir x y z`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Anisotropy {
+    /// The strength `s` in [0, 1].
+    pub strength: f32,
+    /// The tangent in scene space, projected onto each surface: used where the mesh has no
+    /// tangents of its own ([`Mesh::tangents`]).
+    pub direction: Vec3,
+}
+
+impl Anisotropy {
+    /// The roughness along the tangent for the roughness `alpha` across it.
+    pub fn alpha_t(&self, alpha: f32) -> f32 {
+        alpha + (1.0 - alpha) * self.strength * self.strength
+    }
 }
 
 /// Point and area lights together the shaders hold (`MAX_LIGHTS` in `wgsl/scene_types.wgsl`).
@@ -88,6 +109,9 @@ pub struct Mesh {
     pub reflector: bool,
     /// Texture coordinates, one per position, or none (an untextured mesh).
     pub uvs: Vec<Vec2>,
+    /// Anisotropy tangents (scene space, not necessarily across the normal: the shaders
+    /// project them), one per position, or none: then its material's direction.
+    pub tangents: Vec<Vec3>,
 }
 
 /// A perspective camera looking from `eye` at `target`.
@@ -323,6 +347,13 @@ impl Scene {
             if m.indices.len() % 3 != 0 || m.indices.iter().any(|&i| i as usize >= m.positions.len()) {
                 return Err(SceneError::Invalid(format!("mesh {:?} has out-of-range triangle indices", m.name)));
             }
+            if !(m.tangents.is_empty() || m.tangents.len() == m.positions.len()) || m.tangents.iter().any(|t| !t.is_finite())
+            {
+                return Err(SceneError::Invalid(format!(
+                    "mesh {:?}: anisotropy tangents must be finite, one per vertex",
+                    m.name
+                )));
+            }
             if !(m.uvs.is_empty() || m.uvs.len() == m.positions.len()) || m.uvs.iter().any(|t| !t.is_finite()) {
                 return Err(SceneError::Invalid(format!(
                     "mesh {:?}: texture coordinates must be finite, one per vertex",
@@ -371,6 +402,14 @@ impl Scene {
                     "material {i} ({:?}): roughness {} must be a positive number",
                     mat.name, mat.roughness
                 )));
+            }
+            if let Some(a) = &mat.anisotropy {
+                if !((0.0..=1.0).contains(&a.strength) && a.direction.is_finite() && a.direction != Vec3::ZERO) {
+                    return Err(SceneError::Invalid(format!(
+                        "material {i} ({:?}): anisotropy strength {} must lie in [0, 1] and its direction {} be finite and nonzero",
+                        mat.name, a.strength, a.direction
+                    )));
+                }
             }
         }
         Ok(())

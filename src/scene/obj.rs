@@ -3,11 +3,16 @@
 //! Materials: `Kd` is the diffuse albedo, `Ks` the specular F0, `Ke` the emitted radiance (a
 //! mesh of an emitting material is an area light), and the GGX roughness is `Pr` when
 //! present, else `α = √(2/(Ns + 2))` (the Blinn–Phong exponent's usual equivalent).
+//! Anisotropic GGX: `aniso s` (the PBR extension's strength in [0, 1], as glTF's
+//! `KHR_materials_anisotropy` reads it: `α` across the tangent, `mix(α, 1, s²)` along it) and
+//! sgltc's `aniso_dir x y z`, the tangent in the OBJ's space (default `1 0 0`), projected onto
+//! each surface. OBJ has no tangent frame, so the PBR extension's `anisor` (a rotation in it)
+//! is refused rather than ignored.
 //! A mesh is a **reflector** when its material's name starts with `reflector` (any case) or
 //! its object or material name is listed by the caller (the scene file's `reflectors`).
 //! Every mesh is a receiver.
 
-use super::{Material, Mesh, SceneError};
+use super::{Anisotropy, Material, Mesh, SceneError};
 use glam::Vec3;
 use std::io::BufReader;
 use std::path::Path;
@@ -21,6 +26,7 @@ fn default_material() -> Material {
         roughness: 1.0,
         emission: Vec3::ZERO,
         maps: None,
+        anisotropy: None,
     }
 }
 
@@ -103,7 +109,7 @@ pub fn load_text(
         let mesh = if m.normals.len() == m.positions.len() && !m.normals.is_empty() {
             let normals = m.normals.chunks_exact(3).map(|n| Vec3::new(n[0], n[1], n[2]).normalize_or_zero()).collect();
             let mut mesh =
-                Mesh { name: model.name.clone(), material, positions, normals, indices, reflector, uvs: Vec::new() };
+                Mesh { name: model.name.clone(), material, positions, normals, indices, reflector, uvs: Vec::new(), tangents: Vec::new() };
             repair_normals(&mut mesh);
             mesh
         } else {
@@ -177,6 +183,7 @@ fn flat_mesh(name: &str, material: usize, positions: &[Vec3], indices: &[u32], r
         indices: Vec::new(),
         reflector,
         uvs: Vec::new(),
+        tangents: Vec::new(),
     };
     for tri in indices.chunks_exact(3) {
         let p: Vec<Vec3> = tri.iter().map(|&i| positions.get(i as usize).copied().unwrap_or(Vec3::NAN)).collect();
@@ -206,7 +213,32 @@ fn convert_material(m: &tobj::Material) -> Result<Material, SceneError> {
         roughness: roughness.clamp(0.02, 1.0),
         emission: v(m.emissive, 0.0),
         maps: None,
+        anisotropy: anisotropy(m)?,
     })
+}
+
+/// `aniso` and `aniso_dir` (see the module's notes); `None` without `aniso` or for `aniso 0`.
+fn anisotropy(m: &tobj::Material) -> Result<Option<Anisotropy>, SceneError> {
+    let bad = |what: String| SceneError::Mtl { path: m.name.clone(), cause: format!("material {:?}: {what}", m.name) };
+    if m.unknown_param.contains_key("anisor") {
+        return Err(bad("anisor (a rotation in a tangent frame OBJ does not have) is not supported: give the tangent with aniso_dir x y z".into()));
+    }
+    let direction = match m.unknown_param.get("aniso_dir") {
+        Some(s) => {
+            let v: Vec<f32> = s.split_whitespace().map(|w| w.parse::<f32>()).collect::<Result<_, _>>().map_err(|_| bad(format!("aniso_dir {s:?} is not three numbers")))?;
+            match v[..] {
+                [x, y, z] if Vec3::new(x, y, z).is_finite() && Vec3::new(x, y, z) != Vec3::ZERO => Vec3::new(x, y, z),
+                _ => return Err(bad(format!("aniso_dir {s:?} must be three finite numbers, not all zero"))),
+            }
+        }
+        None => Vec3::X,
+    };
+    let Some(s) = m.unknown_param.get("aniso") else { return Ok(None) };
+    let strength = s.trim().parse::<f32>().map_err(|_| bad(format!("aniso {s:?} is not a number")))?;
+    if !(0.0..=1.0).contains(&strength) {
+        return Err(bad(format!("aniso {strength} must lie in [0, 1]")));
+    }
+    Ok((strength > 0.0).then_some(Anisotropy { strength, direction }))
 }
 
 #[cfg(test)]
@@ -258,6 +290,29 @@ mod tests {
         assert_eq!(meshes[1].normals[0], Vec3::Z);
         let (meshes, _) = load_text("t.obj", obj, &|_| Ok(MTL.to_string()), &["box".to_string()]).unwrap();
         assert!(meshes[1].reflector, "listed by object name");
+    }
+
+    #[test]
+    fn anisotropy_is_read_and_bad_values_are_named() {
+        let obj = "mtllib a.mtl\nusemtl brushed\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        let mtl = |extra: &str| format!("newmtl brushed\nKs 0.9 0.9 0.9\nPr 0.1\n{extra}");
+        let load = |extra: &str| load_text("t.obj", obj, &|_| Ok(mtl(extra)), &[]).map(|(_, m)| m[0].anisotropy);
+        let a = load("aniso 0.5\naniso_dir 0 0 2\n").unwrap().unwrap();
+        assert_eq!((a.strength, a.direction), (0.5, Vec3::new(0.0, 0.0, 2.0)));
+        assert!((a.alpha_t(0.1) - 0.325).abs() < 1e-6, "mix(0.1, 1, 0.25)");
+        assert_eq!(load("aniso 0.3\n").unwrap().unwrap().direction, Vec3::X);
+        assert_eq!(load("").unwrap(), None);
+        for (extra, says) in [
+            ("aniso 1.5\n", "aniso 1.5"),
+            ("aniso x\n", "aniso \"x\""),
+            ("aniso 0.5\naniso_dir 0 0 0\n", "aniso_dir"),
+            ("aniso 0.5\naniso_dir 1 nan 0\n", "aniso_dir"),
+            ("aniso 0.5\naniso_dir 1 2\n", "aniso_dir"),
+            ("aniso 0.5\nanisor 0.3\n", "anisor"),
+        ] {
+            let e = load(extra).unwrap_err().to_string();
+            assert!(e.contains(says) && e.contains("brushed"), "{extra:?}: {e}");
+        }
     }
 
     #[test]

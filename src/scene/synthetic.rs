@@ -30,6 +30,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
         indices: Vec::new(),
         reflector: true,
         uvs: Vec::new(),
+        tangents: Vec::new(),
     };
     for _ in 0..panels {
         // Uniform by area in the annulus 1.5 m .. radius.
@@ -74,6 +75,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
         indices: vec![0, 1, 2, 0, 2, 3],
         reflector: false,
         uvs: Vec::new(),
+        tangents: Vec::new(),
     });
     meshes.push(box_mesh(v(-0.55, 0.0, -0.1), 0.35, 2));
     meshes.push(sphere_mesh(v(0.55, 0.4, 0.15), 0.4, 3));
@@ -87,6 +89,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 roughness: 0.2,
                 emission: Vec3::ZERO,
                 maps: None,
+                anisotropy: None,
             },
             Material {
                 name: "floor".into(),
@@ -95,6 +98,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 roughness: 1.0,
                 emission: Vec3::ZERO,
                 maps: None,
+                anisotropy: None,
             },
             Material {
                 name: "box".into(),
@@ -103,6 +107,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 roughness: 1.0,
                 emission: Vec3::ZERO,
                 maps: None,
+                anisotropy: None,
             },
             Material {
                 name: "sphere".into(),
@@ -111,6 +116,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
                 roughness: 0.15,
                 emission: Vec3::ZERO,
                 maps: None,
+                anisotropy: None,
             },
         ],
         camera: Camera { eye: v(0.0, 3.2, 5.0), target: v(0.0, 0.3, 0.0), up, fov_y: 55.0 },
@@ -130,6 +136,7 @@ fn box_mesh(c: Vec3, h: f32, material: usize) -> Mesh {
         indices: Vec::new(),
         reflector: false,
         uvs: Vec::new(),
+        tangents: Vec::new(),
     };
     let centre = c + Vec3::Y * h;
     for axis in 0..3 {
@@ -164,6 +171,7 @@ fn sphere_mesh(c: Vec3, r: f32, material: usize) -> Mesh {
         indices: Vec::new(),
         reflector: false,
         uvs: Vec::new(),
+        tangents: Vec::new(),
     };
     for i in 0..=rings {
         for j in 0..=segments {

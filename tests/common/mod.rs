@@ -60,6 +60,7 @@ pub fn quad(name: &str, material: usize, corners: [Vec3; 4], reflector: bool) ->
         indices: vec![0, 1, 2, 0, 2, 3],
         reflector,
         uvs: vec![glam::Vec2::ZERO, glam::Vec2::X, glam::Vec2::ONE, glam::Vec2::Y],
+        tangents: Vec::new(),
     }
 }
 
@@ -84,6 +85,7 @@ pub fn wall_and_tile(distance: f32, facing_away: bool) -> Scene {
                 roughness: 0.25,
                 emission: Vec3::ZERO,
                 maps: None,
+                anisotropy: None,
             },
             Material {
                 name: "tile".into(),
@@ -92,6 +94,7 @@ pub fn wall_and_tile(distance: f32, facing_away: bool) -> Scene {
                 roughness: 1.0,
                 emission: Vec3::ZERO,
                 maps: None,
+                anisotropy: None,
             },
         ],
         camera: Camera { eye: centre + v(0.0, 1.2, 0.9), target: centre, up: Vec3::Y, fov_y: 30.0 },
