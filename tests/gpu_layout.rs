@@ -62,7 +62,11 @@ fn host_structs_match_wgsl_layouts() {
             indirect_step
         }),
     );
-    check(&scene, "Material", rust_layout!(GpuMaterial { albedo_roughness, f0, emission, base_metallic, maps, anisotropy }));
+    check(
+        &scene,
+        "Material",
+        rust_layout!(GpuMaterial { albedo_roughness, f0, emission, base_metallic, maps, anisotropy }),
+    );
     check(&scene, "Reflector", rust_layout!(GpuReflector { v0, v1, v2, normal_area }));
     check(&scene, "Light", rust_layout!(GpuLight { position, intensity, area }));
     check(&scene, "EmitterTriangle", rust_layout!(GpuEmitterTriangle { v0, v1, v2 }));

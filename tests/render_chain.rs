@@ -28,6 +28,7 @@ enum Visibility {
 fn check(name: &str, scene: sgltc::scene::Scene, visibility: Visibility, pixels: &[(u32, u32)]) {
     let gpu = common::gpu();
     let table = SgTable::embedded().unwrap();
+    let asg_table = sgltc::math::asg_table::AsgTable::embedded().unwrap();
     let (w, h) = (48, 36);
     let mut r = common::renderer(&gpu, scene.clone(), w, h);
     r.render(&common::settings(Mode::Taylor, Output::Direct)).unwrap();
@@ -43,7 +44,9 @@ fn check(name: &str, scene: sgltc::scene::Scene, visibility: Visibility, pixels:
     for (mode, method) in [(Mode::Ltc, Method::Ltc), (Mode::Taylor, Method::Taylor), (Mode::Exact, Method::Exact)] {
         let img = common::hdr(&mut r, mode, Output::Indirect, 1);
         for &(x, y) in pixels {
-            let Some((mirror, _)) = chain::pixel(&r, &radiance, x, y, method, &table).unwrap() else { continue };
+            let Some((mirror, _)) = chain::pixel(&r, &radiance, x, y, method, &table, &asg_table).unwrap() else {
+                continue;
+            };
             let shader = img[(y * w + x) as usize];
             checked += 1;
             for c in 0..3 {
@@ -57,6 +60,19 @@ fn check(name: &str, scene: sgltc::scene::Scene, visibility: Visibility, pixels:
         }
     }
     assert!(checked >= 3 * (pixels.len() - 1), "{name}: most pixels should show a surface");
+}
+
+#[test]
+fn shader_matches_mirror_on_the_brushed_scene() {
+    // The floor is an anisotropic receiver and reflector: ASG lobes, Laplace products (ASG x SG
+    // and ASG x ASG) and the ASG table's integrators, against their f64 mirrors.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/default_scene/brushed.json");
+    check(
+        "brushed",
+        sgltc::scene::file::load(&path).unwrap(),
+        Visibility::RayCast,
+        &[(6, 29), (35, 22), (24, 18), (40, 30), (24, 33), (12, 31)],
+    );
 }
 
 #[test]
@@ -124,7 +140,18 @@ fn radiance_matches(g: &radiance::Radiance, m: &radiance::Radiance, brightest: f
         return Err(format!("diffuse {:?} vs {:?}", g.diffuse, m.diffuse));
     }
     for (lg, lm) in g.lobes.iter().zip(&m.lobes) {
-        let worst = rel(lg.2, lm.2).max((lg.0 - lm.0).length()).max((lg.1 - lm.1).abs() / lm.1);
+        let mut worst = rel(lg.amplitude, lm.amplitude)
+            .max((lg.axis - lm.axis).length())
+            .max((lg.sharpness - lm.sharpness).abs() / lm.sharpness);
+        match (lg.tangent_mu, lm.tangent_mu) {
+            (None, None) => {}
+            (Some((tg, mg)), Some((tm, mm))) if lm.amplitude.max_element() > 0.0 => {
+                // The tangent's sign is free.
+                worst = worst.max(tg.cross(tm).length()).max((mg - mm).abs() / mm);
+            }
+            (Some(_), Some(_)) => {}
+            _ => return Err(format!("one lobe is an ASG, the other not: {lg:?} vs {lm:?}")),
+        }
         if worst > 1e-4 {
             return Err(format!("lobe differs by {worst}: {lg:?} vs {lm:?}"));
         }
@@ -135,6 +162,8 @@ fn radiance_matches(g: &radiance::Radiance, m: &radiance::Radiance, brightest: f
 #[test]
 fn radiance_pass_matches_its_mirror() {
     radiance_agrees("default", default_scene::load().unwrap(), Visibility::RayCast);
+    let brushed = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/default_scene/brushed.json");
+    radiance_agrees("brushed", sgltc::scene::file::load(&brushed).unwrap(), Visibility::RayCast);
     radiance_agrees("synthetic-4096", synthetic::panel_field(4096, 7), Visibility::FromShadowMaps);
 }
 

@@ -17,6 +17,7 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     }
     let scene = load_scene(scene)?;
     let table = SgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
+    let asg_table = sgltc::math::asg_table::AsgTable::embedded().map_err(|e| Failure::Runtime(e.to_string()))?;
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
     let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h))
         .map_err(|e| Failure::Input(e.to_string()))?;
@@ -39,7 +40,7 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     let radiance = sgltc::render::mirror::radiance::all(&r.gpu_units_scene());
     let mut terms = Vec::new();
     for method in [Method::Ltc, Method::Taylor, Method::Exact] {
-        if let Some((v, t)) = chain::pixel(&r, &radiance, x, y, method, &table).map_err(run)? {
+        if let Some((v, t)) = chain::pixel(&r, &radiance, x, y, method, &table, &asg_table).map_err(run)? {
             println!("mirror {:>6}: {:?}", method.name(), v.to_array());
             terms = t;
         }

@@ -326,7 +326,8 @@ impl LogFactor {
             grad[i] = (c_over + self.linear) * z[i] - 2.0 * self.lambda * x0 * x[i] - 2.0 * self.mu * y0 * y[i];
             for j in 0..2 {
                 let d = if i == j { 1.0 } else { 0.0 };
-                hess[i][j] = -(c_over + self.linear) * z0 * d - c_over * z[i] * z[j] / z0
+                hess[i][j] = -(c_over + self.linear) * z0 * d
+                    - c_over * z[i] * z[j] / z0
                     - 2.0 * self.lambda * (x[i] * x[j] - x0 * x0 * d)
                     - 2.0 * self.mu * (y[i] * y[j] - y0 * y0 * d);
             }

@@ -246,7 +246,11 @@ pub fn reflectors(scene: &Scene) -> Reflectors {
             // sum over its face (its material of its own carries it).
             let tangent = (base.anisotropy.is_some() && !mesh.tangents.is_empty()).then(|| {
                 let t: Vec3 = [0, 1, 2].map(|k| mesh.tangents[tri[k] as usize]).iter().sum();
-                if t == Vec3::ZERO { mesh.tangents[tri[0] as usize] } else { t }
+                if t == Vec3::ZERO {
+                    mesh.tangents[tri[0] as usize]
+                } else {
+                    t
+                }
             });
             for piece in subdivide(p[0], p[1], p[2], scene.reflector_edge) {
                 let (a, b, c) = if flip { (piece[0], piece[2], piece[1]) } else { (piece[0], piece[1], piece[2]) };
@@ -311,7 +315,8 @@ fn material_data(materials: &[Material], textures: &[std::sync::Arc<Texture>]) -
                 ),
                 None => ([0.0; 4], [-1.0, -1.0, 0.0, 0.0]),
             };
-            let anisotropy = m.anisotropy.map_or([0.0; 4], |a| [a.direction.x, a.direction.y, a.direction.z, a.strength]);
+            let anisotropy =
+                m.anisotropy.map_or([0.0; 4], |a| [a.direction.x, a.direction.y, a.direction.z, a.strength]);
             GpuMaterial {
                 albedo_roughness: [m.albedo.x, m.albedo.y, m.albedo.z, m.roughness],
                 f0: [m.f0.x, m.f0.y, m.f0.z, 0.0],
@@ -572,11 +577,13 @@ impl GpuScene {
             .meshes
             .iter()
             .any(|m| m.reflector && scene.materials[m.material].maps.as_ref().is_some_and(|p| p.is_textured()));
-        let own_tangents = scene.meshes.iter().any(|m| {
-            m.reflector && !m.tangents.is_empty() && scene.materials[m.material].anisotropy.is_some()
-        });
+        let own_tangents = scene
+            .meshes
+            .iter()
+            .any(|m| m.reflector && !m.tangents.is_empty() && scene.materials[m.material].anisotropy.is_some());
         // Only textured or tangent-carrying reflectors have materials of their own, to redo.
-        let materials = if textured_reflector || own_tangents { reflectors(scene).materials } else { scene.materials.clone() };
+        let materials =
+            if textured_reflector || own_tangents { reflectors(scene).materials } else { scene.materials.clone() };
         queue.write_buffer(&self.materials, 0, bytemuck::cast_slice(&material_data(&materials, &self.textures)));
         self.uploads.materials += 1;
     }

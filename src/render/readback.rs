@@ -110,6 +110,10 @@ impl Renderer {
         let (n, a, f) =
             (rgba(&targets.normal.texture)?[i], rgba(&targets.albedo.texture)?[i], rgba(&targets.f0.texture)?[i]);
         let v = |a: [f32; 4]| glam::Vec3::new(a[0], a[1], a[2]);
+        // The tangent's angle in the normal's frame, as surface.wgsl reads it.
+        let normal = v(n).normalize();
+        let (t1, t2) = crate::math::frame::basis(normal.as_dvec3());
+        let (c, s) = ((n[3] as f64).cos(), (n[3] as f64).sin());
         Ok(Some(GBufferPixel {
             position: v(p),
             material: p[3] as usize,
@@ -117,6 +121,8 @@ impl Renderer {
             albedo: v(a),
             alpha: a[3],
             f0: v(f),
+            alpha_t: f[3],
+            tangent: (t1 * c + t2 * s).as_vec3(),
         }))
     }
 
@@ -167,4 +173,8 @@ pub struct GBufferPixel {
     pub alpha: f32,
     /// F0, textures applied.
     pub f0: glam::Vec3,
+    /// GGX α along `tangent` (`alpha`: isotropic).
+    pub alpha_t: f32,
+    /// Unit anisotropy tangent, across the normal.
+    pub tangent: glam::Vec3,
 }

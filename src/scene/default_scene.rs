@@ -1,5 +1,7 @@
 //! The built-in scene, written by code: a room whose glossy red wall and glossy floor throw
-//! coloured glossy reflections onto a diffuse box and a glossy sphere.
+//! coloured glossy reflections onto a diffuse box and a glossy sphere; and its brushed
+//! variant, the same room with a floor of brushed metal (anisotropic GGX, rougher across the
+//! room than along it), whose stretched highlights carry the red and blue walls' light.
 //!
 //! `sgltc make-default-scene DIR` writes these files; the copies in `assets/default_scene/`
 //! are its output (a test regenerates them) and are embedded for the browser and the CLI.
@@ -31,9 +33,30 @@ pub fn load() -> Result<Scene, SceneError> {
     file::assemble("default scene", desc, crate::scene::Model::new(meshes, materials))
 }
 
-/// `(file name, contents)` of the three files.
+/// File names of the brushed variant's OBJ, MTL and scene file (not embedded: `--scene
+/// assets/default_scene/brushed.json`).
+pub const BRUSHED_NAMES: [&str; 3] = ["brushed.obj", "brushed.mtl", "brushed.json"];
+/// The floor's anisotropy in the brushed variant: strength 0.5, so `α_t = 0.1 + 0.9 · 0.25 =
+/// 0.325` across the room (x) against `α = 0.1` along it.
+const BRUSHED_FLOOR: &str = "aniso 0.5\naniso_dir 1 0 0\n";
+
+/// `(file name, contents)` of the six files: the default scene's three, then the brushed
+/// variant's.
 pub fn generate() -> Vec<(&'static str, String)> {
-    vec![(OBJ_NAME, obj_text()), (MTL_NAME, mtl_text()), (SCENE_NAME, scene_text())]
+    let brushed_obj = obj_text()
+        .replacen("mtllib room.mtl", "mtllib brushed.mtl", 1)
+        .replace("usemtl reflector_floor\n", "usemtl reflector_brushed_floor\n");
+    let brushed_mtl = mtl_text().replacen("newmtl reflector_floor\n", "newmtl reflector_brushed_floor\n", 1);
+    let brushed_mtl = brushed_mtl.replacen("Pr 0.1\n", &format!("Pr 0.1\n{BRUSHED_FLOOR}"), 1);
+    let brushed_scene = scene_text().replacen(&format!("\"{OBJ_NAME}\""), &format!("\"{}\"", BRUSHED_NAMES[0]), 1);
+    vec![
+        (OBJ_NAME, obj_text()),
+        (MTL_NAME, mtl_text()),
+        (SCENE_NAME, scene_text()),
+        (BRUSHED_NAMES[0], brushed_obj),
+        (BRUSHED_NAMES[1], brushed_mtl),
+        (BRUSHED_NAMES[2], brushed_scene),
+    ]
 }
 
 fn mtl_text() -> String {
@@ -165,7 +188,16 @@ mod tests {
         );
         assert_eq!(g[1].1, EMBEDDED_MTL, "assets/default_scene/room.mtl is stale");
         assert_eq!(g[2].1, EMBEDDED_SCENE, "assets/default_scene/scene.json is stale");
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/default_scene");
+        for (name, text) in &g[3..] {
+            let committed = std::fs::read_to_string(dir.join(name)).unwrap_or_default();
+            assert_eq!(text, &committed, "assets/default_scene/{name} is stale");
+        }
         let scene = load().unwrap();
         assert_eq!(scene.meshes.iter().filter(|m| m.reflector).count(), 3, "floor, red and blue walls reflect");
+        let brushed = crate::scene::file::load(&dir.join(BRUSHED_NAMES[2])).unwrap();
+        let floor = &brushed.materials[brushed.meshes[0].material];
+        assert_eq!(floor.anisotropy.map(|a| (a.strength, a.direction)), Some((0.5, Vec3::X)), "{floor:?}");
+        assert!(brushed.meshes[0].reflector);
     }
 }

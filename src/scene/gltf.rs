@@ -362,7 +362,8 @@ impl Loader<'_> {
             || marked(prim.material().extras())
             || self.listed(prim.material().name())
             || m.name.to_ascii_lowercase().starts_with("reflector");
-        let mut mesh = Mesh { name, material, positions, normals: Vec::new(), indices, reflector, uvs, tangents: Vec::new() };
+        let mut mesh =
+            Mesh { name, material, positions, normals: Vec::new(), indices, reflector, uvs, tangents: Vec::new() };
         match normals {
             Some(n) if n.iter().all(|v| v.length_squared() > 0.0) => mesh.normals = n,
             _ => flatten(&mut mesh),

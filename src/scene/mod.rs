@@ -347,7 +347,8 @@ impl Scene {
             if m.indices.len() % 3 != 0 || m.indices.iter().any(|&i| i as usize >= m.positions.len()) {
                 return Err(SceneError::Invalid(format!("mesh {:?} has out-of-range triangle indices", m.name)));
             }
-            if !(m.tangents.is_empty() || m.tangents.len() == m.positions.len()) || m.tangents.iter().any(|t| !t.is_finite())
+            if !(m.tangents.is_empty() || m.tangents.len() == m.positions.len())
+                || m.tangents.iter().any(|t| !t.is_finite())
             {
                 return Err(SceneError::Invalid(format!(
                     "mesh {:?}: anisotropy tangents must be finite, one per vertex",

@@ -108,8 +108,16 @@ pub fn load_text(
             mat_name.to_ascii_lowercase().starts_with("reflector") || listed(&mat_name) || listed(&model.name);
         let mesh = if m.normals.len() == m.positions.len() && !m.normals.is_empty() {
             let normals = m.normals.chunks_exact(3).map(|n| Vec3::new(n[0], n[1], n[2]).normalize_or_zero()).collect();
-            let mut mesh =
-                Mesh { name: model.name.clone(), material, positions, normals, indices, reflector, uvs: Vec::new(), tangents: Vec::new() };
+            let mut mesh = Mesh {
+                name: model.name.clone(),
+                material,
+                positions,
+                normals,
+                indices,
+                reflector,
+                uvs: Vec::new(),
+                tangents: Vec::new(),
+            };
             repair_normals(&mut mesh);
             mesh
         } else {
@@ -225,7 +233,11 @@ fn anisotropy(m: &tobj::Material) -> Result<Option<Anisotropy>, SceneError> {
     }
     let direction = match m.unknown_param.get("aniso_dir") {
         Some(s) => {
-            let v: Vec<f32> = s.split_whitespace().map(|w| w.parse::<f32>()).collect::<Result<_, _>>().map_err(|_| bad(format!("aniso_dir {s:?} is not three numbers")))?;
+            let v: Vec<f32> = s
+                .split_whitespace()
+                .map(|w| w.parse::<f32>())
+                .collect::<Result<_, _>>()
+                .map_err(|_| bad(format!("aniso_dir {s:?} is not three numbers")))?;
             match v[..] {
                 [x, y, z] if Vec3::new(x, y, z).is_finite() && Vec3::new(x, y, z) != Vec3::ZERO => Vec3::new(x, y, z),
                 _ => return Err(bad(format!("aniso_dir {s:?} must be three finite numbers, not all zero"))),

@@ -3,7 +3,10 @@
 //! the shader and for looking into single pixels.
 
 use super::radiance::Radiance;
-use crate::math::brdf::{schlick, smith_g2};
+use crate::math::asg::Asg;
+use crate::math::asg_method;
+use crate::math::asg_table::AsgTable;
+use crate::math::brdf::{schlick, smith_g1_aniso, smith_g2};
 use crate::math::frame;
 use crate::math::method::{integrate, Method};
 use crate::math::polygon::clip_upper;
@@ -27,8 +30,12 @@ pub struct Receiver {
     pub albedo: DVec3,
     /// Schlick F0.
     pub f0: DVec3,
-    /// GGX α.
+    /// GGX α (across `tangent`).
     pub alpha: f64,
+    /// GGX α along `tangent`: `alpha` for an isotropic receiver.
+    pub alpha_t: f64,
+    /// Unit anisotropy tangent, across `n`.
+    pub tangent: DVec3,
 }
 
 /// One SG integral of the chain: the case, and the RGB factor it is multiplied by.
@@ -41,8 +48,49 @@ pub struct Term {
     pub weight: DVec3,
 }
 
+/// The receiver's GGX lobe as the chain sees it (`ir_receiver`): an SG, or for an anisotropic
+/// receiver an ASG with its amplitude; and F G / (4 n·o) at the lobe's axis.
+struct SpecLobe {
+    sg: Sg,
+    asg: Option<(Asg, f64)>,
+    h: DVec3,
+}
+
+fn spec_lobe(r: &Receiver, o_local: DVec3) -> SpecLobe {
+    let n_o = r.n.dot(r.o).max(1e-4);
+    let sg = Sg::ggx_ndf(DVec3::Z, r.alpha).warp_ndf(o_local);
+    if r.alpha_t == r.alpha {
+        let h = (sg.axis + o_local).normalize();
+        let g = smith_g2(sg.axis.z.max(1e-4), n_o, r.alpha);
+        return SpecLobe { sg, asg: None, h: schlick(r.f0, h.dot(o_local)) * (g / (4.0 * n_o)) };
+    }
+    let t = frame::to_local(r.tangent, r.n);
+    let warped = Asg::ggx_ndf(DVec3::Z, t, r.alpha_t, r.alpha).ok().and_then(|(ndf, _)| ndf.warp_ndf(o_local));
+    let Some(lobe) = warped else { return SpecLobe { sg, asg: None, h: DVec3::ZERO } };
+    let b = DVec3::Z.cross(t);
+    let in_tangent_frame = |v: DVec3| DVec3::new(v.dot(t), v.dot(b), v.z);
+    let axis = lobe.z;
+    let l_t = DVec3::new(axis.dot(t), axis.dot(b), axis.z.max(1e-4));
+    let g = smith_g1_aniso(l_t, r.alpha_t, r.alpha) * smith_g1_aniso(in_tangent_frame(o_local), r.alpha_t, r.alpha);
+    let h = (axis + o_local).normalize();
+    let amplitude = 1.0 / (PI * r.alpha_t * r.alpha);
+    SpecLobe { sg, asg: Some((lobe, amplitude)), h: schlick(r.f0, h.dot(o_local)) * (g / (4.0 * n_o)) }
+}
+
+/// The ASG integral the shader takes for `method` (`ir_asg_integral`: the table's `best` for
+/// `exact` too), times `amplitude`.
+fn asg_integral(method: Method, lobe: &Asg, amplitude: f64, q: &[DVec3], table: &AsgTable) -> f64 {
+    let m = if method == Method::Ltc { Method::Ltc } else { Method::Taylor };
+    if amplitude > 0.0 {
+        amplitude * asg_method::integrate(m, lobe, q, table)
+    } else {
+        0.0
+    }
+}
+
 /// The indirect radiance, with the diffuse-reflector form factors exact and every SG
-/// integral by `method`; also returns the SG terms.
+/// integral by `method` (ASG integrals by the table, as the shader takes them); also returns
+/// the SG terms.
 pub fn indirect(
     r: &Receiver,
     reflectors: &[GpuReflector],
@@ -50,14 +98,12 @@ pub fn indirect(
     lights: usize,
     method: Method,
     table: &SgTable,
+    asg_table: &AsgTable,
 ) -> (DVec3, Vec<Term>) {
-    let n_o = r.n.dot(r.o).max(1e-4);
     let glossy = r.f0.max_element() > 0.0;
     let o_local = frame::to_local(r.o, r.n);
-    let spec_lobe = Sg::ggx_ndf(DVec3::Z, r.alpha).warp_ndf(o_local);
-    let n_l = spec_lobe.axis.z.max(1e-4);
-    let h = (spec_lobe.axis + o_local).normalize();
-    let spec_h = schlick(r.f0, h.dot(o_local)) * (smith_g2(n_l, n_o, r.alpha) / (4.0 * n_o));
+    let spec = spec_lobe(r, o_local);
+    let aniso = r.alpha_t != r.alpha;
     let cos_lobe = Sg::clamped_cosine(DVec3::Z);
     let mut sum = DVec3::ZERO;
     let mut terms = Vec::new();
@@ -83,17 +129,46 @@ pub fn indirect(
             terms.push(Term { case, amplitude: lobe.amplitude, weight });
             weight * v
         };
+        let product = |p: Option<(Asg, f64)>, amplitude: f64| {
+            p.map_or(0.0, |(lobe, a)| asg_integral(method, &lobe, amplitude * a, &q, asg_table))
+        };
         if glossy {
-            c += rad.diffuse * crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0);
+            match spec.asg {
+                None if !aniso => c += rad.diffuse * crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
+                None => {}
+                Some((lobe, amp)) => c += rad.diffuse * spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
+            }
         }
-        for &(axis, lambda, amp) in rad.lobes.iter().take(lights) {
+        for lobe in rad.lobes.iter().take(lights) {
+            let amp = lobe.amplitude;
             if amp.max_element() <= 0.0 {
                 continue;
             }
-            let incoming = Sg::new(-frame::to_local(axis, r.n), lambda, 1.0);
-            c += add(incoming.product(&cos_lobe), amp * r.albedo / PI);
-            if glossy {
-                c += add(incoming.product(&spec_lobe), amp * spec_h);
+            let axis = -frame::to_local(lobe.axis, r.n);
+            let incoming = Sg::new(axis, lobe.sharpness, 1.0);
+            let incoming_asg =
+                lobe.tangent_mu.and_then(|(t, mu)| Asg::new(axis, frame::to_local(t, r.n), lobe.sharpness, mu).ok());
+            match incoming_asg {
+                Some(a) => {
+                    let p = a.product_with_sg(cos_lobe.axis, cos_lobe.sharpness);
+                    c += amp * r.albedo / PI * product(p, cos_lobe.amplitude);
+                }
+                None => c += add(incoming.product(&cos_lobe), amp * r.albedo / PI),
+            }
+            if !glossy {
+                continue;
+            }
+            match (spec.asg, incoming_asg) {
+                (Some((s, s_amp)), Some(a)) => c += amp * spec.h * product(s.product(&a), s_amp),
+                (Some((s, s_amp)), None) => {
+                    c += amp * spec.h * product(s.product_with_sg(incoming.axis, incoming.sharpness), s_amp)
+                }
+                (None, _) if aniso => {}
+                (None, Some(a)) => {
+                    let p = a.product_with_sg(spec.sg.axis, spec.sg.sharpness);
+                    c += amp * spec.h * product(p, spec.sg.amplitude);
+                }
+                (None, None) => c += add(incoming.product(&spec.sg), amp * spec.h),
             }
         }
         sum += c;
@@ -117,6 +192,7 @@ pub fn pixel(
     py: u32,
     method: Method,
     table: &SgTable,
+    asg_table: &AsgTable,
 ) -> Result<Option<(DVec3, Vec<Term>)>, crate::render::RenderError> {
     // The G-buffer's material (its textures sampled on the GPU) is an input, like its position.
     let Some(g) = renderer.read_gbuffer_pixel(px, py)? else { return Ok(None) };
@@ -128,8 +204,10 @@ pub fn pixel(
         albedo: d(g.albedo),
         f0: d(g.f0),
         alpha: g.alpha as f64,
+        alpha_t: g.alpha_t as f64,
+        tangent: d(g.tangent),
     };
     let reflectors = crate::render::gpu_scene::reflector_triangles(s);
     let lights = (s.lights.len() + s.area_lights().len()).min(crate::render::gpu_scene::MAX_LIGHTS);
-    Ok(Some(indirect(&rec, &reflectors, radiance, lights, method, table)))
+    Ok(Some(indirect(&rec, &reflectors, radiance, lights, method, table, asg_table)))
 }

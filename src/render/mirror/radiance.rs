@@ -3,7 +3,8 @@
 //! the outgoing direction. Visibility is an input (the GPU's comes from its shadow maps).
 
 use super::visibility::{occluded, triangles};
-use crate::math::brdf::{schlick, smith_g2};
+use crate::math::asg::Asg;
+use crate::math::brdf::{schlick, smith_g1_aniso, smith_g2};
 use crate::math::broad::solid_angle;
 use crate::math::ltc::clipped_integral;
 use crate::math::polygon::local_polygon;
@@ -15,13 +16,33 @@ use crate::scene::{AreaLight, Material, Scene};
 use glam::DVec3;
 use std::f64::consts::PI;
 
+/// One light's glossy lobe of a reflector, in outgoing directions: an SG, or an anisotropic
+/// reflector's ASG.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lobe {
+    /// Unit axis.
+    pub axis: DVec3,
+    /// Sharpness (an ASG's along its tangent).
+    pub sharpness: f64,
+    /// RGB amplitude.
+    pub amplitude: DVec3,
+    /// An ASG's tangent and its sharpness μ across it; `None` for an SG.
+    pub tangent_mu: Option<(DVec3, f64)>,
+}
+
+impl Lobe {
+    fn sg(axis: DVec3, sharpness: f64, amplitude: DVec3) -> Lobe {
+        Lobe { axis, sharpness, amplitude, tangent_mu: None }
+    }
+}
+
 /// One reflector's outgoing radiance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Radiance {
     /// Diffuse outgoing radiance (RGB).
     pub diffuse: DVec3,
-    /// Per light: SG axis, sharpness, RGB amplitude.
-    pub lobes: [(DVec3, f64, DVec3); MAX_LIGHTS],
+    /// One glossy lobe per light.
+    pub lobes: [Lobe; MAX_LIGHTS],
 }
 
 impl Radiance {
@@ -30,9 +51,58 @@ impl Radiance {
         let v = |a: [f32; 4]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
         Radiance {
             diffuse: v(r.diffuse),
-            lobes: r.lobes.map(|l| (v(l.axis_sharpness), l.axis_sharpness[3] as f64, v(l.amplitude))),
+            lobes: r.lobes.map(|l| Lobe {
+                axis: v(l.axis_sharpness),
+                sharpness: l.axis_sharpness[3] as f64,
+                amplitude: v(l.amplitude),
+                tangent_mu: (l.tangent_mu[3] > 0.0).then(|| (v(l.tangent_mu), l.tangent_mu[3] as f64)),
+            }),
         }
     }
+}
+
+/// `material_aniso` of `wgsl/material.wgsl`: a material's tangent projected across `n` and
+/// its roughness along it, or `None` when isotropic there.
+pub fn material_aniso(m: &Material, n: DVec3) -> Option<(DVec3, f64)> {
+    let a = m.anisotropy.filter(|a| a.strength > 0.0)?;
+    let d = a.direction.as_dvec3();
+    let across = d - d.dot(n) * n;
+    (across.length_squared() > 1e-12).then(|| (across.normalize(), a.alpha_t(m.roughness) as f64))
+}
+
+/// `reflector_lobe` of `wgsl/radiance.wgsl`: the glossy lobe for light from `l`, times `scale`,
+/// widened by an emitter's sharpness `lambda_e` (0: a point light).
+fn reflector_lobe(m: &Material, n: DVec3, l: DVec3, cos_l: f64, scale: DVec3, lambda_e: f64) -> Lobe {
+    let (f0, alpha) = (m.f0.as_dvec3(), m.roughness as f64);
+    let f = schlick(f0, cos_l);
+    if let Some((t, alpha_t)) = material_aniso(m, n) {
+        let Some(mut lobe) = Asg::ggx_ndf(n, t, alpha_t, alpha).ok().and_then(|(ndf, _)| ndf.warp_ndf(l)) else {
+            return Lobe::sg(n, 1.0, DVec3::ZERO);
+        };
+        let mut amp = 1.0 / (PI * alpha_t * alpha);
+        if lambda_e > 0.0 {
+            let lambda = lobe.lambda * lambda_e / (lobe.lambda + lambda_e);
+            let mu = lobe.mu * lambda_e / (lobe.mu + lambda_e);
+            amp *= (lambda * mu / (lobe.lambda * lobe.mu)).sqrt();
+            (lobe.lambda, lobe.mu) = (lambda, mu);
+        }
+        let tl = DVec3::new(l.dot(t), l.dot(n.cross(t)), cos_l);
+        let g1 = smith_g1_aniso(tl, alpha_t, alpha);
+        return Lobe {
+            axis: lobe.z,
+            sharpness: lobe.lambda,
+            amplitude: amp * f * g1 * g1 / (4.0 * cos_l) * scale,
+            tangent_mu: Some((lobe.x, lobe.mu)),
+        };
+    }
+    let mut lobe = Sg::ggx_ndf(n, alpha).warp_ndf(l);
+    if lambda_e > 0.0 {
+        let sharpness = lobe.sharpness * lambda_e / (lobe.sharpness + lambda_e);
+        lobe.amplitude *= sharpness / lobe.sharpness;
+        lobe.sharpness = sharpness;
+    }
+    let g = smith_g2(cos_l, cos_l, alpha);
+    Lobe::sg(lobe.axis, lobe.sharpness, lobe.amplitude * f * g / (4.0 * cos_l) * scale)
 }
 
 /// The spherical polygon front-facing triangle `t` (counter-clockwise seen from its front)
@@ -75,10 +145,10 @@ pub fn reflector(
 ) -> Radiance {
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
     let m = &materials[tri.v0[3] as usize];
-    let (albedo, f0, alpha) = (m.albedo.as_dvec3(), m.f0.as_dvec3(), m.roughness as f64);
+    let albedo = m.albedo.as_dvec3();
     let n = d3(tri.normal_area);
     let c = (d3(tri.v0) + d3(tri.v1) + d3(tri.v2)) / 3.0;
-    let mut out = Radiance { diffuse: DVec3::ZERO, lobes: [(n, 1.0, DVec3::ZERO); MAX_LIGHTS] };
+    let mut out = Radiance { diffuse: DVec3::ZERO, lobes: [Lobe::sg(n, 1.0, DVec3::ZERO); MAX_LIGHTS] };
     for (i, light) in scene.lights.iter().enumerate().take(MAX_LIGHTS) {
         let d = light.position.as_dvec3() - c;
         let dist2 = d.length_squared().max(1e-8);
@@ -91,11 +161,7 @@ pub fn reflector(
         let e = visibility(i) * (light.color * light.intensity).as_dvec3() / dist2;
         out.diffuse += albedo / PI * e * n_l;
         // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
-        let lobe = Sg::ggx_ndf(n, alpha).warp_ndf(l);
-        let cos_l = n_l.max(1e-3);
-        let f = schlick(f0, cos_l);
-        let g = smith_g2(cos_l, cos_l, alpha);
-        out.lobes[i] = (lobe.axis, lobe.sharpness, lobe.amplitude * f * g / (4.0 * cos_l) * e);
+        out.lobes[i] = reflector_lobe(m, n, l, n_l.max(1e-3), e, 0.0);
     }
     let extent = scene.extent();
     for (j, a) in scene.area_lights().iter().enumerate() {
@@ -113,13 +179,7 @@ pub fn reflector(
             continue;
         }
         let cos_l = n_l.max(1e-3);
-        let mut lobe = Sg::ggx_ndf(n, alpha).warp_ndf(l);
-        let lambda_e = 2.0 * PI / omega.max(1e-6);
-        let sharpness = lobe.sharpness * lambda_e / (lobe.sharpness + lambda_e);
-        lobe.amplitude *= sharpness / lobe.sharpness;
-        lobe.sharpness = sharpness;
-        let (f, g) = (schlick(f0, cos_l), smith_g2(cos_l, cos_l, alpha));
-        out.lobes[i] = (lobe.axis, lobe.sharpness, lobe.amplitude * f * g / (4.0 * cos_l) * irradiance / cos_l);
+        out.lobes[i] = reflector_lobe(m, n, l, cos_l, irradiance / cos_l, 2.0 * PI / omega.max(1e-6));
     }
     out
 }
@@ -180,8 +240,8 @@ pub fn gpu_visibility(scene: &Scene, gpu: &[Radiance]) -> Vec<[f64; MAX_LIGHTS]>
         .map(|(g, m)| {
             let mut v = [1.0; MAX_LIGHTS];
             for (l, vis) in v.iter_mut().enumerate().take(lights) {
-                *vis = if m.lobes[l].2.max_element() > 0.0 {
-                    ratio(g.lobes[l].2, m.lobes[l].2)
+                *vis = if m.lobes[l].amplitude.max_element() > 0.0 {
+                    ratio(g.lobes[l].amplitude, m.lobes[l].amplitude)
                 } else if lights == 1 {
                     ratio(g.diffuse, m.diffuse)
                 } else {
