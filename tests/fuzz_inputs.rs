@@ -64,6 +64,11 @@ fn mtl_text() -> impl Strategy<Value = String> {
         1 => number().prop_map(|n| format!("Ns {n}")),
         1 => number().prop_map(|n| format!("Pr {n}")),
         1 => (number(), number(), number()).prop_map(|(a, b, c)| format!("Ke {a} {b} {c}")),
+        // Anisotropic GGX (src/scene/obj.rs): often a valid strength, so that accepted scenes
+        // render the chain's ASG paths too.
+        1 => prop_oneof![number(), (0.0f32..=1.0).prop_map(|s| s.to_string())].prop_map(|n| format!("aniso {n}")),
+        1 => (number(), number(), number()).prop_map(|(a, b, c)| format!("aniso_dir {a} {b} {c}")),
+        1 => Just("anisor 0.5".to_string()),
         1 => prop_oneof![Just("newmtl reflector_a"), Just("newmtl plain")].prop_map(str::to_string),
     ];
     proptest::collection::vec(line, 0..4)
@@ -266,6 +271,9 @@ const GLTF_FIELDS: &[&str] = &[
     "/cameras/0/perspective/yfov",
     "/cameras/0/type",
     "/extensions/KHR_lights_punctual/lights/0/intensity",
+    "/materials/0/extensions/KHR_materials_anisotropy/anisotropyStrength",
+    "/materials/0/extensions/KHR_materials_anisotropy/anisotropyRotation",
+    "/meshes/0/primitives/0/attributes/TANGENT",
     "/extensions/KHR_lights_punctual/lights/0/type",
     "/scene",
 ];
@@ -277,6 +285,7 @@ fn json_value() -> impl Strategy<Value = serde_json::Value> {
         Just(json!(u32::MAX)),
         Just(json!(-1)),
         (-1e3f64..1e3).prop_map(|v| json!(v)),
+        (0.0f64..1.0).prop_map(|v| json!(v)),
         Just(json!(1e39)),
         Just(json!(0.0)),
         Just(json!(null)),
@@ -294,7 +303,9 @@ fn json_value() -> impl Strategy<Value = serde_json::Value> {
 
 #[test]
 fn gltf_files_never_panic_and_accepted_ones_render_finite_pixels() {
-    let (doc, bin) = common::gltf_room::build();
+    let (mut doc, bin) = common::gltf_room::build();
+    // Strength 0 (isotropic) that edits may turn on: the floor then needs tangents.
+    doc["materials"][0]["extensions"] = serde_json::json!({"KHR_materials_anisotropy": {"anisotropyStrength": 0.0}});
     let edits = proptest::collection::vec((0..GLTF_FIELDS.len(), json_value()), 0..3);
     let flips = prop_oneof![4 => Just(Vec::new()), 1 => proptest::collection::vec((any::<usize>(), any::<u8>()), 1..3)];
     let strategy = (edits, flips, proptest::option::weighted(0.2, any::<usize>()));

@@ -26,3 +26,25 @@ fn taylor_and_ltc_against_exact_and_reference() {
     assert!(te <= 0.5 * le, "taylor ({te}) must be at most half the paper's error ({le})");
     assert!(tr <= 0.5 && lr <= 0.5, "against the reference: taylor {tr}, ltc {lr}");
 }
+
+/// The brushed floor (docs/method.md §5.7): the chain with its ASG lobes against the reference
+/// with the true anisotropic GGX, and against what ignoring the anisotropy would give (the
+/// default scene's isotropic floor, same geometry and lights).
+#[test]
+fn the_anisotropic_chain_follows_the_anisotropic_reference() {
+    let gpu = common::gpu();
+    let (w, h) = (64, 48);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/default_scene/brushed.json");
+    let mut r = common::renderer(&gpu, sgltc::scene::file::load(&path).unwrap(), w, h);
+    let best = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
+    let reference = common::hdr(&mut r, Mode::Reference, Output::Indirect, 4096);
+    let mut iso = common::renderer(&gpu, default_scene::load().unwrap(), w, h);
+    let isotropic = common::hdr(&mut iso, Mode::Taylor, Output::Indirect, 1);
+    let (e, e_iso) = (common::relative_rmse(&best, &reference), common::relative_rmse(&isotropic, &reference));
+    eprintln!("brushed floor, relative RMSE vs its reference: best {e:.4}; the isotropic floor's {e_iso:.4}");
+    assert!(e <= 0.5, "best against the anisotropic reference: {e}");
+    assert!(
+        e <= 0.7 * e_iso,
+        "the ASG chain ({e}) must follow the anisotropic reference better than ignoring it ({e_iso})"
+    );
+}

@@ -64,7 +64,9 @@ fn error_budget_refuses_bad_flags_before_rendering() {
     let dir = common::scratch("error-budget", "flags");
     let txt = dir.join("budget.txt");
     let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
+    let brushed = s(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/default_scene/brushed.json"));
     for (args, needle) in [
+        (vec!["error-budget", "--scene", &brushed], "anisotropic materials"),
         (vec!["error-budget", "--spp", "0"], "--spp"),
         (vec!["error-budget", "--size", "0x4"], "--size"),
         (vec!["error-budget", "--json", &s(&txt)], "must end in .json"),

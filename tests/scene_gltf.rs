@@ -194,3 +194,39 @@ fn broken_files_are_errors_that_say_why() {
     assert_eq!(r.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("malformed glTF") && !stderr.contains("panicked") && !out.exists(), "{stderr}");
 }
+
+#[test]
+fn khr_materials_anisotropy_gives_tangents_or_says_why_not() {
+    let load = |ext: serde_json::Value, material: usize| {
+        let (mut doc, bin) = gltf_room::build();
+        doc["materials"][material]["extensions"] = serde_json::json!({ "KHR_materials_anisotropy": ext });
+        gltf::load_slice(&gltf_room::glb_of(&doc, &bin), None, "aniso.glb", &[])
+    };
+    let floor = |m: &sgltc::scene::Model| m.meshes.iter().find(|m| m.name == "floor").unwrap().clone();
+    // The floor has TEXCOORD_0 and no TANGENT: its tangents follow u, turned by the rotation.
+    let plain = load(serde_json::json!({ "anisotropyStrength": 0.6 }), 0).unwrap();
+    let turned =
+        load(serde_json::json!({ "anisotropyStrength": 0.6, "anisotropyRotation": std::f64::consts::FRAC_PI_2 }), 0)
+            .unwrap();
+    let (a, b) = (floor(&plain), floor(&turned));
+    let m = &plain.materials[a.material];
+    assert_eq!(m.anisotropy.map(|x| x.strength), Some(0.6));
+    assert_eq!(a.tangents.len(), a.positions.len());
+    for ((t, u), n) in a.tangents.iter().zip(&b.tangents).zip(&a.normals) {
+        assert!((t.length() - 1.0).abs() < 1e-5 && t.dot(*n).abs() < 1e-5, "{t} on {n}");
+        assert!(t.dot(*u).abs() < 1e-5, "a quarter turn: {t} vs {u}");
+    }
+    // The back wall has neither TANGENT nor TEXCOORD_0; bad numbers are named.
+    for (ext, material, says) in [
+        (serde_json::json!({ "anisotropyStrength": 0.5 }), 1, "TANGENT or TEXCOORD_0"),
+        (serde_json::json!({ "anisotropyStrength": 2.0 }), 0, "anisotropyStrength 2"),
+        (serde_json::json!({ "anisotropyStrength": "x" }), 0, "anisotropyStrength must be a finite number"),
+        (serde_json::json!({ "anisotropyRotation": [1] }), 0, "anisotropyRotation"),
+    ] {
+        let e = load(ext, material).map(|_| String::new()).unwrap_or_else(|e| e.to_string());
+        assert!(e.contains(says), "{says}: {e}");
+    }
+    // A texture is noted, not silently dropped.
+    let noted = load(serde_json::json!({ "anisotropyStrength": 0.3, "anisotropyTexture": {"index": 0} }), 0).unwrap();
+    assert!(noted.notes.iter().any(|n| n.contains("anisotropyTexture")), "{:?}", noted.notes);
+}

@@ -37,10 +37,14 @@ fn every_specialisation_validates_for_webgpu() {
         validate(&spec.label(), &spec.source().unwrap_or_else(|e| panic!("{e}")));
     }
     // Each method's receiver and the triangle batch are specialised as the code claims.
-    for (m, spec) in sgltc::render::passes::receiver::SHADERS.iter().enumerate() {
-        let r = Reflection::new(&spec.source().unwrap(), &spec.label()).unwrap();
-        assert_eq!(r.constant("SG_METHOD"), Some(m as f64));
+    let receiver = sgltc::render::passes::receiver::SHADERS.iter().map(|s| (s, false));
+    let anisotropic = sgltc::render::passes::receiver::ANISOTROPIC_SHADERS.iter().map(|s| (s, true));
+    for (m, (spec, aniso)) in receiver.chain(anisotropic).enumerate() {
+        let source = spec.source().unwrap();
+        let r = Reflection::new(&source, &spec.label()).unwrap();
+        assert_eq!(r.constant("SG_METHOD"), Some((m % 3) as f64));
         assert_eq!(r.constant("MAX_POLY_VERTS"), Some(3.0));
+        assert!(source.contains(&format!("const ANISOTROPIC: bool = {aniso};")), "{}", spec.label());
     }
     let tri = &sgltc::gpu::batch::SHADERS[0];
     assert_eq!(Reflection::new(&tri.source().unwrap(), "tri").unwrap().constant("MAX_POLY_VERTS"), Some(3.0));

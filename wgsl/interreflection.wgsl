@@ -35,6 +35,9 @@ const SG_METHOD_LTC: u32 = 0u;    // the paper: one LTC per λ
 const SG_METHOD_TAYLOR: u32 = 1u; // sgltc's `taylor` (`best`)
 const SG_METHOD_EXACT: u32 = 2u;  // exact boundary integrals
 const SG_METHOD: u32 = SG_METHOD_TAYLOR;
+// Whether the scene has anisotropic materials: the ASG paths below are compiled only then
+// (src/render/passes/receiver.rs specialises it), as llvmpipe runs both sides of a branch.
+const ANISOTROPIC: bool = true;
 
 fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
     if (lobe.amplitude <= 0.0) {
@@ -104,7 +107,7 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
         asg_new(up, vec3f(1.0, 0.0, 0.0), 1.0, 1.0), 0.0);
     var axis = spec_lobe.axis;
     var g2 = 0.0;
-    if (alpha_t != alpha) {
+    if (ANISOTROPIC && alpha_t != alpha) {
         let t_local = frame_to_local(t, n);
         let w = asg_warp_ndf(asg_ggx_ndf(up, t_local, alpha_t, alpha), o_local);
         r.aniso = true;
@@ -134,7 +137,7 @@ struct Incoming {
 fn ir_incoming(lobe: Lobe, n: vec3f) -> Incoming {
     let axis = -frame_to_local(lobe.axis_sharpness.xyz, n);
     let sg = Sg(axis, lobe.axis_sharpness.w, 1.0);
-    if (lobe.tangent_mu.w > 0.0) {
+    if (ANISOTROPIC && lobe.tangent_mu.w > 0.0) {
         let tangent = frame_to_local(lobe.tangent_mu.xyz, n);
         return Incoming(sg, asg_new(axis, tangent, lobe.axis_sharpness.w, lobe.tangent_mu.w), true);
     }
@@ -143,7 +146,7 @@ fn ir_incoming(lobe: Lobe, n: vec3f) -> Incoming {
 
 // ∫_q incoming × the clamped-cosine SG.
 fn ir_cosine_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
-    if (inc.is_asg) {
+    if (ANISOTROPIC && inc.is_asg) {
         let p = asg_product(asg_factor(inc.asg), asg_sg_factor(r.cos_lobe.axis, r.cos_lobe.sharpness));
         return r.cos_lobe.amplitude * ir_product_integral(p, q);
     }
@@ -152,14 +155,14 @@ fn ir_cosine_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 
 
 // ∫_q incoming × the receiver's GGX lobe (without spec_h).
 fn ir_spec_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
-    if (r.aniso) {
+    if (ANISOTROPIC && r.aniso) {
         var other = asg_sg_factor(inc.sg.axis, inc.sg.sharpness);
-        if (inc.is_asg) {
+        if (ANISOTROPIC && inc.is_asg) {
             other = asg_factor(inc.asg);
         }
         return r.spec_asg_amplitude * ir_product_integral(asg_product(asg_factor(r.spec_asg), other), q);
     }
-    if (inc.is_asg) {
+    if (ANISOTROPIC && inc.is_asg) {
         let p = asg_product(asg_factor(inc.asg), asg_sg_factor(r.spec_lobe.axis, r.spec_lobe.sharpness));
         return r.spec_lobe.amplitude * ir_product_integral(p, q);
     }
@@ -235,8 +238,8 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     }
     // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl); for an anisotropic
     // receiver, its GGX part through the receiver's ASG lobe.
-    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, r.albedo, r.f0, r.alpha, r.glossy && !r.aniso);
-    if (r.glossy && r.aniso) {
+    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, r.albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
+    if (ANISOTROPIC && r.glossy && r.aniso) {
         c += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, &q);
     }
     // Glossy part of T: light arriving along ω left T along -ω.

@@ -18,6 +18,13 @@ pub fn run(scene: Option<&Path>, size: &str, spp: u32, json: Option<&Path>) -> R
         check_writable(p)?;
     }
     let scene = load_scene(scene)?;
+    if scene.has_anisotropy() {
+        // The reference's per-approximation variants are the isotropic chain's
+        // (docs/method.md §5.7): they would measure the wrong approximations.
+        return Err(Failure::Input(
+            "error-budget measures the isotropic chain's approximations; this scene has anisotropic materials".into(),
+        ));
+    }
     let gpu = Gpu::new_blocking().map_err(|e| Failure::Runtime(e.to_string()))?;
     eprintln!("sgltc: adapter {}", gpu.describe());
     let mut r = Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h))

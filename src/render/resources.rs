@@ -110,6 +110,7 @@ impl Resources {
         let area_lights = scaled.area_lights();
         let gpu_scene = GpuScene::new(device, queue, &scaled, &area_lights)?;
         let reflectors = gpu_scene.reflector_count;
+        let anisotropic = scene.has_anisotropy();
         let mut res = Resources {
             device: device.clone(),
             queue: queue.clone(),
@@ -135,7 +136,7 @@ impl Resources {
             gbuffer: GBufferPass::new(device, &sets)?,
             cull: CullPass::new(device, &sets)?,
             reference: ReferencePass::new(device, &sets, width, height)?,
-            receiver: ReceiverPass::new(device, &sets, width, height, reflectors)?,
+            receiver: ReceiverPass::new(device, &sets, width, height, reflectors, anisotropic)?,
             compose: ComposePass::new(device, &sets)?,
             tonemap: TonemapPass::new(device, &sets)?,
             gpu_scene,
@@ -238,6 +239,13 @@ impl Resources {
         self.gpu_scene.set_materials(&self.queue, &self.scene.scaled(self.unit));
         let lights = self.scene.lights.clone();
         self.set_lights(lights)?;
+        if self.scene.has_anisotropy() != self.receiver.anisotropic {
+            // The receiver shaders with (or without) the anisotropic paths.
+            let (w, h) = (self.targets.width, self.targets.height);
+            let n = self.gpu_scene.reflector_count;
+            self.receiver = ReceiverPass::new(&self.device, &self.sets, w, h, n, self.scene.has_anisotropy())?;
+            self.rebind()?;
+        }
         Ok(changed)
     }
 

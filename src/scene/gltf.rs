@@ -11,6 +11,11 @@
 //!   colour and metallic-roughness textures on `TEXCOORD_0`; `emissiveFactor` (times
 //!   `KHR_materials_emissive_strength`) makes the mesh an area light; a primitive without a
 //!   material gets glTF's default (white, metallic 1, roughness 1);
+//! - `KHR_materials_anisotropy`: its strength (`α` across the tangent, `mix(α, 1, s²)` along
+//!   it) and rotation, about each vertex's normal from its `TANGENT` (bitangent `w · n × t`) or,
+//!   without one, from the primitive's `TEXCOORD_0` (the direction of increasing u, per face,
+//!   summed at the vertices); an anisotropic material on a primitive with neither is an error;
+//!   `anisotropyTexture` is ignored, with a note;
 //! - the first perspective camera; `KHR_lights_punctual` point lights (intensity in candela
 //!   read as sgltc's W/sr; spot lights as point lights, directional lights left out, with a
 //!   note);
@@ -21,7 +26,7 @@
 //! inconsistent file is an error naming the accessor, never a panic.
 
 use super::texture::{self, srgb_to_linear, MetallicRoughness, Texture};
-use super::{Camera, Material, Mesh, Model, PointLight, SceneError};
+use super::{Anisotropy, Camera, Material, Mesh, Model, PointLight, SceneError};
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use gltf::accessor::{DataType, Dimensions};
 use std::collections::HashMap;
@@ -79,6 +84,7 @@ pub fn load_slice(bytes: &[u8], base: Option<&Path>, label: &str, reflectors: &[
         model: Model::default(),
         textures: HashMap::new(),
         default_material: None,
+        anisotropy_rotation: HashMap::new(),
     };
     loader.materials(&document)?;
     let scene = document.default_scene().or_else(|| document.scenes().next());
@@ -101,6 +107,8 @@ struct Loader<'a> {
     /// Decoded textures by (image index, is sRGB), before they are brought to one size.
     textures: HashMap<(usize, bool), Arc<Texture>>,
     default_material: Option<usize>,
+    /// `anisotropyRotation` of each anisotropic material, by index.
+    anisotropy_rotation: HashMap<usize, f32>,
 }
 
 fn marked(extras: &gltf::json::Extras) -> bool {
@@ -197,7 +205,30 @@ impl Loader<'_> {
                     .notes
                     .push(format!("material {name:?}: the emissive texture is ignored (its factor is used)"));
             }
-            self.model.materials.push(material(name, maps, emission));
+            let mut mat = material(name, maps, emission);
+            if let Some(ext) = m.extension_value("KHR_materials_anisotropy") {
+                let what = format!("material {:?}: KHR_materials_anisotropy", mat.name);
+                let number = |key: &str, default: f64| match ext.get(key) {
+                    None => Ok(default),
+                    Some(v) => v
+                        .as_f64()
+                        .filter(|x| x.is_finite())
+                        .ok_or_else(|| error(self.label, format!("{what}: {key} must be a finite number, not {v}"))),
+                };
+                let strength = number("anisotropyStrength", 0.0)?;
+                let rotation = number("anisotropyRotation", 0.0)?;
+                if !(0.0..=1.0).contains(&strength) {
+                    return Err(error(self.label, format!("{what}: anisotropyStrength {strength} must lie in [0, 1]")));
+                }
+                if ext.get("anisotropyTexture").is_some() {
+                    self.model.notes.push(format!("{what}: anisotropyTexture is ignored (its strength is used)"));
+                }
+                if strength > 0.0 {
+                    mat.anisotropy = Some(Anisotropy { strength: strength as f32, direction: Vec3::X });
+                    self.anisotropy_rotation.insert(i, rotation as f32);
+                }
+            }
+            self.model.materials.push(mat);
         }
         Ok(())
     }
@@ -328,6 +359,13 @@ impl Loader<'_> {
         if let Some(a) = prim.indices() {
             self.check(&a, &[DataType::U8, DataType::U16, DataType::U32], Dimensions::Scalar, &what("indices"))?;
         }
+        let tangent_acc = prim.get(&gltf::Semantic::Tangents);
+        if let Some(a) = &tangent_acc {
+            self.check(a, &[DataType::F32], Dimensions::Vec4, &what("TANGENT"))?;
+            if a.count() != pos_acc.count() {
+                return Err(error(self.label, what("TANGENT and POSITION counts differ")));
+            }
+        }
         let buffers = &self.buffers;
         let reader = prim.reader(|b| buffers.get(b.index()).copied());
         let positions: Vec<Vec3> = reader
@@ -340,6 +378,8 @@ impl Loader<'_> {
             reader.read_normals().map(|ns| ns.map(|n| (normal_matrix * Vec3::from(n)).normalize_or_zero()).collect());
         let uvs: Vec<Vec2> =
             reader.read_tex_coords(0).map_or_else(Vec::new, |t| t.into_f32().map(Vec2::from).collect());
+        let file_tangents: Option<Vec<[f32; 4]>> = reader.read_tangents().map(|t| t.collect());
+        let no_tangents = what("an anisotropic material needs TANGENT or TEXCOORD_0");
         let list: Vec<u32> = match reader.read_indices() {
             Some(i) => i.into_u32().collect(),
             None => (0..positions.len() as u32).collect(),
@@ -364,9 +404,33 @@ impl Loader<'_> {
             || m.name.to_ascii_lowercase().starts_with("reflector");
         let mut mesh =
             Mesh { name, material, positions, normals: Vec::new(), indices, reflector, uvs, tangents: Vec::new() };
-        match normals {
-            Some(n) if n.iter().all(|v| v.length_squared() > 0.0) => mesh.normals = n,
-            _ => flatten(&mut mesh),
+        let smooth = match normals {
+            Some(n) if n.iter().all(|v| v.length_squared() > 0.0) => {
+                mesh.normals = n;
+                true
+            }
+            _ => {
+                flatten(&mut mesh);
+                false
+            }
+        };
+        if let Some(&rotation) = self.anisotropy_rotation.get(&material) {
+            // (tangent, bitangent) per vertex; the file's only where its vertices were kept.
+            let frames: Option<Vec<(Vec3, Vec3)>> = match file_tangents {
+                Some(ts) if smooth => Some(
+                    ts.iter()
+                        .zip(&mesh.normals)
+                        .map(|(t, n)| {
+                            let tw = Mat3::from_mat4(world) * Vec3::new(t[0], t[1], t[2]);
+                            (tw, t[3].signum() * n.cross(tw))
+                        })
+                        .collect(),
+                ),
+                _ => uv_frames(&mesh),
+            };
+            let Some(frames) = frames else { return Err(error(self.label, no_tangents)) };
+            let (c, s) = (rotation.cos(), rotation.sin());
+            mesh.tangents = frames.iter().map(|&(t, b)| c * t + s * b).map(|t| t.normalize_or_zero()).collect();
         }
         self.model.meshes.push(mesh);
         Ok(())
@@ -525,6 +589,34 @@ fn triangle_list(mode: gltf::mesh::Mode, list: &[u32]) -> Vec<u32> {
         Mode::TriangleFan => (2..list.len()).flat_map(|i| [list[0], list[i - 1], list[i]]).collect(),
         _ => list[..list.len() / 3 * 3].to_vec(),
     }
+}
+
+/// Per vertex, the directions of increasing u and v summed over its faces (the tangent frame
+/// of the texture coordinates), or `None` without texture coordinates.
+fn uv_frames(mesh: &Mesh) -> Option<Vec<(Vec3, Vec3)>> {
+    if mesh.uvs.len() != mesh.positions.len() {
+        return None;
+    }
+    let mut frames = vec![(Vec3::ZERO, Vec3::ZERO); mesh.positions.len()];
+    for t in mesh.indices.chunks_exact(3) {
+        let [a, b, c] = [0, 1, 2].map(|k| t[k] as usize);
+        let (e1, e2) = (mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        let (d1, d2) = (mesh.uvs[b] - mesh.uvs[a], mesh.uvs[c] - mesh.uvs[a]);
+        let det = d1.x * d2.y - d2.x * d1.y;
+        if !(det.abs() > 1e-20 && det.is_finite()) {
+            continue;
+        }
+        let du = (e1 * d2.y - e2 * d1.y) / det;
+        let dv = (e2 * d1.x - e1 * d2.x) / det;
+        if !(du.is_finite() && dv.is_finite()) {
+            continue;
+        }
+        for v in [a, b, c] {
+            frames[v].0 += du;
+            frames[v].1 += dv;
+        }
+    }
+    Some(frames)
 }
 
 /// Flat faces: each triangle its own three vertices with the face normal (glTF's rule for a

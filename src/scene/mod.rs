@@ -379,6 +379,11 @@ impl Scene {
         self.check_reflector_edge()
     }
 
+    /// Whether any material is anisotropic (the renderer then compiles the chain's ASG paths).
+    pub fn has_anisotropy(&self) -> bool {
+        self.materials.iter().any(|m| m.anisotropy.is_some_and(|a| a.strength > 0.0))
+    }
+
     /// Materials as the renderer takes them: `Kd` and `Ks` in [0, 1], a positive roughness.
     pub fn check_materials(&self, materials: &[Material]) -> Result<(), SceneError> {
         for (i, mat) in materials.iter().enumerate() {

@@ -45,6 +45,7 @@ pub fn shaders() -> Vec<ShaderSpec> {
         tonemap::SHADER,
     ];
     all.extend(receiver::SHADERS);
+    all.extend(receiver::ANISOTROPIC_SHADERS);
     all
 }
 

@@ -16,8 +16,16 @@ use crate::gpu::shader::ShaderSpec;
 use crate::gpu::GpuError;
 use crate::render::settings::Settings;
 
-/// One shader per `SG_METHOD` (ltc, taylor, exact: [`crate::render::Mode::sg_method`]), each for triangles.
+/// One shader per `SG_METHOD` (ltc, taylor, exact: [`crate::render::Mode::sg_method`]), each for
+/// triangles, without the anisotropic lobes' paths (`ANISOTROPIC` false: llvmpipe would run
+/// them masked for every triangle of every isotropic scene, 40% of its time).
 pub const SHADERS: [ShaderSpec; 3] = [
+    ShaderSpec::with("receiver", &[("SG_METHOD", "0u"), ("MAX_POLY_VERTS", "3u"), ("ANISOTROPIC", "false")]),
+    ShaderSpec::with("receiver", &[("SG_METHOD", "1u"), ("MAX_POLY_VERTS", "3u"), ("ANISOTROPIC", "false")]),
+    ShaderSpec::with("receiver", &[("SG_METHOD", "2u"), ("MAX_POLY_VERTS", "3u"), ("ANISOTROPIC", "false")]),
+];
+/// [`SHADERS`] with the anisotropic paths, for scenes with anisotropic materials.
+pub const ANISOTROPIC_SHADERS: [ShaderSpec; 3] = [
     ShaderSpec::with("receiver", &[("SG_METHOD", "0u"), ("MAX_POLY_VERTS", "3u")]),
     ShaderSpec::with("receiver", &[("SG_METHOD", "1u"), ("MAX_POLY_VERTS", "3u")]),
     ShaderSpec::with("receiver", &[("SG_METHOD", "2u"), ("MAX_POLY_VERTS", "3u")]),
@@ -28,6 +36,8 @@ pub const CHUNK: u32 = 256;
 /// The receiver passes and the sum they write.
 #[derive(Debug)]
 pub struct ReceiverPass {
+    /// Whether its shaders have the anisotropic paths.
+    pub anisotropic: bool,
     /// By `SG_METHOD`; their own groups are identical, so one bind group serves all three.
     shaders: Vec<(Shader, wgpu::ComputePipeline)>,
     own: Option<wgpu::BindGroup>,
@@ -38,21 +48,24 @@ pub struct ReceiverPass {
 }
 
 impl ReceiverPass {
-    /// The pipelines, for a `width`×`height` image and `reflectors` triangles.
+    /// The pipelines, for a `width`×`height` image, `reflectors` triangles, and a scene with
+    /// or without `anisotropic` materials.
     pub fn new(
         device: &wgpu::Device,
         sets: &SetLayouts,
         width: u32,
         height: u32,
         reflectors: u32,
+        anisotropic: bool,
     ) -> Result<ReceiverPass, GpuError> {
         let mut shaders = Vec::new();
-        for spec in &SHADERS {
+        for spec in if anisotropic { &ANISOTROPIC_SHADERS } else { &SHADERS } {
             let shader = Shader::new(device, spec, sets, &["chunk"])?;
             let pipeline = shader.compute_pipeline(device, "main");
             shaders.push((shader, pipeline));
         }
         Ok(ReceiverPass {
+            anisotropic,
             shaders,
             own: None,
             chunks: chunk_buffer(device, reflectors),
