@@ -156,7 +156,7 @@ impl Asg {
     }
 
     /// The product of this lobe with the SG `exp(λ_s (a·ω − 1))` (unit axis `a`), as
-    /// `amplitude · A'(ω)` by Laplace's method ([`laplace_product`]). (An ASG times an SG is
+    /// `amplitude · A'(ω)` by Laplace's method (`laplace_product` below). (An ASG times an SG is
     /// not an ASG unless the axes agree; then this is exact to second order: `(λ + λ_s/2,
     /// μ + λ_s/2)`.) `None` when the product has no peak in the lobe's hemisphere or its
     /// curvature is not that of a lobe.
@@ -512,6 +512,21 @@ mod tests {
         }
     }
 
+    /// `∫ f dω` over the cap θ < 0.6 about z, by the midpoint rule on a 1200² grid in (θ, φ).
+    fn cap_integral(f: impl Fn(DVec3) -> f64) -> f64 {
+        let n = 1200;
+        let mut sum = 0.0;
+        for i in 0..n {
+            let theta = (i as f64 + 0.5) / n as f64 * 0.6;
+            for j in 0..n {
+                let phi = (j as f64 + 0.5) / n as f64 * std::f64::consts::TAU;
+                let v = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
+                sum += f(v) * theta.sin() * 0.6 / n as f64 * std::f64::consts::TAU / n as f64;
+            }
+        }
+        sum
+    }
+
     #[test]
     fn the_product_with_an_sg_is_a_lobe_at_its_peak() {
         // Coaxial: (λ + λ_s/2, μ + λ_s/2) about the common axis, amplitude 1.
@@ -519,26 +534,15 @@ mod tests {
         let (p, amp) = a.product_with_sg(DVec3::Z, 10.0).unwrap();
         assert!((p.lambda - 45.0).abs() < 1e-9 && (p.mu - 11.0).abs() < 1e-9, "{p:?}");
         assert!((amp - 1.0).abs() < 1e-12 && (p.z - DVec3::Z).length() < 1e-12);
-        // Off axis: the approximation's integral against the product's, by a fine grid over
-        // the cap θ < 0.6 that holds both (θ, φ midpoints).
-        let n = 1200;
+        // Off axis: the approximation's integral against the product's over the cap that holds both.
         for (lambda, mu, ls, off) in
             [(200.0, 40.0, 80.0, 0.1), (60.0, 60.0, 300.0, 0.08), (500.0, 30.0, 150.0, 0.05f64)]
         {
             let a = Asg::new(DVec3::Z, DVec3::new(1.0, 0.3, 0.0), lambda, mu).unwrap();
             let axis = DVec3::new(off.sin() * 0.6, off.sin() * 0.8, off.cos());
             let (p, amp) = a.product_with_sg(axis, ls).unwrap();
-            let (mut exact, mut approx) = (0.0, 0.0);
-            for i in 0..n {
-                let theta = (i as f64 + 0.5) / n as f64 * 0.6;
-                for j in 0..n {
-                    let phi = (j as f64 + 0.5) / n as f64 * std::f64::consts::TAU;
-                    let v = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
-                    let dw = theta.sin() * 0.6 / n as f64 * std::f64::consts::TAU / n as f64;
-                    exact += a.eval(v) * (ls * (axis.dot(v) - 1.0)).exp() * dw;
-                    approx += amp * p.eval(v) * dw;
-                }
-            }
+            let exact = cap_integral(|v| a.eval(v) * (ls * (axis.dot(v) - 1.0)).exp());
+            let approx = amp * cap_integral(|v| p.eval(v));
             // Measured: 1.0016, 1.0017, 1.0015.
             assert!((approx / exact - 1.0).abs() < 0.005, "λ {lambda} μ {mu} λ_s {ls}: {approx} vs {exact}");
         }
@@ -552,24 +556,14 @@ mod tests {
         let (p, amp) = a.product(&b).unwrap();
         assert!((p.lambda - 50.5).abs() < 1e-9 && (p.mu - 9.5).abs() < 1e-9, "{p:?}");
         assert!((amp - 1.0).abs() < 1e-12);
-        // Crossed tangents and off axis, against the product's integral on a fine cap grid.
-        let n = 1200;
+        // Crossed tangents and off axis, against the product's integral over the cap.
         for (l1, m1, l2, m2, off) in [(200.0, 20.0, 80.0, 8.0, 0.1), (60.0, 10.0, 300.0, 30.0, 0.05f64)] {
             let a = Asg::new(DVec3::Z, DVec3::X, l1, m1).unwrap();
             let axis = DVec3::new(off.sin() * 0.6, off.sin() * 0.8, off.cos());
             let b = Asg::new(axis, DVec3::new(0.3, 1.0, 0.0), l2, m2).unwrap();
             let (p, amp) = a.product(&b).unwrap();
-            let (mut exact, mut approx) = (0.0, 0.0);
-            for i in 0..n {
-                let theta = (i as f64 + 0.5) / n as f64 * 0.6;
-                for j in 0..n {
-                    let phi = (j as f64 + 0.5) / n as f64 * std::f64::consts::TAU;
-                    let v = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
-                    let dw = theta.sin() * 0.6 / n as f64 * std::f64::consts::TAU / n as f64;
-                    exact += a.eval(v) * b.eval(v) * dw;
-                    approx += amp * p.eval(v) * dw;
-                }
-            }
+            let exact = cap_integral(|v| a.eval(v) * b.eval(v));
+            let approx = amp * cap_integral(|v| p.eval(v));
             assert!((approx / exact - 1.0).abs() < 0.01, "{l1} {m1} x {l2} {m2}: {approx} vs {exact}");
         }
     }
