@@ -14,16 +14,6 @@ struct Asg {
     mu: f32,
 }
 
-fn asg_eval(a: Asg, v: vec3f) -> f32 {
-    let c = dot(v, a.z);
-    if (c <= 0.0) {
-        return 0.0;
-    }
-    let s = dot(v, a.x);
-    let t = dot(v, a.y);
-    return c * exp(-a.lambda * s * s - a.mu * t * t);
-}
-
 // The lobe about the unit `axis` with sharpness `lambda` along `tangent` (projected across the
 // axis; not parallel to it) and `mu` across; swapped to keep λ ≥ μ (Asg::new).
 fn asg_new(axis: vec3f, tangent: vec3f, lambda: f32, mu: f32) -> Asg {

@@ -36,7 +36,7 @@ const SG_METHOD_TAYLOR: u32 = 1u; // sgltc's `taylor` (`best`)
 const SG_METHOD_EXACT: u32 = 2u;  // exact boundary integrals
 const SG_METHOD: u32 = SG_METHOD_TAYLOR;
 // Whether the scene has anisotropic materials: the ASG paths below are compiled only then
-// (src/render/passes/receiver.rs specialises it), as llvmpipe runs both sides of a branch.
+// (src/render/passes/receiver.rs specialises it): untaken, they still cost llvmpipe 40%.
 const ANISOTROPIC: bool = true;
 
 fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
@@ -114,10 +114,10 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
         r.spec_asg = w.lobe;
         r.spec_asg_amplitude = select(0.0, asg_ggx_amplitude(alpha_t, alpha), w.ok);
         axis = w.lobe.z;
-        let b_local = cross(up, t_local);
-        let l_t = vec3f(dot(axis, t_local), dot(axis, b_local), max(axis.z, 1e-4));
-        let o_t = vec3f(dot(o_local, t_local), dot(o_local, b_local), o_local.z);
-        g2 = brdf_smith_g1_aniso(l_t, alpha_t, alpha) * brdf_smith_g1_aniso(o_t, alpha_t, alpha);
+        let tf = brdf_tangent_frame(up, t_local);
+        var l_t = axis * tf;
+        l_t.z = max(l_t.z, 1e-4);
+        g2 = brdf_smith_g1_aniso(l_t, alpha_t, alpha) * brdf_smith_g1_aniso(o_local * tf, alpha_t, alpha);
     } else {
         g2 = brdf_smith_g2(max(axis.z, 1e-4), n_o, alpha);
     }

@@ -33,7 +33,8 @@ fn reflector_lobe(m: Material, n: vec3f, l: vec3f, cos_l: f32, scale: vec3f, lam
             lobe.lambda = lambda;
             lobe.mu = mu;
         }
-        let tl = vec3f(dot(l, an.t), dot(l, cross(n, an.t)), cos_l);
+        var tl = l * brdf_tangent_frame(n, an.t);
+        tl.z = cos_l;
         let g1 = brdf_smith_g1_aniso(tl, an.alpha_t, alpha);
         return Lobe(vec4f(lobe.z, lobe.lambda), vec4f(amp * f * g1 * g1 / (4.0 * cos_l) * scale, 0.0), vec4f(lobe.x, lobe.mu));
     }

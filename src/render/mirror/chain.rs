@@ -65,15 +65,15 @@ fn spec_lobe(r: &Receiver, o_local: DVec3) -> SpecLobe {
         return SpecLobe { sg, asg: None, h: schlick(r.f0, h.dot(o_local)) * (g / (4.0 * n_o)) };
     }
     let t = frame::to_local(r.tangent, r.n);
-    let warped = Asg::ggx_ndf(DVec3::Z, t, r.alpha_t, r.alpha).ok().and_then(|(ndf, _)| ndf.warp_ndf(o_local));
-    let Some(lobe) = warped else { return SpecLobe { sg, asg: None, h: DVec3::ZERO } };
+    let warped =
+        Asg::ggx_ndf(DVec3::Z, t, r.alpha_t, r.alpha).ok().and_then(|(ndf, amp)| Some((ndf.warp_ndf(o_local)?, amp)));
+    let Some((lobe, amplitude)) = warped else { return SpecLobe { sg, asg: None, h: DVec3::ZERO } };
     let b = DVec3::Z.cross(t);
     let in_tangent_frame = |v: DVec3| DVec3::new(v.dot(t), v.dot(b), v.z);
     let axis = lobe.z;
     let l_t = DVec3::new(axis.dot(t), axis.dot(b), axis.z.max(1e-4));
     let g = smith_g1_aniso(l_t, r.alpha_t, r.alpha) * smith_g1_aniso(in_tangent_frame(o_local), r.alpha_t, r.alpha);
     let h = (axis + o_local).normalize();
-    let amplitude = 1.0 / (PI * r.alpha_t * r.alpha);
     SpecLobe { sg, asg: Some((lobe, amplitude)), h: schlick(r.f0, h.dot(o_local)) * (g / (4.0 * n_o)) }
 }
 

@@ -76,10 +76,8 @@ fn reflector_lobe(m: &Material, n: DVec3, l: DVec3, cos_l: f64, scale: DVec3, la
     let (f0, alpha) = (m.f0.as_dvec3(), m.roughness as f64);
     let f = schlick(f0, cos_l);
     if let Some((t, alpha_t)) = material_aniso(m, n) {
-        let Some(mut lobe) = Asg::ggx_ndf(n, t, alpha_t, alpha).ok().and_then(|(ndf, _)| ndf.warp_ndf(l)) else {
-            return Lobe::sg(n, 1.0, DVec3::ZERO);
-        };
-        let mut amp = 1.0 / (PI * alpha_t * alpha);
+        let warped = Asg::ggx_ndf(n, t, alpha_t, alpha).ok().and_then(|(ndf, amp)| Some((ndf.warp_ndf(l)?, amp)));
+        let Some((mut lobe, mut amp)) = warped else { return Lobe::sg(n, 1.0, DVec3::ZERO) };
         if lambda_e > 0.0 {
             let lambda = lobe.lambda * lambda_e / (lobe.lambda + lambda_e);
             let mu = lobe.mu * lambda_e / (lobe.mu + lambda_e);

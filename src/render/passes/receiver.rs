@@ -17,8 +17,8 @@ use crate::gpu::GpuError;
 use crate::render::settings::Settings;
 
 /// One shader per `SG_METHOD` (ltc, taylor, exact: [`crate::render::Mode::sg_method`]), each for
-/// triangles, without the anisotropic lobes' paths (`ANISOTROPIC` false: llvmpipe would run
-/// them masked for every triangle of every isotropic scene, 40% of its time).
+/// triangles, without the anisotropic lobes' paths (`ANISOTROPIC` false: though never taken in
+/// an isotropic scene, they made its renders 40% slower on llvmpipe).
 pub const SHADERS: [ShaderSpec; 3] = [
     ShaderSpec::with("receiver", &[("SG_METHOD", "0u"), ("MAX_POLY_VERTS", "3u"), ("ANISOTROPIC", "false")]),
     ShaderSpec::with("receiver", &[("SG_METHOD", "1u"), ("MAX_POLY_VERTS", "3u"), ("ANISOTROPIC", "false")]),
