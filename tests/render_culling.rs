@@ -63,43 +63,57 @@ fn the_cut_is_accurate_selective_reproducible_and_within_its_bound() {
     assert_eq!(again, full, "turning the cut off restores the uncut image");
 }
 
-/// Two reflector triangles at one height above a white floor, lit from below: a tiny one
-/// facing down, which sends light to the floor under it, and 3 m away a large one facing up,
-/// which stays dark. Their cluster's representative stands where most of the area is, near
-/// the dark one, with their mean radiance: under the tiny triangle the floor loses almost all
-/// it receives — almost what the bound allows, since the cluster's box reaches down to the
-/// tiny triangle and its power is all the tiny one's.
-fn lit_speck_and_dark_sheet() -> Scene {
+/// Two reflector triangles at one height above a white floor, facing down: a glossy speck
+/// right above the light, whose sharp reflected lobe points straight down at the floor under
+/// it, and 3 m away a large, dim diffuse sheet. The speck has nearly all the cluster's power
+/// bound (its lobe's peak: 89%), the sheet most of its light (the lobe's integral is small:
+/// 76% by `radiance_weight`), so the cluster's representative, which stands at the centre of
+/// its light, is 2.3 m from the speck: under the speck the floor loses almost
+/// all it receives — almost what the bound allows, since the cluster's box reaches down to the
+/// speck and its power is nearly all the speck's.
+fn glossy_speck_and_dim_sheet() -> Scene {
     let v = Vec3::new;
-    let speck = [v(-0.025, 1.0, -0.025), v(0.0, 1.0, 0.025), v(0.025, 1.0, -0.025)];
-    let sheet = [v(2.5, 1.0, -0.5), v(3.5, 1.0, -0.5), v(3.0, 1.0, 0.5)];
-    let pair = Mesh {
-        name: "pair".into(),
+    let speck = Mesh {
+        name: "speck".into(),
         material: 0,
-        positions: [speck, sheet].concat(),
-        normals: vec![-Vec3::Y, -Vec3::Y, -Vec3::Y, Vec3::Y, Vec3::Y, Vec3::Y],
-        indices: vec![0, 1, 2, 3, 4, 5],
+        positions: vec![v(-0.025, 1.0, -0.025), v(0.0, 1.0, 0.025), v(0.025, 1.0, -0.025)],
+        normals: vec![-Vec3::Y; 3],
+        indices: vec![0, 1, 2],
+        reflector: true,
+        uvs: Vec::new(),
+        tangents: Vec::new(),
+    };
+    let sheet = Mesh {
+        name: "sheet".into(),
+        material: 1,
+        positions: vec![v(2.0, 1.0, -1.0), v(3.0, 1.0, 1.0), v(4.0, 1.0, -1.0)],
+        normals: vec![-Vec3::Y; 3],
+        indices: vec![0, 1, 2],
         reflector: true,
         uvs: Vec::new(),
         tangents: Vec::new(),
     };
     let f = 5.0;
-    let floor = common::quad("floor", 1, [v(-f, 0.0, f), v(f, 0.0, f), v(f, 0.0, -f), v(-f, 0.0, -f)], false);
-    let diffuse = |name: &str, albedo: f32| Material {
+    let floor = common::quad("floor", 2, [v(-f, 0.0, f), v(f, 0.0, f), v(f, 0.0, -f), v(-f, 0.0, -f)], false);
+    let material = |name: &str, albedo: f32, f0: f32, roughness: f32| Material {
         name: name.into(),
         albedo: Vec3::splat(albedo),
-        f0: Vec3::ZERO,
-        roughness: 1.0,
+        f0: Vec3::splat(f0),
+        roughness,
         emission: Vec3::ZERO,
         maps: None,
         anisotropy: None,
     };
     Scene {
-        meshes: vec![pair, floor],
-        materials: vec![diffuse("reflector_pair", 0.9), diffuse("floor", 0.8)],
+        meshes: vec![speck, sheet, floor],
+        materials: vec![
+            material("speck", 0.0, 1.0, 0.1),
+            material("sheet", 0.9, 0.0, 1.0),
+            material("floor", 0.8, 0.0, 1.0),
+        ],
         camera: Camera { eye: v(0.0, 0.5, 1.5), target: Vec3::ZERO, up: Vec3::Y, fov_y: 40.0 },
-        lights: vec![PointLight { position: v(0.4, 0.6, 0.0), color: Vec3::ONE, intensity: 4.0 }],
-        reflector_edge: 2.0,
+        lights: vec![PointLight { position: v(0.0, 0.6, 0.0), color: Vec3::ONE, intensity: 4.0 }],
+        reflector_edge: 10.0,
     }
 }
 
@@ -107,7 +121,7 @@ fn lit_speck_and_dark_sheet() -> Scene {
 fn the_bound_holds_and_is_nearly_reached_where_a_representative_misses() {
     let gpu = common::gpu();
     let (w, h) = (64, 64);
-    let mut r = common::renderer(&gpu, lit_speck_and_dark_sheet(), w, h);
+    let mut r = common::renderer(&gpu, glossy_speck_and_dim_sheet(), w, h);
     assert_eq!(r.reflector_count(), 2);
     let full = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
     // A budget so large that the cut keeps the root: the cluster is spread far too wide for
@@ -122,11 +136,33 @@ fn the_bound_holds_and_is_nearly_reached_where_a_representative_misses() {
         "every tile keeps the pair as one cluster: {cuts:?}"
     );
     let (worst, over) = against_bound(&r, &culled, &full);
-    eprintln!("lit speck and dark sheet: largest error / bound {worst:.3}");
+    eprintln!("glossy speck and dim sheet: largest error / bound {worst:.3}");
     assert_eq!(over, 0, "pixels beyond the tile's error bound");
     // The bound's BRDF factor carries the clamped-cosine SG's peak 1.17, and the floor point
     // right below the speck sees it at cos θ ≈ 1 from a distance close to the boxes' gap.
     assert!(worst >= 0.6, "the bound should be nearly reached below the speck: {worst}");
     let lost: f32 = full.iter().zip(&culled).map(|(a, b)| a[1] - b[1]).sum();
     assert!(lost > 0.9 * full.iter().map(|a| a[1]).sum::<f32>(), "the representative sends next to nothing");
+}
+
+/// The representatives stand at the centre of their triangles' light: on the panel field
+/// made diffuse, whose nearer panels are brighter (lit from the centre) and nearer the
+/// receivers, area-weighted representatives made this cut send too little (relative RMSE
+/// 1.5e-2, −1.6% of the image's light, when they were); weighted by light, 3.4e-3 and −0.2%.
+#[test]
+fn a_coarse_cut_keeps_the_light_where_brighter_triangles_are_nearer() {
+    let gpu = common::gpu();
+    let (w, h) = (48, 48);
+    let mut scene = synthetic::panel_field(2048, 7);
+    scene.materials[0].f0 = Vec3::ZERO;
+    let mut r = common::renderer(&gpu, scene, w, h);
+    let full = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
+    r.render_converged(&Settings { cull: Some(1e-2), ..common::settings(Mode::Taylor, Output::Indirect) }, 1).unwrap();
+    let cut = r.read_hdr().unwrap().rgb;
+    let total = |img: &[[f32; 3]]| img.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>();
+    let bias = total(&cut) / total(&full) - 1.0;
+    let error = common::relative_rmse(&cut, &full);
+    eprintln!("diffuse field, ε = 1e-2: relative RMSE {error:.2e}, light {bias:+.2e}");
+    assert!(bias.abs() < 5e-3, "the cut's image has {bias:+} of the uncut one's light");
+    assert!(error < 1e-2, "cut error {error}");
 }

@@ -95,3 +95,83 @@ fn cluster_lobe_divergence(rad: ReflectorRadiance) -> f32 {
     }
     return min(d, 1.0);
 }
+
+// What an entry's moments are weighted by, per unit area: its light, the sum over channels
+// of its diffuse radiance and of each lobe's integral over π (a diffuse surface's cosine
+// integral is π), so that a lobe weighs what it sends, not its peak.
+fn radiance_weight(rad: ReflectorRadiance) -> f32 {
+    var e = rad.diffuse.rgb;
+    for (var l = 0u; l < MAX_LIGHTS; l++) {
+        let a = rad.lobes[l].amplitude.rgb;
+        if (max(a.r, max(a.g, a.b)) > 0.0) {
+            e += a * (sg_total(lobe_sg_sharpness(rad.lobes[l])) / PI);
+        }
+    }
+    return max(e.r + e.g + e.b, 0.0);
+}
+
+fn sym3_outer(a: vec3f, b: vec3f) -> Sym3 {
+    return Sym3(vec4f(a * b, 0.0), vec4f(a.x * b.y, a.x * b.z, a.y * b.z, 0.0));
+}
+
+fn sym3_add(a: Sym3, b: Sym3) -> Sym3 {
+    return Sym3(a.diagonal + b.diagonal, a.off + b.off);
+}
+
+fn sym3_scale(a: Sym3, k: f32) -> Sym3 {
+    return Sym3(a.diagonal * k, a.off * k);
+}
+
+// vᵀ A v.
+fn sym3_quadratic(a: Sym3, v: vec3f) -> f32 {
+    let d = a.diagonal.xyz;
+    let o = a.off.xyz;
+    return dot(d, v * v) + 2.0 * (o.x * v.x * v.y + o.y * v.x * v.z + o.z * v.y * v.z);
+}
+
+// A triangle's moments (corners v0, v1, v2, unit normal n) with weight w: its centroid, its
+// normal, and the covariance of a uniform point on it, Σ (v_i − g)(v_i − g)ᵀ / 12.
+fn triangle_moments(v0: vec3f, v1: vec3f, v2: vec3f, n: vec3f, w: f32) -> ClusterMoments {
+    let g = (v0 + v1 + v2) / 3.0;
+    let c = sym3_scale(sym3_add(sym3_add(sym3_outer(v0 - g, v0 - g), sym3_outer(v1 - g, v1 - g)), sym3_outer(v2 - g, v2 - g)), 1.0 / 12.0);
+    return ClusterMoments(vec4f(g, w), vec4f(n, 0.0), sym3_outer(n, n), c);
+}
+
+// The moments of two entries together, weighted by their weights; by ua and ub (their areas)
+// where both weigh nothing, so that an unlit cluster still has a centre and a spread.
+fn moments_merge(a: ClusterMoments, ua: f32, b: ClusterMoments, ub: f32) -> ClusterMoments {
+    let lit = a.mean_weight.w + b.mean_weight.w > 0.0;
+    let wa = select(ua, a.mean_weight.w, lit);
+    let wb = select(ub, b.mean_weight.w, lit);
+    let k = 1.0 / max(wa + wb, 1e-30);
+    let fa = wa * k;
+    let fb = wb * k;
+    let m = fa * a.mean_weight.xyz + fb * b.mean_weight.xyz;
+    let da = a.mean_weight.xyz - m;
+    let db = b.mean_weight.xyz - m;
+    let cov = sym3_add(sym3_scale(sym3_add(a.covariance, sym3_outer(da, da)), fa), sym3_scale(sym3_add(b.covariance, sym3_outer(db, db)), fb));
+    return ClusterMoments(
+        vec4f(m, a.mean_weight.w + b.mean_weight.w),
+        fa * a.normal + fb * b.normal,
+        sym3_add(sym3_scale(a.normal_outer, fa), sym3_scale(b.normal_outer, fb)),
+        cov,
+    );
+}
+
+// A cluster's representative placed by its moments `m` (area `area`, host shape `shape`): the
+// shape's corners about the weighted centre, facing the shape's normal n̄, with the `w`s that
+// interreflection.wgsl's ir_cluster_weight reads — the total area; the share of the weighted
+// normals along n̄, n̄ᵀ⟨n nᵀ⟩n̄; the weighted vector area along n̄, area · ⟨n⟩·n̄; and the
+// weighted spread in depth, n̄ᵀ C n̄.
+fn representative_from_moments(shape: ClusterShape, m: ClusterMoments, area: f32) -> Reflector {
+    let c = m.mean_weight.xyz;
+    let e1 = shape.corners[1].xyz - shape.corners[0].xyz;
+    let e2 = shape.corners[2].xyz - shape.corners[0].xyz;
+    let n = normalize(cross(e1, e2));
+    return Reflector(
+        vec4f(c + shape.corners[0].xyz, area),
+        vec4f(c + shape.corners[1].xyz, clamp(sym3_quadratic(m.normal_outer, n), 0.0, 1.0)),
+        vec4f(c + shape.corners[2].xyz, area * dot(m.normal.xyz, n)),
+        vec4f(n, max(sym3_quadratic(m.covariance, n), 0.0)),
+    );
+}

@@ -56,8 +56,8 @@ struct ReflectorRadiance {
 }
 
 // An inner node of the reflector hierarchy (src/render/hierarchy.rs `GpuCluster`): a box that
-// holds its triangles and its representative triangle; lo.w is its triangles' total area,
-// hi.w the variance of their area along the representative's normal.
+// holds its triangles and its representative triangle (the cluster pass moves the
+// representative and widens the box to hold it); lo.w is its triangles' total area.
 // Its children are entries: e < frame.reflector_count is reflector triangle e, any other e is
 // cluster e - reflector_count, whose representative and radiance record sit at index e of
 // `reflectors` and `radiance`.
@@ -65,6 +65,33 @@ struct Cluster {
     lo: vec4f,
     hi: vec4f,
     children: vec4u, // (first entry, second entry, depth, 0)
+}
+
+// What the host knows of a cluster's representative (src/render/hierarchy.rs
+// `GpuClusterShape`): the box of its triangles alone, and the representative's corners
+// relative to its centre (counter-clockwise about the normal it faces). The cluster pass
+// places it at the centre of its triangles' light (cluster_radiance.wgsl).
+struct ClusterShape {
+    lo: vec4f,
+    hi: vec4f,
+    corners: array<vec4f, 3>,
+}
+
+// A symmetric 3×3 matrix: its diagonal (xx, yy, zz) and its off-diagonal (xy, xz, yz).
+struct Sym3 {
+    diagonal: vec4f,
+    off: vec4f,
+}
+
+// The moments of what an entry sends, over its triangles weighted by area × radiance
+// (cluster.wgsl `radiance_weight`): their total weight (w) and mean centroid (xyz); the
+// weighted mean of their normals (xyz), of the normals' outer products, and the weighted
+// covariance of their points. An unlit entry's are weighted by area (weight 0).
+struct ClusterMoments {
+    mean_weight: vec4f,
+    normal: vec4f,
+    normal_outer: Sym3,
+    covariance: Sym3,
 }
 
 // What the cut left one tile (cull.wgsl): its list's length; a bound, per channel and at any

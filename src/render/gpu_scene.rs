@@ -9,7 +9,7 @@ use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
-pub use super::hierarchy::GpuCluster;
+pub use super::hierarchy::{GpuCluster, GpuClusterMoments, GpuClusterShape};
 use crate::scene::AreaLight;
 pub use crate::scene::{MAX_EMITTER_TRIANGLES, MAX_LIGHTS};
 
@@ -169,8 +169,12 @@ pub struct GpuScene {
     pub vertex_count: u32,
     /// [`GpuReflector`]s: the reflector triangles, then the hierarchy's representatives.
     pub reflectors: wgpu::Buffer,
-    /// The hierarchy's [`GpuCluster`]s.
+    /// The hierarchy's [`GpuCluster`]s (their boxes widened by the cluster pass).
     pub clusters: wgpu::Buffer,
+    /// Per cluster, its [`GpuClusterShape`] (read by the cluster pass).
+    pub cluster_shapes: wgpu::Buffer,
+    /// Per cluster, its [`GpuClusterMoments`] (the cluster pass's own).
+    pub cluster_moments: wgpu::Buffer,
     /// Per depth of the hierarchy, its clusters `[first, last)`, root first.
     pub levels: Vec<(u32, u32)>,
     /// Triangles and clusters together: the entries of the radiance buffer.
@@ -489,6 +493,8 @@ impl GpuScene {
             vertex_count: vertices.len() as u32,
             reflectors: storage(device, "reflectors", &placeholder),
             clusters: storage(device, "clusters", &placeholder),
+            cluster_shapes: storage(device, "cluster_shapes", &placeholder),
+            cluster_moments: storage(device, "cluster_moments", &placeholder),
             levels: Vec::new(),
             entry_count: 0,
             reflector_cdf: storage(device, "reflector_cdf", &placeholder),
@@ -535,6 +541,17 @@ impl GpuScene {
             "clusters",
             if hierarchy.clusters.is_empty() { &placeholder } else { bytemuck::cast_slice(&hierarchy.clusters) },
         );
+        self.cluster_shapes = storage(
+            device,
+            "cluster_shapes",
+            if hierarchy.shapes.is_empty() { &placeholder } else { bytemuck::cast_slice(&hierarchy.shapes) },
+        );
+        self.cluster_moments = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("cluster_moments"),
+            size: (std::mem::size_of::<GpuClusterMoments>() * hierarchy.clusters.len().max(1)) as u64,
+            usage: wgpu::BufferUsages::STORAGE,
+            mapped_at_creation: false,
+        });
         self.levels = hierarchy.levels;
         self.entry_count = entries.len() as u32;
         self.reflector_cdf =

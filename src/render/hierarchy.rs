@@ -11,6 +11,14 @@
 //! *and* its representative, so a bound on what the box can send bounds both (the error
 //! bound of the cut rests on that).
 //!
+//! The representative built here is the geometry's; each time the radiance changes, the GPU
+//! moves it to the centre of its triangles' *light* and weighs its spread of normals and of
+//! depth by that light too (their moments weighted by area × radiance, [`GpuClusterMoments`]):
+//! the triangles nearer a light are brighter, and where they are also nearer the receivers
+//! (as in any scene lit from within), the area-weighted centre under-estimates what the
+//! cluster sends — by 7% on the panel field's far clusters. [`GpuClusterShape`] keeps what
+//! that needs of the host's: the representative's shape and the triangles' own box.
+//!
 //! Entries name triangles and clusters in one index space: `e < N` is reflector triangle `e`,
 //! `e ≥ N` is cluster `e − N`, whose representative triangle and radiance record sit at index
 //! `e` of the reflector and radiance buffers, after the `N` triangles.
@@ -36,11 +44,52 @@ pub struct GpuCluster {
     pub children: [u32; 4],
 }
 
+/// `ClusterShape` of `wgsl/scene_types.wgsl`: what the GPU places a cluster's
+/// representative from.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct GpuClusterShape {
+    /// Lower corner of the box of its triangles alone (`w` unused).
+    pub lo: [f32; 4],
+    /// Upper corner of that box (`w` unused).
+    pub hi: [f32; 4],
+    /// The representative's corners relative to its centre (`w` unused), counter-clockwise
+    /// about the normal it faces.
+    pub corners: [[f32; 4]; 3],
+}
+
+/// `Sym3` of `wgsl/scene_types.wgsl`: a symmetric 3×3 matrix.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct GpuSym3 {
+    /// `xx, yy, zz` (`w` unused).
+    pub diagonal: [f32; 4],
+    /// `xy, xz, yz` (`w` unused).
+    pub off: [f32; 4],
+}
+
+/// `ClusterMoments` of `wgsl/scene_types.wgsl`, written and read by the cluster pass only
+/// (the host allocates them): a cluster's triangles' moments weighted by area × radiance.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct GpuClusterMoments {
+    /// Weighted mean centroid, and the total weight.
+    pub mean_weight: [f32; 4],
+    /// Weighted mean normal (`w` unused).
+    pub normal: [f32; 4],
+    /// Weighted mean of the normals' outer products.
+    pub normal_outer: GpuSym3,
+    /// Weighted covariance of the triangles' points.
+    pub covariance: GpuSym3,
+}
+
 /// The hierarchy over `N` reflector triangles: `N − 1` clusters (none for `N < 2`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Hierarchy {
     /// The clusters, root first, breadth first.
     pub clusters: Vec<GpuCluster>,
+    /// Per cluster, what the GPU moves its representative by.
+    pub shapes: Vec<GpuClusterShape>,
     /// Each cluster's representative triangle, whose `w`s say what
     /// `wgsl/interreflection.wgsl` weighs its emission by: `v0.w` the triangles' total area
     /// A, `v1.w` the share c of it that faces along the normal (n̄ᵀ(Σ A n nᵀ)n̄ / A), `v2.w`
@@ -110,6 +159,7 @@ impl Hierarchy {
             }
         }
         let mut clusters = Vec::with_capacity(n - 1);
+        let mut shapes = Vec::with_capacity(n - 1);
         let mut representatives = Vec::with_capacity(n - 1);
         for k in 0..n - 1 {
             let (first, last) = ranges[k];
@@ -159,6 +209,16 @@ impl Hierarchy {
                 .sum::<f64>()
                 / area.max(1e-300);
             let rep = representative(centroid, normal, &covariance, vector);
+            let rep_centre = (rep[0] + rep[1] + rep[2]) / 3.0;
+            let corner = |v: Vec3| {
+                let d = v - rep_centre;
+                [d.x, d.y, d.z, 0.0]
+            };
+            shapes.push(GpuClusterShape {
+                lo: [next_down(lo.x as f32, lo.x), next_down(lo.y as f32, lo.y), next_down(lo.z as f32, lo.z), 0.0],
+                hi: [next_up(hi.x as f32, hi.x), next_up(hi.y as f32, hi.y), next_up(hi.z as f32, hi.z), 0.0],
+                corners: rep.map(corner),
+            });
             for v in &rep {
                 lo = lo.min(v.as_dvec3());
                 hi = hi.max(v.as_dvec3());
@@ -179,7 +239,7 @@ impl Hierarchy {
                 children: [children[k][0], children[k][1], depth[k], 0],
             });
         }
-        Hierarchy { clusters, representatives, levels }
+        Hierarchy { clusters, shapes, representatives, levels }
     }
 
     /// The entry the cut starts from (as `wgsl/cull.wgsl` picks it): the root cluster, or
