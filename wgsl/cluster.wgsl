@@ -1,16 +1,42 @@
 // #import scene_types
 // #import sg
 //
-// What a cluster of the reflector hierarchy sends (src/render/hierarchy.rs): the mean radiance
-// of its triangles, by area, given to its representative triangle. cluster_radiance.wgsl
-// merges two children into their parent; cull.wgsl bounds what an entry can send.
+// What a cluster of the reflector hierarchy sends (src/render/hierarchy.rs), given to its
+// representative triangle: the mean diffuse radiance of its triangles, by area; and up to
+// MAX_LIGHTS glossy lobes of *intensity* — what the triangles send per steradian in each
+// direction, I(ω) = Σ A_t (n_t·ω)⁺ L_t(ω), whatever the light — merged from its children's
+// by moments. cluster_radiance.wgsl merges two children into their parent; cull.wgsl bounds
+// what an entry can send; interreflection.wgsl reads a cluster's lobe as radiance over its
+// representative (ir_cluster_view, ir_cluster_lobe).
+//
+// Why intensity, with its own facing: a glossy triangle sends its lobe where it faces, so
+// its lobe and its projected area (n_t·ω)⁺ grow together; the mean radiance lobe times the
+// mean projected area (what a representative of area-weighted radiance shows) under-estimates
+// their product by 20–50% on the panel field. A lobe's intensity is therefore its integral
+// over the sphere spread as its SG, times (N̄·ω)⁺, N̄ the mean normal of the triangles it
+// merged weighted by what each sends: exact for coplanar triangles. Why several lobes: one
+// per light merges lobes fanned over a wide band into one round lobe, and loses its peak.
+//
+// A cluster's lobe l: axis and sharpness as an SG's; amplitude.rgb its intensity at the axis
+// seen along N̄ (I(axis) = amplitude (N̄·axis)⁺), amplitude.w the mean sharpness of the lobes
+// it merged (for lobe_coherence); tangent_mu.xyz that mean normal N̄ (|N̄| ≤ 1), tangent_mu.w
+// Σ A_t max_channel(amplitude_t) over them, which caps its radiance for the cut's bound.
+// (A triangle's tangent_mu.w > 0 makes its lobe an ASG; a cluster's never is, and the
+// receiver reads it as an SG.)
 
-// Largest radiance an entry can send in any direction, in any channel: its diffuse part
-// plus every lobe at its axis (unused lobes are zero, so all MAX_LIGHTS are summed).
+// Largest radiance a triangle's record can send in any direction, in any channel: the sum of
+// the largest channels of its diffuse part and of each lobe at its axis (unused lobes are
+// zero, so all MAX_LIGHTS are summed).
 fn radiance_peak(rad: ReflectorRadiance) -> f32 {
-    let p = rad.diffuse.rgb + rad.lobes[0].amplitude.rgb + rad.lobes[1].amplitude.rgb + rad.lobes[2].amplitude.rgb
-        + rad.lobes[3].amplitude.rgb;
-    return max(p.r, max(p.g, p.b));
+    var p = max_channel(rad.diffuse.rgb);
+    for (var l = 0u; l < MAX_LIGHTS; l++) {
+        p += max_channel(rad.lobes[l].amplitude.rgb);
+    }
+    return p;
+}
+
+fn max_channel(c: vec3f) -> f32 {
+    return max(c.r, max(c.g, c.b));
 }
 
 // The power bound of an entry of `area`: Σ area × peak over its triangles. A triangle's is
@@ -25,73 +51,147 @@ fn lobe_sg_sharpness(l: Lobe) -> f32 {
     return select(l.axis_sharpness.w, 2.0 * sqrt(l.axis_sharpness.w * l.tangent_mu.w), l.tangent_mu.w > 0.0);
 }
 
-// The mean sharpness of the lobes a lobe stands for, by their integrals: a triangle's own
-// (its amplitude.w is 0), a merged lobe's amplitude.w.
-fn lobe_mean_sharpness(l: Lobe) -> f32 {
-    return select(lobe_sg_sharpness(l), l.amplitude.w, l.amplitude.w > 0.0);
-}
-
 // How well one lobe stands for the lobes it merged, in (0, 1]: its sharpness over their mean
 // sharpness (1 when they all point one way; near 0 when they spread far wider than each is).
+// A triangle's lobe merged nothing.
 fn lobe_coherence(l: Lobe) -> f32 {
-    return clamp(l.axis_sharpness.w / max(lobe_mean_sharpness(l), 1e-30), 0.0, 1.0);
+    if (l.amplitude.w <= 0.0) {
+        return 1.0;
+    }
+    return clamp(l.axis_sharpness.w / l.amplitude.w, 0.0, 1.0);
 }
 
-// Two lobes of one light, from children of areas wa and wb, as one lobe of the mean radiance
-// over wa + wb: its integral the sum of theirs (by area), its axis and sharpness from the
-// sum of their mean directions weighted by those integrals (the lobes read as von
-// Mises-Fisher distributions, whose mixture this matches in its first moment). Its
-// amplitude.w keeps the merged lobes' mean sharpness, for `lobe_coherence`.
-fn lobe_merge(a: Lobe, wa: f32, b: Lobe, wb: f32) -> Lobe {
-    let la = lobe_sg_sharpness(a);
-    let lb = lobe_sg_sharpness(b);
-    let ea = a.amplitude.rgb * (wa * sg_total(la));
-    let eb = b.amplitude.rgb * (wb * sg_total(lb));
-    let sa = ea.r + ea.g + ea.b;
-    let sb = eb.r + eb.g + eb.b;
-    if (sa + sb <= 0.0) {
-        return Lobe(vec4f(a.axis_sharpness.xyz, la), vec4f(0.0), vec4f(0.0));
+// A lobe as the merge adds it: its intensity integrated over the sphere per channel
+// (energy), its luminous energy E = Σ energy times its mean direction (its von Mises-Fisher
+// reading: mean length coth λ − 1/λ), E times the mean sharpness of what it merged, E times
+// the mean normal, and Σ A_t max_channel(amplitude_t).
+struct LobeSum {
+    energy: vec3f,
+    mean: vec3f,
+    sharpness: f32,
+    normal: vec3f,
+    area_peak: f32,
+}
+
+// Lobe l of a triangle of normal n and area `area`: its intensity A (n·ω)⁺ L(ω).
+fn lobe_sum_of_triangle(l: Lobe, n: vec3f, area: f32) -> LobeSum {
+    let lambda = lobe_sg_sharpness(l);
+    let e = l.amplitude.rgb * (area * sg_total(lambda));
+    let total = e.r + e.g + e.b;
+    return LobeSum(e, total * sg_mean_length(lambda) * l.axis_sharpness.xyz, total * lambda, total * n, area * max_channel(l.amplitude.rgb));
+}
+
+fn lobe_sum_of_cluster(l: Lobe) -> LobeSum {
+    let lambda = l.axis_sharpness.w;
+    let e = l.amplitude.rgb * sg_total(lambda);
+    let total = e.r + e.g + e.b;
+    return LobeSum(e, total * sg_mean_length(lambda) * l.axis_sharpness.xyz, total * l.amplitude.w, total * l.tangent_mu.xyz, l.tangent_mu.w);
+}
+
+fn lobe_sum_add(a: LobeSum, b: LobeSum) -> LobeSum {
+    return LobeSum(a.energy + b.energy, a.mean + b.mean, a.sharpness + b.sharpness, a.normal + b.normal, a.area_peak + b.area_peak);
+}
+
+fn lobe_sum_total(a: LobeSum) -> f32 {
+    return a.energy.r + a.energy.g + a.energy.b;
+}
+
+// What merging two lobes loses (Ward's criterion on their mean directions): E_a E_b /
+// (E_a + E_b) |m_a − m_b|², m the mean direction per unit energy.
+fn lobe_merge_cost(a: LobeSum, b: LobeSum) -> f32 {
+    let ea = lobe_sum_total(a);
+    let eb = lobe_sum_total(b);
+    let d = a.mean / max(ea, 1e-30) - b.mean / max(eb, 1e-30);
+    return ea * eb / max(ea + eb, 1e-30) * dot(d, d);
+}
+
+// The SG lobe of a sum: the sharpness of its mean length (which matches the mixture's first
+// moment), the intensity that keeps its integral.
+fn lobe_from_sum(s: LobeSum) -> Lobe {
+    let total = lobe_sum_total(s);
+    let r = length(s.mean) / max(total, 1e-30);
+    if (total <= 0.0 || r <= 1e-6) {
+        return Lobe(vec4f(0.0, 0.0, 1.0, 1.0), vec4f(0.0), vec4f(0.0));
     }
-    let m = (sa * sg_mean_length(la) * a.axis_sharpness.xyz + sb * sg_mean_length(lb) * b.axis_sharpness.xyz) / (sa + sb);
-    let r = length(m);
-    let axis = select(select(b.axis_sharpness.xyz, a.axis_sharpness.xyz, sa >= sb), m / r, r > 1e-6);
     let lambda = sg_sharpness_for_mean_length(r);
-    let mean = (sa * lobe_mean_sharpness(a) + sb * lobe_mean_sharpness(b)) / (sa + sb);
-    return Lobe(vec4f(axis, lambda), vec4f((ea + eb) / ((wa + wb) * sg_total(lambda)), mean), vec4f(0.0));
+    return Lobe(vec4f(s.mean / (r * total), lambda), vec4f(s.energy / sg_total(lambda), s.sharpness / total), vec4f(s.normal / total, s.area_peak));
+}
+
+// The lobes of two entries, reduced to MAX_LIGHTS: the pair that loses least merged, until
+// they fit.
+var<private> lobe_sums: array<LobeSum, 8>;
+var<private> lobe_count: u32;
+
+fn lobes_add(s: LobeSum) {
+    if (lobe_sum_total(s) > 0.0) {
+        lobe_sums[lobe_count] = s;
+        lobe_count++;
+    }
+}
+
+fn lobes_reduce() {
+    loop {
+        if (lobe_count <= MAX_LIGHTS) {
+            break;
+        }
+        var best = 3.0e38;
+        var bi = 0u;
+        var bj = 1u;
+        for (var i = 0u; i < lobe_count; i++) {
+            for (var j = i + 1u; j < lobe_count; j++) {
+                let cost = lobe_merge_cost(lobe_sums[i], lobe_sums[j]);
+                if (cost < best) {
+                    best = cost;
+                    bi = i;
+                    bj = j;
+                }
+            }
+        }
+        lobe_sums[bi] = lobe_sum_add(lobe_sums[bi], lobe_sums[bj]);
+        lobe_count--;
+        lobe_sums[bj] = lobe_sums[lobe_count];
+    }
+}
+
+// Adds entry e's lobes: a triangle's (normal n, area) as intensity, a cluster's as they are.
+fn lobes_add_entry(rad: ReflectorRadiance, is_cluster: bool, n: vec3f, area: f32) {
+    for (var l = 0u; l < MAX_LIGHTS; l++) {
+        if (is_cluster) {
+            lobes_add(lobe_sum_of_cluster(rad.lobes[l]));
+        } else {
+            lobes_add(lobe_sum_of_triangle(rad.lobes[l], n, area));
+        }
+    }
 }
 
 // The record of a cluster from its children's (a of area wa, b of area wb; power bounds pa,
-// pb). Its lobes are scaled down where needed so that area × peak stays within the power
-// bound, which the cut's error bound takes for what the representative can send.
-fn cluster_merge(a: ReflectorRadiance, wa: f32, pa: f32, b: ReflectorRadiance, wb: f32, pb: f32) -> ReflectorRadiance {
+// pb; a triangle child's normal na or nb): the diffuse part by area, the lobes of both
+// reduced to MAX_LIGHTS, the power bound in diffuse.w.
+fn cluster_merge(a: ReflectorRadiance, a_cluster: bool, na: vec3f, wa: f32, pa: f32, b: ReflectorRadiance, b_cluster: bool, nb: vec3f, wb: f32, pb: f32) -> ReflectorRadiance {
     var out: ReflectorRadiance;
     let w = max(wa + wb, 1e-30);
-    let power = pa + pb;
-    out.diffuse = vec4f((wa * a.diffuse.rgb + wb * b.diffuse.rgb) / w, 0.0);
+    out.diffuse = vec4f((wa * a.diffuse.rgb + wb * b.diffuse.rgb) / w, pa + pb);
+    lobe_count = 0u;
+    lobes_add_entry(a, a_cluster, na, wa);
+    lobes_add_entry(b, b_cluster, nb, wb);
+    lobes_reduce();
     for (var l = 0u; l < MAX_LIGHTS; l++) {
-        out.lobes[l] = lobe_merge(a.lobes[l], wa, b.lobes[l], wb);
-    }
-    let d = out.diffuse.rgb;
-    let lobes = radiance_peak(out) - max(d.r, max(d.g, d.b));
-    let room = power / w - max(d.r, max(d.g, d.b));
-    if (lobes > 0.0 && lobes > room) {
-        let k = max(room, 0.0) / lobes;
-        for (var l = 0u; l < MAX_LIGHTS; l++) {
-            out.lobes[l].amplitude = vec4f(out.lobes[l].amplitude.rgb * k, out.lobes[l].amplitude.w);
+        if (l < lobe_count) {
+            out.lobes[l] = lobe_from_sum(lobe_sums[l]);
+        } else {
+            out.lobes[l] = Lobe(vec4f(0.0, 0.0, 1.0, 1.0), vec4f(0.0), vec4f(0.0));
         }
     }
-    out.diffuse.w = power;
     return out;
 }
 
 // How far a cluster's merged lobes may be from the lobes they stand for, as a share of its
-// peak radiance: each lobe's share of the peak times its incoherence (1 - lobe_coherence).
+// power bound: each lobe's share (tangent_mu.w of diffuse.w) times its incoherence.
 fn cluster_lobe_divergence(rad: ReflectorRadiance) -> f32 {
-    let peak = max(radiance_peak(rad), 1e-30);
+    let power = max(rad.diffuse.w, 1e-30);
     var d = 0.0;
     for (var l = 0u; l < MAX_LIGHTS; l++) {
-        let a = rad.lobes[l].amplitude.rgb;
-        d += max(a.r, max(a.g, a.b)) / peak * (1.0 - lobe_coherence(rad.lobes[l]));
+        d += rad.lobes[l].tangent_mu.w / power * (1.0 - lobe_coherence(rad.lobes[l]));
     }
     return min(d, 1.0);
 }
@@ -160,7 +260,7 @@ fn moments_merge(a: ClusterMoments, ua: f32, b: ClusterMoments, ub: f32) -> Clus
 
 // A cluster's representative placed by its moments `m` (area `area`, host shape `shape`): the
 // shape's corners about the weighted centre, facing the shape's normal n̄, with the `w`s that
-// interreflection.wgsl's ir_cluster_weight reads — the total area; the share of the weighted
+// interreflection.wgsl's ir_cluster_view reads — the total area; the share of the weighted
 // normals along n̄, n̄ᵀ⟨n nᵀ⟩n̄; the weighted vector area along n̄, area · ⟨n⟩·n̄; and the
 // weighted spread in depth, n̄ᵀ C n̄.
 fn representative_from_moments(shape: ClusterShape, m: ClusterMoments, area: f32) -> Reflector {

@@ -2,7 +2,7 @@
 //
 // The clusters' records (src/render/passes/cluster.rs): after the radiance pass, one dispatch
 // per level of the hierarchy, deepest first, each cluster merging its two children's
-// records (cluster.wgsl): their radiance, and the moments of their light, from which it
+// records (cluster.wgsl): their diffuse radiance and glossy lobes, and the moments of their light, from which it
 // places its representative triangle (and widens its box to hold it). A level is a
 // contiguous range of clusters, so a dispatch reads only what earlier dispatches (or the
 // radiance pass) finished.
@@ -59,7 +59,9 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     let wb = entry_area(b);
     let pa = radiance_power_bound(ra, wa, a >= n);
     let pb = radiance_power_bound(rb, wb, b >= n);
-    radiance[n + k] = cluster_merge(ra, wa, pa, rb, wb, pb);
+    let na = reflectors[min(a, n - 1u)].normal_area.xyz;
+    let nb = reflectors[min(b, n - 1u)].normal_area.xyz;
+    radiance[n + k] = cluster_merge(ra, a >= n, na, wa, pa, rb, b >= n, nb, wb, pb);
     let m = moments_merge(entry_moments(a), wa, entry_moments(b), wb);
     moments[k] = m;
     let shape = shapes[k];

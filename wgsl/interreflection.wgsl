@@ -169,20 +169,28 @@ fn ir_spec_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
     return ir_sg_integral(sg_product(inc.sg, r.spec_lobe), q);
 }
 
-// What a cluster's representative (src/render/hierarchy.rs) sends toward x, as a factor on
-// its triangles' mean radiance over its own area: its triangles of total area A show x the
-// area f(w) = Σ A_t max(n_t·w, 0) = ½(Σ A_t |n_t·w| + S·w) (w the direction to x, S their
-// vector area), with Σ A_t |n_t·w| ≈ √(A wᵀ(Σ A_t n_t n_tᵀ)w), that matrix taken symmetric
-// about the normal (a share c along it, the rest across): exact for coplanar triangles and
-// for two back to back. The representative shows x its own area times |n̄·w|, so the factor
-// is f(w) / (area · |n̄·w|), kept within A / area so that the cut's bound holds
-// (cull.wgsl).
+// What a cluster's representative (src/render/hierarchy.rs) sends toward x, as factors on its
+// record (cluster.wgsl) over its own area. Its diffuse part is its triangles' mean radiance:
+// the triangles of total area A show x the area f(w) = Σ A_t max(n_t·w, 0) = ½(Σ A_t |n_t·w|
+// + S·w) (w the direction to x, S their vector area), with Σ A_t |n_t·w| ≈ √(A wᵀ(Σ A_t n_t
+// n_tᵀ)w), that matrix taken symmetric about the normal (a share c along it, the rest across):
+// exact for coplanar triangles and for two back to back. The representative shows x its own
+// area times |n̄·w|, so the diffuse factor is f(w) / (area · |n̄·w|), kept within A / area so
+// that the cut's bound holds (cull.wgsl). Its lobes are intensities, so their factor is
+// 1 / (area · |n̄·w|) (`lobe`, times 1/area) on their intensity toward x (ir_cluster_lobe).
 //
 // The triangles also spread in depth (variance σ² along the normal, normal_area.w) where
 // the representative is flat, and the falloff with distance is convex, so they send more
 // than it would: by 1 + 6 σ² cos²θ / d² to second order for the 1/d³ falloff of a receiver
 // seeing them at grazing angles (what the panel field's floor sees; 1/d² would give 3).
-fn ir_cluster_weight(tri: Reflector, x: vec3f) -> f32 {
+struct ClusterView {
+    diffuse: f32,
+    lobe: f32,
+    own: f32,
+    w: vec3f,
+}
+
+fn ir_cluster_view(tri: Reflector, x: vec3f) -> ClusterView {
     let to_x = x - (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
     let d2 = max(dot(to_x, to_x), 1e-30);
     let cos_w = dot(tri.normal_area.xyz, to_x) * inverseSqrt(d2);
@@ -192,7 +200,18 @@ fn ir_cluster_weight(tri: Reflector, x: vec3f) -> f32 {
     let shown = 0.5 * (area * spread + tri.v2.w * cos_w);
     let own = 0.5 * length(cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz));
     let depth = 1.0 + 6.0 * tri.normal_area.w * cos_w * cos_w / d2;
-    return clamp(depth * shown / (own * max(abs(cos_w), 0.05)), 0.0, area / own);
+    let facing = max(abs(cos_w), 0.05);
+    return ClusterView(clamp(depth * shown / (own * facing), 0.0, area / own), depth / facing, own, to_x * inverseSqrt(d2));
+}
+
+// A cluster's lobe l as an SG of radiance over its representative, seen as `view` says: its
+// intensity toward x, amplitude (N̄·w)⁺ (cluster.wgsl), over the representative's projected
+// area, kept within its Σ A_t peak_t over that area.
+fn ir_cluster_lobe(l: Lobe, view: ClusterView) -> Lobe {
+    let peak = max(l.amplitude.r, max(l.amplitude.g, l.amplitude.b));
+    let shown = max(dot(l.tangent_mu.xyz, view.w), 0.0) * view.lobe;
+    let k = min(shown, l.tangent_mu.w / max(peak, 1e-30)) / view.own;
+    return Lobe(l.axis_sharpness, vec4f(l.amplitude.rgb * k, 0.0), vec4f(0.0));
 }
 
 // Radiance reflector triangle t sends to the receiver toward the viewer (t ≥
@@ -202,12 +221,10 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     let x = r.x;
     let n = r.n;
     let side = dot(tri.normal_area.xyz, x - tri.v0.xyz);
-    var weight = 1.0;
-    if (t >= frame.reflector_count) {
-        weight = ir_cluster_weight(tri, x);
-        if (weight <= 0.0) {
-            return vec3f(0.0);
-        }
+    let cluster = t >= frame.reflector_count;
+    var view = ClusterView(1.0, 1.0, 1.0, vec3f(0.0, 0.0, 1.0));
+    if (cluster) {
+        view = ir_cluster_view(tri, x);
     } else if (side <= 1e-4) {
         // A reflector lights only its front side, and never its own plane.
         return vec3f(0.0);
@@ -230,11 +247,14 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         return vec3f(0.0);
     }
     var rad = radiance[t];
-    if (weight != 1.0) {
-        rad.diffuse *= weight;
+    // A triangle has a lobe per light; a cluster up to MAX_LIGHTS, whatever the lights.
+    var lobes = frame.light_count;
+    if (cluster) {
+        rad.diffuse *= view.diffuse;
         for (var l = 0u; l < MAX_LIGHTS; l++) {
-            rad.lobes[l].amplitude *= weight;
+            rad.lobes[l] = ir_cluster_lobe(rad.lobes[l], view);
         }
+        lobes = MAX_LIGHTS;
     }
     // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl); for an anisotropic
     // receiver, its GGX part through the receiver's ASG lobe.
@@ -243,7 +263,7 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         c += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, &q);
     }
     // Glossy part of T: light arriving along ω left T along -ω.
-    for (var l = 0u; l < frame.light_count; l++) {
+    for (var l = 0u; l < lobes; l++) {
         let lobe = rad.lobes[l];
         let amp = lobe.amplitude.rgb;
         if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
