@@ -145,24 +145,36 @@ fn the_bound_holds_and_is_nearly_reached_where_a_representative_misses() {
     assert!(lost > 0.9 * full.iter().map(|a| a[1]).sum::<f32>(), "the representative sends next to nothing");
 }
 
-/// The representatives stand at the centre of their triangles' light: on the panel field
-/// made diffuse, whose nearer panels are brighter (lit from the centre) and nearer the
-/// receivers, area-weighted representatives made this cut send too little (relative RMSE
-/// 1.5e-2, −1.6% of the image's light, when they were); weighted by light, 3.4e-3 and −0.2%.
+/// The representatives stand at the centre of their triangles' light, and glossy clusters
+/// send intensity lobes with the facing of what they merged. On the panel field made diffuse,
+/// whose nearer panels are brighter (lit from the centre) and nearer the receivers,
+/// area-weighted representatives made this cut send too little (relative RMSE 1.5e-2, −1.6% of
+/// the image's light, when they were); weighted by light, 3.4e-3 and −0.2%. On the glossy
+/// field, one radiance lobe per light left the cut at 2.2e-2 (−0.8% of the light); four
+/// intensity lobes, 1.45e-2 (−1.5%: what is left of the cut's error is a deficit,
+/// docs/method.md §2.7).
 #[test]
-fn a_coarse_cut_keeps_the_light_where_brighter_triangles_are_nearer() {
+fn a_coarse_cut_follows_bright_near_and_glossy_clusters() {
     let gpu = common::gpu();
     let (w, h) = (48, 48);
-    let mut scene = synthetic::panel_field(2048, 7);
-    scene.materials[0].f0 = Vec3::ZERO;
-    let mut r = common::renderer(&gpu, scene, w, h);
-    let full = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
-    r.render_converged(&Settings { cull: Some(1e-2), ..common::settings(Mode::Taylor, Output::Indirect) }, 1).unwrap();
-    let cut = r.read_hdr().unwrap().rgb;
-    let total = |img: &[[f32; 3]]| img.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>();
-    let bias = total(&cut) / total(&full) - 1.0;
-    let error = common::relative_rmse(&cut, &full);
-    eprintln!("diffuse field, ε = 1e-2: relative RMSE {error:.2e}, light {bias:+.2e}");
-    assert!(bias.abs() < 5e-3, "the cut's image has {bias:+} of the uncut one's light");
-    assert!(error < 1e-2, "cut error {error}");
+    for (glossy, rmse_max, light_max) in [(false, 1e-2, 5e-3), (true, 1.8e-2, 2.5e-2)] {
+        let mut scene = synthetic::panel_field(2048, 7);
+        if !glossy {
+            scene.materials[0].f0 = Vec3::ZERO;
+        }
+        let mut r = common::renderer(&gpu, scene, w, h);
+        let full = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
+        let cut_settings = Settings { cull: Some(1e-2), ..common::settings(Mode::Taylor, Output::Indirect) };
+        r.render_converged(&cut_settings, 1).unwrap();
+        let cut = r.read_hdr().unwrap().rgb;
+        let total = |img: &[[f32; 3]]| img.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>();
+        let light = total(&cut) / total(&full) - 1.0;
+        let error = common::relative_rmse(&cut, &full);
+        eprintln!(
+            "{} field, ε = 1e-2: relative RMSE {error:.2e}, light {light:+.2e}",
+            if glossy { "glossy" } else { "diffuse" }
+        );
+        assert!(light.abs() < light_max, "the cut's image has {light:+} of the uncut one's light");
+        assert!(error < rmse_max, "cut error {error}");
+    }
 }

@@ -143,7 +143,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         "rows": rows.iter().map(|r| serde_json::json!({
             "scene": r.scene, "size": [r.size.0, r.size.1], "reflector_triangles": r.triangles, "mode": r.mode.name(), "culled": r.culled,
             "ms_per_frame": r.ms, "pixel_triangle_evaluations": r.evaluations,
-            "evaluations_per_pixel": r.evaluations / (w as f64 * h as f64),
+            "evaluations_per_pixel": r.evaluations / (r.size.0 as f64 * r.size.1 as f64),
             "evaluations_per_second": r.evaluations / (r.ms * 1e-3), "relative_rmse_vs_unculled": r.error,
             "relative_rmse_vs_unculled_exact": r.error_vs_exact, "indirect_scale": r.scale.value(),
         })).collect::<Vec<_>>(),

@@ -16,7 +16,7 @@
 //! depth by that light too (their moments weighted by area × radiance, [`GpuClusterMoments`]):
 //! the triangles nearer a light are brighter, and where they are also nearer the receivers
 //! (as in any scene lit from within), the area-weighted centre under-estimates what the
-//! cluster sends — by 7% on the panel field's far clusters. [`GpuClusterShape`] keeps what
+//! cluster sends — by 5–15% on the panel field's far clusters. [`GpuClusterShape`] keeps what
 //! that needs of the host's: the representative's shape and the triangles' own box.
 //!
 //! Entries name triangles and clusters in one index space: `e < N` is reflector triangle `e`,
