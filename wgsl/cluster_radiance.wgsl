@@ -59,9 +59,8 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     let wb = entry_area(b);
     let pa = radiance_power_bound(ra, wa, a >= n);
     let pb = radiance_power_bound(rb, wb, b >= n);
-    let na = reflectors[min(a, n - 1u)].normal_area.xyz;
-    let nb = reflectors[min(b, n - 1u)].normal_area.xyz;
-    radiance[n + k] = cluster_merge(ra, a >= n, na, wa, pa, rb, b >= n, nb, wb, pb);
+    // A triangle child's normal (a cluster child's, its representative's, goes unused).
+    radiance[n + k] = cluster_merge(ra, a >= n, reflectors[a].normal_area.xyz, wa, pa, rb, b >= n, reflectors[b].normal_area.xyz, wb, pb);
     let m = moments_merge(entry_moments(a), wa, entry_moments(b), wb);
     moments[k] = m;
     let shape = shapes[k];

@@ -214,11 +214,8 @@ impl Hierarchy {
                 let d = v - rep_centre;
                 [d.x, d.y, d.z, 0.0]
             };
-            shapes.push(GpuClusterShape {
-                lo: [next_down(lo.x as f32, lo.x), next_down(lo.y as f32, lo.y), next_down(lo.z as f32, lo.z), 0.0],
-                hi: [next_up(hi.x as f32, hi.x), next_up(hi.y as f32, hi.y), next_up(hi.z as f32, hi.z), 0.0],
-                corners: rep.map(corner),
-            });
+            let (triangles_lo, triangles_hi) = outward_box(lo, hi);
+            shapes.push(GpuClusterShape { lo: triangles_lo, hi: triangles_hi, corners: rep.map(corner) });
             for v in &rep {
                 lo = lo.min(v.as_dvec3());
                 hi = hi.max(v.as_dvec3());
@@ -230,12 +227,11 @@ impl Hierarchy {
                 v2: [rep[2].x, rep[2].y, rep[2].z, vector as f32],
                 normal_area: [n.x, n.y, n.z, normal.dot(covariance * normal).max(0.0) as f32],
             });
-            // Rounded outward, so that the f32 box holds what the f64 one held.
-            let down = |x: f64| next_down(x as f32, x);
-            let up = |x: f64| next_up(x as f32, x);
+            let (mut box_lo, box_hi) = outward_box(lo, hi);
+            box_lo[3] = area as f32;
             clusters.push(GpuCluster {
-                lo: [down(lo.x), down(lo.y), down(lo.z), area as f32],
-                hi: [up(hi.x), up(hi.y), up(hi.z), 0.0],
+                lo: box_lo,
+                hi: box_hi,
                 children: [children[k][0], children[k][1], depth[k], 0],
             });
         }
@@ -251,6 +247,13 @@ impl Hierarchy {
             triangles
         }
     }
+}
+
+/// The f64 box `lo..hi` in f32, rounded outward so that it holds what the f64 one held (`w` 0).
+fn outward_box(lo: DVec3, hi: DVec3) -> ([f32; 4], [f32; 4]) {
+    let down = |x: f64| next_down(x as f32, x);
+    let up = |x: f64| next_up(x as f32, x);
+    ([down(lo.x), down(lo.y), down(lo.z), 0.0], [up(hi.x), up(hi.y), up(hi.z), 0.0])
 }
 
 /// An f32 not above `exact`, from its rounding `x` (one ulp down where it rounded up).
