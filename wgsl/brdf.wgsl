@@ -1,8 +1,8 @@
 // #import consts
 //
-// Surface reflection: Lambert plus GGX with separable Smith masking and Schlick Fresnel.
-// The true BRDFs, used by direct lighting and by the Monte Carlo reference. Mirrors
-// src/math/brdf.rs, function for function.
+// Surface reflection, the parts that need no table: GGX with separable Smith masking and
+// Schlick Fresnel, and GGX sampling. brdf_coupled.wgsl adds the diffuse term coupled to it
+// and the whole BRDF. Mirrors src/math/brdf.rs, function for function.
 
 // F90 = saturate(BRDF_F90_PER_F0 · mean(F0)) (src/math/brdf.rs `F90_PER_F0`).
 const BRDF_F90_PER_F0: f32 = 50.0;
@@ -37,18 +37,6 @@ fn brdf_schlick(f0: vec3f, cos_d: f32) -> vec3f {
     return f0 + (vec3f(brdf_f90(f0)) - f0) * (m2 * m2 * m);
 }
 
-// f(l, v) · (n·l) for unit n, l, v: Lambert + GGX; zero below either horizon.
-fn brdf_eval_cos(n: vec3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> vec3f {
-    let n_l = dot(n, l);
-    let n_v = dot(n, v);
-    if (n_l <= 0.0 || n_v <= 0.0) {
-        return vec3f(0.0);
-    }
-    let h = normalize(l + v);
-    let spec = brdf_ggx_d(max(dot(n, h), 0.0), alpha) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
-    return albedo * (n_l / PI) + brdf_schlick(f0, dot(h, v)) * spec;
-}
-
 // Anisotropic GGX D(h) for unit h in the tangent frame (x the tangent, z the normal), α_t
 // along the tangent and α_b across (brdf::ggx_d_aniso).
 fn brdf_ggx_d_aniso(h: vec3f, alpha_t: f32, alpha_b: f32) -> f32 {
@@ -73,20 +61,6 @@ fn brdf_smith_g1_aniso(v: vec3f, alpha_t: f32, alpha_b: f32) -> f32 {
 // across n).
 fn brdf_tangent_frame(n: vec3f, t: vec3f) -> mat3x3f {
     return mat3x3f(t, cross(n, t), n);
-}
-
-// f(l, v) · (n·l) of Lambert plus anisotropic GGX in the tangent frame `tf`
-// (brdf::eval_cos_aniso); zero below either horizon.
-fn brdf_eval_cos_aniso(tf: mat3x3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha_t: f32, alpha_b: f32) -> vec3f {
-    let ll = l * tf;
-    let vl = v * tf;
-    if (ll.z <= 0.0 || vl.z <= 0.0) {
-        return vec3f(0.0);
-    }
-    let h = normalize(ll + vl);
-    let g = brdf_smith_g1_aniso(ll, alpha_t, alpha_b) * brdf_smith_g1_aniso(vl, alpha_t, alpha_b);
-    let spec = brdf_ggx_d_aniso(h, alpha_t, alpha_b) * g / (4.0 * vl.z);
-    return albedo * (ll.z / PI) + brdf_schlick(f0, dot(h, vl)) * spec;
 }
 
 // A half vector from GGX's distribution of visible normals for view o (local frame, z = n,

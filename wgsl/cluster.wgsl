@@ -25,10 +25,11 @@
 // receiver reads it as an SG.)
 
 // Largest radiance a triangle's record can send in any direction, in any channel: the sum of
-// the largest channels of its diffuse part and of each lobe at its axis (unused lobes are
-// zero, so all MAX_LIGHTS are summed).
+// its diffuse part's peak (diffuse.w, radiance.wgsl: the coupled diffuse term sends more
+// than its mean toward some directions) and of the largest channels of each lobe at its axis
+// (unused lobes are zero, so all MAX_LIGHTS are summed).
 fn radiance_peak(rad: ReflectorRadiance) -> f32 {
-    var p = max_channel(rad.diffuse.rgb);
+    var p = rad.diffuse.w;
     for (var l = 0u; l < MAX_LIGHTS; l++) {
         p += max_channel(rad.lobes[l].amplitude.rgb);
     }
@@ -40,7 +41,8 @@ fn max_channel(c: vec3f) -> f32 {
 }
 
 // The power bound of an entry of `area`: Σ area × peak over its triangles. A triangle's is
-// computed; a cluster's record keeps it in diffuse.w (a triangle's diffuse.w is 0).
+// computed; a cluster's record keeps it in diffuse.w (a triangle's diffuse.w is its diffuse
+// peak).
 fn radiance_power_bound(rad: ReflectorRadiance, area: f32, is_cluster: bool) -> f32 {
     return select(area * radiance_peak(rad), rad.diffuse.w, is_cluster);
 }

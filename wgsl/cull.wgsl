@@ -55,6 +55,11 @@ struct TileBox {
     slab_brdf: array<f32, TILE_SLABS>,
 }
 
+// Bounds on the GGX table's albedo means over its rows, (Ā, B̄) (src/math/brdf.rs
+// `ALBEDO_MEAN_BOUNDS`, which a test checks against the table and this line). The pass binds
+// no tables: with bind group 0 in its layout, lavapipe (Mesa, LLVM 15) crashed running it.
+const CULL_ALBEDO_MEANS: vec2f = vec2f(0.96, 0.05);
+
 // Largest f(ω, o) cos θ_ω, for any ω, at the receiver of pixel p.
 fn cull_pixel_brdf(p: vec2i, x: vec3f) -> f32 {
     let albedo_roughness = textureLoad(gbuffer_albedo, p, 0);
@@ -63,10 +68,14 @@ fn cull_pixel_brdf(p: vec2i, x: vec3f) -> f32 {
     let n_o = max(dot(n, normalize(frame.eye - x)), 0.05);
     let a = albedo_roughness.w;
     let f = max(max(f0.r, f0.g), f0.b);
-    // Lambert ≤ albedo/π, and the chain's clamped-cosine SG peaks at 1.17 (sg.wgsl);
+    // The coupled diffuse term ≤ albedo / (1 − Ē) / π (brdf_coupled.wgsl), Ē ≤ F0 Ā + F90 B̄
+    // with Ā, B̄ the largest means of the GGX table's rows (CULL_ALBEDO_MEANS; this pass binds
+    // no tables), and the chain's clamped-cosine SG peaks at 1.17 (sg.wgsl);
     // GGX·cos = D F G / (4 n·o) ≤ (1/(πα²)) · F90 / (4 n·o), n·o taken ≥ 0.05.
     let spec = select(0.0, max(f, brdf_f90(f0)) / (PI * a * a * 4.0 * n_o), f > 0.0);
-    let kd = max(max(albedo_roughness.r, albedo_roughness.g), albedo_roughness.b);
+    let mean = f0 * CULL_ALBEDO_MEANS.x + vec3f(brdf_f90(f0) * CULL_ALBEDO_MEANS.y);
+    let albedo = albedo_roughness.rgb / max(vec3f(1.0) - mean, vec3f(1e-3));
+    let kd = max(max(albedo.r, albedo.g), albedo.b);
     return 1.17 * kd / PI + spec;
 }
 

@@ -1,12 +1,13 @@
 // #import bindings/scene
-// #import brdf
+// #import brdf_coupled
 // #import shadow
 // #import frame
 // #import polygon_light
 //
 // Direct lighting of a surface point by the lights, with shadows: point lights through the
 // true BRDF; area lights (emitting meshes) as uniform polygonal lights, exactly (the form
-// factor, the GGX LTC), shadowed by the cube map drawn from their centroid. An anisotropic
+// factor, the GGX LTC; the coupled diffuse term's factor for light arriving at each
+// triangle's mean direction), shadowed by the cube map drawn from their centroid. An anisotropic
 // surface (roughness alpha_t along the unit tangent t, alpha across) takes point lights
 // through its true BRDF and area lights through the isotropic LTC of roughness √(α_t α),
 // the one approximation of direct light (docs/method.md §5.7).
@@ -41,11 +42,13 @@ fn area_light(i: u32, x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, al
     }
     let o_local = frame_to_local(v, n);
     let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    let albedo_out = albedo * brdf_diffuse_exitance(f0, alpha, o_local.z);
     var sum = vec3f(0.0);
     for (var t = light.area.y; t < light.area.y + light.area.z; t++) {
         var q = emitter_polygon(t, x, n);
         if (q.n >= 3u) {
-            sum += polygon_light(light.intensity.rgb, &q, o_local, albedo, f0, alpha, glossy);
+            let kd = polygon_diffuse_albedo(&q, albedo_out, f0, alpha);
+            sum += polygon_light(light.intensity.rgb, &q, o_local, kd, f0, alpha, glossy);
         }
     }
     return vis * sum;

@@ -11,8 +11,19 @@ struct GgxLtc {
     scale: vec4f,
 }
 
+// Where (α, cos θ_o) falls: the first row of the cell's corner (i, j) and of (i + 1, j),
+// and the bilinear weights of its corners (i, j), (i, j + 1), (i + 1, j), (i + 1, j + 1).
+struct GgxTableCell {
+    k00: u32,
+    k10: u32,
+    w: vec4f,
+    // Row i and the weight fx of row i + 1 (the albedo means are linear in it).
+    i: u32,
+    fx: f32,
+}
+
 // Bilinear in (√α, v), clamped to the grid (`GgxTable::locate` in src/math/ggx_table.rs).
-fn ggx_table_lookup(alpha: f32, cos_o: f32) -> GgxLtc {
+fn ggx_table_locate(alpha: f32, cos_o: f32) -> GgxTableCell {
     let h = ggx_table.header;
     let last_a = h.y - 1.0;
     let last_v = h.z - 1.0;
@@ -23,12 +34,33 @@ fn ggx_table_lookup(alpha: f32, cos_o: f32) -> GgxLtc {
     let fx = x - f32(i);
     let fy = y - f32(j);
     let k00 = 2u * (i * u32(h.z) + j);
-    let k10 = k00 + 2u * u32(h.z);
     let w = vec4f((1.0 - fx) * (1.0 - fy), (1.0 - fx) * fy, fx * (1.0 - fy), fx * fy);
+    return GgxTableCell(k00, k00 + 2u * u32(h.z), w, i, fx);
+}
+
+fn ggx_table_lookup(alpha: f32, cos_o: f32) -> GgxLtc {
+    let c = ggx_table_locate(alpha, cos_o);
+    let w = c.w;
     var out: GgxLtc;
-    out.minv = w.x * ggx_table.rows[k00] + w.y * ggx_table.rows[k00 + 2u] + w.z * ggx_table.rows[k10]
-        + w.w * ggx_table.rows[k10 + 2u];
-    out.scale = w.x * ggx_table.rows[k00 + 1u] + w.y * ggx_table.rows[k00 + 3u] + w.z * ggx_table.rows[k10 + 1u]
-        + w.w * ggx_table.rows[k10 + 3u];
+    out.minv = w.x * ggx_table.rows[c.k00] + w.y * ggx_table.rows[c.k00 + 2u] + w.z * ggx_table.rows[c.k10]
+        + w.w * ggx_table.rows[c.k10 + 2u];
+    out.scale = w.x * ggx_table.rows[c.k00 + 1u] + w.y * ggx_table.rows[c.k00 + 3u]
+        + w.z * ggx_table.rows[c.k10 + 1u] + w.w * ggx_table.rows[c.k10 + 3u];
     return out;
+}
+
+// The GGX lobe's directional albedo split by Schlick's Fresnel, (n1 − n2, n2): the albedo
+// is F0 (n1 − n2) + F90 n2 (`GgxTable::albedo`).
+fn ggx_table_albedo(alpha: f32, cos_o: f32) -> vec2f {
+    let c = ggx_table_locate(alpha, cos_o);
+    let w = c.w;
+    let s = w.x * ggx_table.rows[c.k00 + 1u].zw + w.y * ggx_table.rows[c.k00 + 3u].zw
+        + w.z * ggx_table.rows[c.k10 + 1u].zw + w.w * ggx_table.rows[c.k10 + 3u].zw;
+    return vec2f(s.x - s.y, s.y);
+}
+
+// The cosine-weighted hemispherical mean of ggx_table_albedo (`GgxTable::albedo_average`).
+fn ggx_table_albedo_mean(alpha: f32) -> vec2f {
+    let c = ggx_table_locate(alpha, 1.0);
+    return mix(ggx_table.albedo_means[c.i].xy, ggx_table.albedo_means[c.i + 1u].xy, c.fx);
 }

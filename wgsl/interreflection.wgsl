@@ -9,6 +9,7 @@
 // #import polygon_light
 // #import asg
 // #import asg_integrals
+// #import material
 // #import consts
 //
 // One-bounce interreflection at a receiver point from one reflector triangle: the SG chain
@@ -94,6 +95,10 @@ struct Receiver {
     aniso: bool,
     spec_asg: Asg,
     spec_asg_amplitude: f32,
+    // The coupled diffuse term (brdf.wgsl): its roughness, and albedo × its factor for the
+    // view, ρ (1 − E(μ_o)) / (1 − Ē); each triangle adds its factor for light arriving.
+    diffuse_alpha: f32,
+    albedo_out: vec3f,
 }
 
 // The receiver of roughness alpha across the unit tangent t and alpha_t along it.
@@ -103,8 +108,10 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
     let up = vec3f(0.0, 0.0, 1.0);
     let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
     let spec_lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
+    let diffuse_alpha = sqrt(alpha * alpha_t);
+    let albedo_out = albedo * brdf_diffuse_exitance(f0, diffuse_alpha, o_local.z);
     var r = Receiver(x, n, o_local, albedo, f0, alpha, glossy, spec_lobe, vec3f(0.0), sg_clamped_cosine(up), false,
-        asg_new(up, vec3f(1.0, 0.0, 0.0), 1.0, 1.0), 0.0);
+        asg_new(up, vec3f(1.0, 0.0, 0.0), 1.0, 1.0), 0.0, diffuse_alpha, albedo_out);
     var axis = spec_lobe.axis;
     var g2 = 0.0;
     if (ANISOTROPIC && alpha_t != alpha) {
@@ -255,10 +262,19 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
             rad.lobes[l] = ir_cluster_lobe(rad.lobes[l], view);
         }
         lobes = MAX_LIGHTS;
+    } else {
+        // The coupled diffuse term of T sends its mean radiance times its factor toward x (a
+        // cluster's mean stands for its triangles' over all directions).
+        let m = materials[u32(tri.v0.w)];
+        let nt = tri.normal_area.xyz;
+        let to_x = normalize(x - (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0);
+        rad.diffuse = vec4f(rad.diffuse.rgb * brdf_diffuse_exitance(m.f0.rgb, material_diffuse_alpha(m, nt), dot(nt, to_x)), 0.0);
     }
+    // The receiver's coupled diffuse term for light from T.
+    let albedo = polygon_diffuse_albedo(&q, r.albedo_out, r.f0, r.diffuse_alpha);
     // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl); for an anisotropic
     // receiver, its GGX part through the receiver's ASG lobe.
-    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, r.albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
+    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
     if (ANISOTROPIC && r.glossy && r.aniso) {
         c += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, &q);
     }
@@ -270,7 +286,7 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
             continue;
         }
         let incoming = ir_incoming(lobe, n);
-        c += amp * r.albedo * (ir_cosine_term(incoming, r, &q) / PI);
+        c += amp * albedo * (ir_cosine_term(incoming, r, &q) / PI);
         if (r.glossy) {
             c += amp * r.spec_h * ir_spec_term(incoming, r, &q);
         }

@@ -39,3 +39,10 @@ fn material_aniso(m: Material, n: vec3f) -> MaterialAniso {
     let t = select(vec3f(1.0, 0.0, 0.0), normalize(d), on);
     return MaterialAniso(t, material_alpha_t(m.albedo_roughness.w, m.anisotropy.w), on);
 }
+
+// The roughness of the coupled diffuse term's albedo (brdf.wgsl) on a reflector of normal n:
+// an anisotropic material's √(α_t α).
+fn material_diffuse_alpha(m: Material, n: vec3f) -> f32 {
+    let an = material_aniso(m, n);
+    return select(m.albedo_roughness.w, sqrt(an.alpha_t * m.albedo_roughness.w), an.on);
+}

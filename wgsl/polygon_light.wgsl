@@ -4,6 +4,7 @@
 // #import ltc
 // #import ggx_ltc
 // #import broad
+// #import brdf_coupled
 // #import consts
 //
 // Uniform polygonal lights, with the exact tools and no SG: a diffuse reflector triangle's
@@ -14,12 +15,26 @@
 
 // What a receiver of albedo, F0 and α, viewed along o_local (receiver frame), reflects of a
 // polygon `q` of radiance L (q: clipped to the receiver's hemisphere, receiver frame).
+// `albedo` is the coupled diffuse term's for this polygon (polygon_diffuse_albedo).
 fn polygon_light(l: vec3f, q: ptr<function, Polygon>, o_local: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, glossy: bool) -> vec3f {
     var c = albedo * l * ltc_integral(q, 1.0);
     if (glossy) {
         c += l * ggx_ltc_integral(q, o_local, alpha, f0);
     }
     return c;
+}
+
+// The coupled diffuse term (brdf.wgsl) seen through a polygon: ρ (1 − E(μ_i)) (1 − E(μ_o)) /
+// (1 − Ē), with `albedo_out` = ρ (1 − E(μ_o)) / (1 − Ē) for the view (brdf_diffuse_exitance)
+// and μ_i taken at the mean of q's directions (receiver frame): over a small polygon the
+// factor hardly changes (docs/method.md §2.4).
+fn polygon_diffuse_albedo(q: ptr<function, Polygon>, albedo_out: vec3f, f0: vec3f, alpha: f32) -> vec3f {
+    var s = vec3f(0.0);
+    for (var k = 0u; k < (*q).n; k++) {
+        s += normalize((*q).v[k]);
+    }
+    let cos_i = clamp(s.z / max(length(s), 1e-30), 0.0, 1.0);
+    return albedo_out * (vec3f(1.0) - brdf_spec_albedo(f0, alpha, cos_i));
 }
 
 // The triangle (a, b, c), counter-clockwise seen from its front, as the spherical polygon it

@@ -1,5 +1,5 @@
 // #import bindings/scene
-// #import brdf
+// #import brdf_coupled
 // #import sg
 // #import shadow
 // #import polygon_light
@@ -7,7 +7,8 @@
 // #import material
 //
 // Outgoing radiance of each reflector triangle (docs/method.md §2): irradiance at its
-// centroid from each light (with its shadow), giving a diffuse part and, per light, the
+// centroid from each light (with its shadow), giving a diffuse part (as a Lambert surface of
+// the coupled diffuse term's exitance sends it; diffuse.w its peak) and, per light, the
 // GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis;
 // an anisotropic reflector's lobe is the anisotropic GGX as an ASG (asg.wgsl) warped through
 // the Jacobian. Mirrored in f64 by src/render/mirror/radiance.rs.
@@ -81,11 +82,22 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         }
         let vis = shadow_visibility(i, lp, c, n, frame.shadow_bias);
         let e = vis * lights[i].intensity.rgb / dist2; // irradiance / cos
-        out.diffuse += vec4f(m.albedo_roughness.rgb / PI * e * n_l, 0.0);
+        out.diffuse += vec4f(diffuse_in(m, n, n_l) * e * n_l, 0.0);
         // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
         out.lobes[i] = reflector_lobe(m, n, l, max(n_l, 1e-3), e, 0.0);
     }
+    // The diffuse part's largest radiance in any direction, for the cut's bound (cluster.wgsl).
+    let peak = out.diffuse.rgb * brdf_diffuse_exitance_peak(m.f0.rgb, material_diffuse_alpha(m, n));
+    out.diffuse.w = max(peak.r, max(peak.g, peak.b));
     radiance[t] = out;
+}
+
+// The diffuse part's outgoing radiance per irradiance for light arriving at cos_i, as a
+// Lambert surface of the same exitance would send it: (ρ/π)(1 − E(μ_i)). The coupled term
+// sends it along ω_o times brdf_diffuse_exitance(μ_o), which the receiver applies.
+fn diffuse_in(m: Material, n: vec3f, cos_i: f32) -> vec3f {
+    let e = brdf_spec_albedo(m.f0.rgb, material_diffuse_alpha(m, n), max(cos_i, 0.0));
+    return m.albedo_roughness.rgb / PI * (vec3f(1.0) - e);
 }
 
 // The radiance that area light i (seen along l from the centroid c) adds to `out`: the
@@ -98,7 +110,8 @@ fn area_light_radiance(acc: ReflectorRadiance, i: u32, m: Material, n: vec3f, c:
     let vis = shadow_visibility(i, lights[i].position.xyz, c, n, frame.shadow_bias);
     let a = emitter_irradiance(i, c, n);
     let irradiance = vis * a.rgb;
-    out.diffuse += vec4f(m.albedo_roughness.rgb / PI * irradiance, 0.0);
+    // (1 − E) at the direction to the light's centroid, for all of it.
+    out.diffuse += vec4f(diffuse_in(m, n, n_l) * irradiance, 0.0);
     if (n_l <= 0.0 || max(irradiance.r, max(irradiance.g, irradiance.b)) <= 0.0) {
         return out;
     }

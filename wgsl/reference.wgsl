@@ -1,5 +1,5 @@
 // #import bindings/scene
-// #import brdf
+// #import brdf_coupled
 // #import shadow
 // #import sg
 // #import frame
@@ -123,6 +123,13 @@ fn ref_glossy(nt: vec3f, l: vec3f, v: vec3f, m: Material, e: vec3f, lambda_e: f3
     return e * (lobe.amplitude * exp(lobe.sharpness * (dot(lobe.axis, v) - 1.0))) * fg;
 }
 
+// The reflector's coupled diffuse albedo (brdf.wgsl) for light arriving at cos_i and leaving
+// along v.
+fn ref_diffuse(m: Material, nt: vec3f, cos_i: f32, v: vec3f) -> vec3f {
+    let kd = brdf_diffuse_coupling(m.f0.rgb, material_diffuse_alpha(m, nt), cos_i, dot(nt, v));
+    return m.albedo_roughness.rgb * kd;
+}
+
 // Radiance leaving reflector point y (normal nt, material m) toward direction -w:
 // its direct lighting through its true BRDF (or the chain's lobe, see ref_glossy).
 fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> RefReflected {
@@ -144,7 +151,7 @@ fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function,
         }
         let vis = shadow_visibility(i, lp, y, nt, frame.shadow_bias);
         let e = vis * lights[i].intensity.rgb / dl2;
-        out.diffuse += e * m.albedo_roughness.rgb * (n_l / PI);
+        out.diffuse += e * ref_diffuse(m, nt, n_l, -w) * (n_l / PI);
         out.glossy += ref_glossy(nt, l, -w, m, e, 0.0);
     }
     return out;
@@ -191,7 +198,7 @@ fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<
     if (n_l > 0.0 && cos_e > 0.0) {
         // Irradiance per unit cos from this sample: L_e cos_e / d² / pdf.
         let per_cos = vis * light.intensity.rgb * (cos_e / d2 * total);
-        out.diffuse = per_cos * m.albedo_roughness.rgb * (n_l / PI);
+        out.diffuse = per_cos * ref_diffuse(m, nt, n_l, -w) * (n_l / PI);
         out.glossy = ref_glossy(nt, l, -w, m, per_cos, 0.0);
     }
     if (ref_approx(REF_APPROX_REFLECTOR_SG)) {
@@ -217,6 +224,7 @@ fn ref_receiver(n: vec3f, w: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f
         return vec3f(0.0);
     }
     let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    let kd = albedo * brdf_diffuse_coupling(f0, alpha, n_w, n_o);
     if (!for_glossy) {
         var spec = vec3f(0.0);
         if (glossy) {
@@ -232,10 +240,10 @@ fn ref_receiver(n: vec3f, w: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f
             let density = select(0.0, mv.z * det / (PI * l2 * l2), mv.z > 0.0);
             spec = (f0 * (t.scale.x - t.scale.y) + vec3f(brdf_f90(f0) * t.scale.y)) * density;
         }
-        return albedo * (n_w / PI) + spec;
+        return kd * (n_w / PI) + spec;
     }
     let cos_lobe = sg_clamped_cosine(n);
-    var c = albedo / PI * (cos_lobe.amplitude * exp(cos_lobe.sharpness * (n_w - 1.0)));
+    var c = kd / PI * (cos_lobe.amplitude * exp(cos_lobe.sharpness * (n_w - 1.0)));
     if (glossy) {
         let lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), o);
         var fg: vec3f;

@@ -203,7 +203,6 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// One pixel's indirect light from the shader and from the f64 mirror of its chain
     /// What each approximation of the SG chain costs against the reference, in the indirect
     /// image (the reference makes them one at a time)
     ErrorBudget {
@@ -219,6 +218,7 @@ enum Command {
         #[arg(long)]
         json: Option<PathBuf>,
     },
+    /// One pixel's indirect light from the shader and from the f64 mirror of its chain
     DebugPixel {
         #[arg(long)]
         scene: Option<PathBuf>,

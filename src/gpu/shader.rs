@@ -31,6 +31,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("asg_table", include_str!("../../wgsl/asg_table.wgsl")),
     ("asg_integrals", include_str!("../../wgsl/asg_integrals.wgsl")),
     ("brdf", include_str!("../../wgsl/brdf.wgsl")),
+    ("brdf_coupled", include_str!("../../wgsl/brdf_coupled.wgsl")),
     ("sg", include_str!("../../wgsl/sg.wgsl")),
     ("ggx_ltc", include_str!("../../wgsl/ggx_ltc.wgsl")),
     ("scene_types", include_str!("../../wgsl/scene_types.wgsl")),

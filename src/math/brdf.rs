@@ -1,7 +1,26 @@
-//! Surface reflection, in f64: Lambert plus GGX with separable Smith masking and Schlick's
-//! Fresnel. The mirror of `wgsl/brdf.wgsl`, function for function; the GGX LTC fit, the
-//! receiver chain's mirror and the tests all take their BRDF from here.
+//! Surface reflection, in f64: GGX with separable Smith masking and Schlick's Fresnel, and a
+//! diffuse term coupled to it so that no surface reflects more than it receives. The mirror
+//! of `wgsl/brdf.wgsl`, function for function; the GGX LTC fit, the receiver chain's mirror
+//! and the tests all take their BRDF from here.
+//!
+//! # The coupled diffuse term
+//!
+//! Lambert plus GGX added without coupling reflects up to `ρ + E(μ)`, more than 1 for a
+//! bright glossy paint (the default scene's red wall sent 1.17 of its red light). The
+//! diffuse term is therefore that of Kelemen and Szirmay-Kalos (2001), weighted by what the
+//! specular lobe leaves on both sides:
+//!
+//! `f_d(i, o) = (ρ/π) (1 − E(μ_i)) (1 − E(μ_o)) / (1 − Ē)`,
+//!
+//! with `E(μ) = F0 (n1 − n2) + F90 n2` the GGX lobe's directional albedo per channel (the
+//! moments `n1`, `n2` of the fitted GGX LTC table, interpolated; [`GgxTable::albedo`]) and
+//! `Ē = 2 ∫ E(μ) μ dμ` its mean. It is reciprocal, and light arriving along `i` leaves
+//! `E(μ_i) + ρ (1 − E(μ_i)) ≤ 1` in all (`tests/white_furnace.rs`); with `F0 = 0` it is
+//! Lambert. An anisotropic lobe's `E` is taken as the isotropic one of roughness `√(α_t α)`.
+//!
+//! [`GgxTable::albedo`]: super::ggx_table::GgxTable::albedo
 
+use super::ggx_table::embedded_table;
 use glam::DVec3;
 use std::f64::consts::PI;
 
@@ -40,6 +59,46 @@ pub fn smith_g2(n_l: f64, n_v: f64, alpha: f64) -> f64 {
     smith_g1(n_l, alpha) * smith_g1(n_v, alpha)
 }
 
+/// The GGX lobe's directional albedo `E(μ)` per channel at `cos θ = cos`, with Schlick's
+/// Fresnel (`brdf_spec_albedo`): `F0 (n1 − n2) + F90 n2` from the fitted table.
+pub fn spec_albedo(f0: DVec3, alpha: f64, cos: f64) -> DVec3 {
+    let [a, b] = embedded_table().albedo(alpha, cos);
+    f0 * a + DVec3::splat(f90(f0) * b)
+}
+
+/// `Ē = 2 ∫ E(μ) μ dμ` per channel, the lobe's hemispherical albedo (`brdf_spec_albedo_mean`).
+pub fn spec_albedo_mean(f0: DVec3, alpha: f64) -> DVec3 {
+    let [a, b] = embedded_table().albedo_average(alpha);
+    f0 * a + DVec3::splat(f90(f0) * b)
+}
+
+/// Bounds on the cosine-weighted means of the GGX table's two albedo parts over all its rows,
+/// `(Ā, B̄)`: the cut's BRDF bound (`CULL_ALBEDO_MEANS` in `wgsl/cull.wgsl`, a pass that binds
+/// no tables) takes `1 − Ē ≥ 1 − F0 Ā − F90 B̄`. A test checks both against the table.
+pub const ALBEDO_MEAN_BOUNDS: [f64; 2] = [0.96, 0.05];
+
+/// What the coupled diffuse term sends out along `cos θ_o` relative to a Lambert surface of
+/// the same exitance, `(1 − E(μ_o)) / (1 − Ē)` (`brdf_diffuse_exitance`); zero where the
+/// specular lobe takes everything.
+pub fn diffuse_exitance(f0: DVec3, alpha: f64, cos_o: f64) -> DVec3 {
+    let rest = DVec3::ONE - spec_albedo_mean(f0, alpha);
+    let out = DVec3::ONE - spec_albedo(f0, alpha, cos_o);
+    DVec3::select(rest.cmpgt(DVec3::splat(1e-6)), out / rest.max(DVec3::splat(1e-6)), DVec3::ZERO)
+}
+
+/// The largest [`diffuse_exitance`] over all directions, per channel (`brdf_diffuse_exitance_peak`):
+/// the albedo is linear in `v` between the table's columns, so the largest is at a column.
+pub fn diffuse_exitance_peak(f0: DVec3, alpha: f64) -> DVec3 {
+    let t = embedded_table();
+    (0..t.view_count).map(|j| diffuse_exitance(f0, alpha, t.cos_at(j))).fold(DVec3::ZERO, DVec3::max)
+}
+
+/// The coupled diffuse term's factor on Lambert's `ρ/π` for light arriving at `cos θ_i` and
+/// leaving at `cos θ_o`: `(1 − E(μ_i)) (1 − E(μ_o)) / (1 − Ē)` (`brdf_diffuse_coupling`).
+pub fn diffuse_coupling(f0: DVec3, alpha: f64, cos_i: f64, cos_o: f64) -> DVec3 {
+    (DVec3::ONE - spec_albedo(f0, alpha, cos_i)) * diffuse_exitance(f0, alpha, cos_o)
+}
+
 /// `f_spec(i, o) cos θ_i` with F = 1, for unit `i`, `o` in the receiver frame; zero below
 /// either horizon.
 pub fn spec_cos(i: DVec3, o: DVec3, alpha: f64) -> f64 {
@@ -68,7 +127,7 @@ pub fn smith_g1_aniso(v: DVec3, alpha_t: f64, alpha_b: f64) -> f64 {
     2.0 * c / (c + ((alpha_t * v.x).powi(2) + (alpha_b * v.y).powi(2) + c * c).sqrt())
 }
 
-/// `f(l, v) · (n·l)` of Lambert plus anisotropic GGX for unit `n`, `l`, `v` and the unit
+/// `f(l, v) · (n·l)` of the coupled diffuse term plus anisotropic GGX for unit `n`, `l`, `v` and the unit
 /// tangent `t` (across `n`), zero below either horizon (`brdf_eval_cos_aniso`).
 #[allow(clippy::too_many_arguments)]
 pub fn eval_cos_aniso(
@@ -90,7 +149,8 @@ pub fn eval_cos_aniso(
     let h = (l + v).normalize();
     let g = smith_g1_aniso(local(l), alpha_t, alpha_b) * smith_g1_aniso(local(v), alpha_t, alpha_b);
     let spec = ggx_d_aniso(local(h), alpha_t, alpha_b) * g / (4.0 * n_v);
-    albedo * (n_l / PI) + schlick(f0, h.dot(v)) * spec
+    let kd = diffuse_coupling(f0, (alpha_t * alpha_b).sqrt(), n_l, n_v);
+    albedo * kd * (n_l / PI) + schlick(f0, h.dot(v)) * spec
 }
 
 /// Samples a half vector from the distribution of visible normals for view `o` (unit,
@@ -127,8 +187,8 @@ pub fn reflect(o: DVec3, h: DVec3) -> DVec3 {
     2.0 * o.dot(h) * h - o
 }
 
-/// `f(l, v) · (n·l)` for unit `n`, `l`, `v`: Lambert plus GGX, zero below either horizon
-/// (`brdf_eval_cos`).
+/// `f(l, v) · (n·l)` for unit `n`, `l`, `v`: the coupled diffuse term plus GGX, zero below
+/// either horizon (`brdf_eval_cos`).
 pub fn eval_cos(n: DVec3, l: DVec3, v: DVec3, albedo: DVec3, f0: DVec3, alpha: f64) -> DVec3 {
     let (n_l, n_v) = (n.dot(l), n.dot(v));
     if n_l <= 0.0 || n_v <= 0.0 {
@@ -136,12 +196,24 @@ pub fn eval_cos(n: DVec3, l: DVec3, v: DVec3, albedo: DVec3, f0: DVec3, alpha: f
     }
     let h = (l + v).normalize();
     let spec = ggx_d(n.dot(h).max(0.0), alpha) * smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
-    albedo * (n_l / PI) + schlick(f0, h.dot(v)) * spec
+    albedo * diffuse_coupling(f0, alpha, n_l, n_v) * (n_l / PI) + schlick(f0, h.dot(v)) * spec
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_albedo_mean_bounds_hold_for_the_table_and_match_the_cut() {
+        let t = embedded_table();
+        for i in 0..t.alpha_count {
+            let m = t.row_albedo_average(i);
+            assert!(m[0] <= ALBEDO_MEAN_BOUNDS[0] && m[1] <= ALBEDO_MEAN_BOUNDS[1], "row {i}: {m:?}");
+        }
+        let [a, b] = ALBEDO_MEAN_BOUNDS;
+        let line = format!("const CULL_ALBEDO_MEANS: vec2f = vec2f({a}, {b});");
+        assert!(include_str!("../../wgsl/cull.wgsl").contains(&line), "wgsl/cull.wgsl should hold {line}");
+    }
 
     #[test]
     fn anisotropic_ggx_is_isotropic_ggx_when_the_roughnesses_agree() {

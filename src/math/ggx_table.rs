@@ -85,6 +85,8 @@ pub struct Lookup {
     pub s2: f64,
     /// `n1`, the directional albedo with F = 1 (interpolated on its own).
     pub n1: f64,
+    /// `n2`, the Schlick term's moment (interpolated on its own).
+    pub n2: f64,
 }
 
 /// Why a GGX LTC table could not be loaded.
@@ -211,7 +213,7 @@ impl GgxTable {
         let (i, fx, j, fy) = self.locate(alpha, cos_o);
         let w = [(1.0 - fx) * (1.0 - fy), (1.0 - fx) * fy, fx * (1.0 - fy), fx * fy];
         let cells = [self.cell(i, j), self.cell(i, j + 1), self.cell(i + 1, j), self.cell(i + 1, j + 1)];
-        let mut out = Lookup { minv: [0.0; 4], s1: 0.0, s2: 0.0, n1: 0.0 };
+        let mut out = Lookup { minv: [0.0; 4], s1: 0.0, s2: 0.0, n1: 0.0, n2: 0.0 };
         for (c, w) in cells.iter().zip(w) {
             for k in 0..4 {
                 out.minv[k] += w * c.minv[k];
@@ -219,8 +221,59 @@ impl GgxTable {
             out.s1 += w * c.n1 / c.upper;
             out.s2 += w * c.n2 / c.upper;
             out.n1 += w * c.n1;
+            out.n2 += w * c.n2;
         }
         out
+    }
+
+    /// The GGX lobe's directional albedo at `(α, cos θ_o)` split by Schlick's Fresnel,
+    /// `[n1 − n2, n2]`: with `F = F0 + (F90 − F0)(1 − cos θ_d)^5` the albedo is
+    /// `F0 (n1 − n2) + F90 n2` (`ggx_table_albedo` in WGSL).
+    pub fn albedo(&self, alpha: f64, cos_o: f64) -> [f64; 2] {
+        let l = self.lookup(alpha, cos_o);
+        [l.n1 - l.n2, l.n2]
+    }
+
+    /// The cosine-weighted mean over the hemisphere, `2 ∫₀¹ a(μ) μ dμ`, of row `i`'s
+    /// [`albedo`](Self::albedo) as the lookup interpolates it (linear in `v` between columns,
+    /// the last column beyond): exact, by 3-point Gauss–Legendre per column (the integrand,
+    /// linear in `v` times the weight `4 v (1 − v²)` of `μ = 1 − v²`, is a quartic).
+    pub fn row_albedo_average(&self, i: usize) -> [f64; 2] {
+        let n = self.view_count;
+        let at = |j: usize| {
+            let c = self.cell(i, j);
+            [c.n1 - c.n2, c.n2]
+        };
+        let gauss = [(-0.774_596_669_241_483_4, 5.0 / 9.0), (0.0, 8.0 / 9.0), (0.774_596_669_241_483_4, 5.0 / 9.0)];
+        let mut out = [0.0; 2];
+        for j in 0..n - 1 {
+            let (a, b) = (at(j), at(j + 1));
+            let h = 1.0 / n as f64;
+            for (x, w) in gauss {
+                let t = 0.5 * (x + 1.0);
+                let v = (j as f64 + t) * h;
+                let weight = 0.5 * h * w * 4.0 * v * (1.0 - v * v);
+                for k in 0..2 {
+                    out[k] += weight * (a[k] + (b[k] - a[k]) * t);
+                }
+            }
+        }
+        // Beyond the last column the lookup holds its value: ∫ 4v(1 − v²) dv from v_last to 1.
+        let v = (n - 1) as f64 / n as f64;
+        let tail = (1.0 - v * v).powi(2);
+        let last = at(n - 1);
+        for k in 0..2 {
+            out[k] += tail * last[k];
+        }
+        out
+    }
+
+    /// [`row_albedo_average`](Self::row_albedo_average) at `α`, linear between rows as the
+    /// lookup is (so it is the exact mean of the interpolated albedo).
+    pub fn albedo_average(&self, alpha: f64) -> [f64; 2] {
+        let (i, fx, _, _) = self.locate(alpha, 1.0);
+        let (a, b) = (self.row_albedo_average(i), self.row_albedo_average(i + 1));
+        [a[0] + (b[0] - a[0]) * fx, a[1] + (b[1] - a[1]) * fx]
     }
 }
 

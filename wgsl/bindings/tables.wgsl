@@ -18,12 +18,17 @@ struct SgTable {
 // The GGX LTC table (assets/ggx_table.json): header = (√α_min, alpha_count, view_count, 0);
 // cell k = i · view_count + j (row i of √α, column j of v = √(1 − cos θ_o)) has two rows:
 //   rows[2k]     = (m00, m02, m20, m22) of M⁻¹ (m11 = 1), in the frame where o is in the xz-plane
-//   rows[2k + 1] = (n1 / u, n2 / u, n1, 0)
+//   rows[2k + 1] = (n1 / u, n2 / u, n1, n2)
+// and per row i the cosine-weighted means over the hemisphere of the interpolated albedo's
+// two parts (the coupled diffuse term, brdf.wgsl): albedo_means[i] = (mean of n1 − n2,
+// mean of n2, 0, 0).
 const GGX_TABLE_MAX_CELLS: u32 = 1024u;
+const GGX_TABLE_MAX_ROWS: u32 = 64u;
 
 struct GgxTable {
     header: vec4f,
     rows: array<vec4f, 2u * GGX_TABLE_MAX_CELLS>,
+    albedo_means: array<vec4f, GGX_TABLE_MAX_ROWS>,
 }
 
 // The ASG -> LTC table (assets/asg_table.json): header = (log2_lambda_min, lambda_per_octave,

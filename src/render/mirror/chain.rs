@@ -2,18 +2,18 @@
 //! triangles as `wgsl/receiver.wgsl` sums it, in f64 for one receiver point: for tests of
 //! the shader and for looking into single pixels.
 
-use super::radiance::Radiance;
+use super::radiance::{diffuse_alpha as diffuse_alpha_of, Radiance};
 use crate::math::asg::Asg;
 use crate::math::asg_method;
 use crate::math::asg_table::AsgTable;
-use crate::math::brdf::{schlick, smith_g1_aniso, smith_g2};
+use crate::math::brdf::{diffuse_exitance, schlick, smith_g1_aniso, smith_g2, spec_albedo};
 use crate::math::frame;
 use crate::math::method::{integrate, Method};
 use crate::math::polygon::clip_upper;
 use crate::math::polygon::Case;
 use crate::math::sg::Sg;
 use crate::math::sg_table::SgTable;
-use crate::render::gpu_scene::GpuReflector;
+use crate::render::gpu_scene::Reflectors;
 use glam::{DVec3, Vec3};
 use std::f64::consts::PI;
 
@@ -93,7 +93,7 @@ fn asg_integral(method: Method, lobe: &Asg, amplitude: f64, q: &[DVec3], table: 
 /// the SG terms.
 pub fn indirect(
     r: &Receiver,
-    reflectors: &[GpuReflector],
+    reflectors: &Reflectors,
     radiance: &[Radiance],
     lights: usize,
     method: Method,
@@ -105,10 +105,13 @@ pub fn indirect(
     let spec = spec_lobe(r, o_local);
     let aniso = r.alpha_t != r.alpha;
     let cos_lobe = Sg::clamped_cosine(DVec3::Z);
+    // The coupled diffuse term: its roughness and the view's factor (`ir_receiver`).
+    let diffuse_alpha = (r.alpha * r.alpha_t).sqrt();
+    let albedo_out = r.albedo * diffuse_exitance(r.f0, diffuse_alpha, o_local.z);
     let mut sum = DVec3::ZERO;
     let mut terms = Vec::new();
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
-    for (tri, rad) in reflectors.iter().zip(radiance) {
+    for (tri, rad) in reflectors.triangles.iter().zip(radiance) {
         let (v0, v1, v2) = (d3(tri.v0), d3(tri.v1), d3(tri.v2));
         if d3(tri.normal_area).dot(r.x - v0) <= 1e-4 {
             continue;
@@ -119,7 +122,16 @@ pub fn indirect(
             continue;
         }
         let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, &q), 1.0);
-        let mut c = r.albedo * rad.diffuse * ff;
+        // T's coupled diffuse term toward x, and the receiver's for light from T
+        // (`polygon_diffuse_albedo`: at the mean of q's directions).
+        let nt = d3(tri.normal_area);
+        let m = &reflectors.materials[tri.v0[3] as usize];
+        let to_x = (r.x - (v0 + v1 + v2) / 3.0).normalize();
+        let diffuse = rad.diffuse * diffuse_exitance(m.f0.as_dvec3(), diffuse_alpha_of(m, nt), nt.dot(to_x));
+        let mean = q.iter().map(|v| v.normalize()).sum::<DVec3>();
+        let cos_i = (mean.z / mean.length().max(1e-30)).clamp(0.0, 1.0);
+        let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_i));
+        let mut c = albedo * diffuse * ff;
         let mut add = |lobe: Sg, weight: DVec3| {
             if lobe.amplitude <= 0.0 {
                 return DVec3::ZERO;
@@ -134,9 +146,9 @@ pub fn indirect(
         };
         if glossy {
             match spec.asg {
-                None if !aniso => c += rad.diffuse * crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
+                None if !aniso => c += diffuse * crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
                 None => {}
-                Some((lobe, amp)) => c += rad.diffuse * spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
+                Some((lobe, amp)) => c += diffuse * spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
             }
         }
         for lobe in rad.lobes.iter().take(lights) {
@@ -151,9 +163,9 @@ pub fn indirect(
             match incoming_asg {
                 Some(a) => {
                     let p = a.product_with_sg(cos_lobe.axis, cos_lobe.sharpness);
-                    c += amp * r.albedo / PI * product(p, cos_lobe.amplitude);
+                    c += amp * albedo / PI * product(p, cos_lobe.amplitude);
                 }
-                None => c += add(incoming.product(&cos_lobe), amp * r.albedo / PI),
+                None => c += add(incoming.product(&cos_lobe), amp * albedo / PI),
             }
             if !glossy {
                 continue;
@@ -207,7 +219,7 @@ pub fn pixel(
         alpha_t: g.alpha_t as f64,
         tangent: d(g.tangent),
     };
-    let reflectors = crate::render::gpu_scene::reflector_triangles(s);
+    let reflectors = crate::render::gpu_scene::reflectors(s);
     let lights = (s.lights.len() + s.area_lights().len()).min(crate::render::gpu_scene::MAX_LIGHTS);
     Ok(Some(indirect(&rec, &reflectors, radiance, lights, method, table, asg_table)))
 }

@@ -4,7 +4,7 @@
 
 use super::visibility::{occluded, triangles};
 use crate::math::asg::Asg;
-use crate::math::brdf::{schlick, smith_g1_aniso, smith_g2};
+use crate::math::brdf::{schlick, smith_g1_aniso, smith_g2, spec_albedo};
 use crate::math::broad::solid_angle;
 use crate::math::ltc::clipped_integral;
 use crate::math::polygon::local_polygon;
@@ -131,6 +131,21 @@ pub fn emitter_irradiance(a: &AreaLight, x: DVec3, n: DVec3) -> (DVec3, f64) {
     (a.radiance.as_dvec3() * (PI * ff), omega)
 }
 
+/// `material_diffuse_alpha` of `wgsl/material.wgsl`: the coupled diffuse term's roughness on
+/// a reflector of normal `n` (an anisotropic material's `√(α_t α)`).
+pub fn diffuse_alpha(m: &Material, n: DVec3) -> f64 {
+    let alpha = m.roughness as f64;
+    material_aniso(m, n).map_or(alpha, |(_, alpha_t)| (alpha_t * alpha).sqrt())
+}
+
+/// `diffuse_in` of `wgsl/radiance.wgsl`: the diffuse part's radiance per irradiance for light
+/// arriving at `cos_i`, as a Lambert surface of the coupled term's exitance sends it,
+/// `(ρ/π)(1 − E(μ_i))`.
+fn diffuse_in(m: &Material, n: DVec3, cos_i: f64) -> DVec3 {
+    let e = spec_albedo(m.f0.as_dvec3(), diffuse_alpha(m, n), cos_i.max(0.0));
+    m.albedo.as_dvec3() / PI * (DVec3::ONE - e)
+}
+
 /// `main` of `wgsl/radiance.wgsl` for reflector `tri` of `scene` (in GPU units; `tri.v0.w`
 /// indexes `materials`, the [`reflectors`] set's), with
 /// `visibility(light)` in place of `shadow_visibility`; lights are the point lights, then the
@@ -143,7 +158,6 @@ pub fn reflector(
 ) -> Radiance {
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
     let m = &materials[tri.v0[3] as usize];
-    let albedo = m.albedo.as_dvec3();
     let n = d3(tri.normal_area);
     let c = (d3(tri.v0) + d3(tri.v1) + d3(tri.v2)) / 3.0;
     let mut out = Radiance { diffuse: DVec3::ZERO, lobes: [Lobe::sg(n, 1.0, DVec3::ZERO); MAX_LIGHTS] };
@@ -157,7 +171,7 @@ pub fn reflector(
         }
         // Irradiance over cos: E / (n·l).
         let e = visibility(i) * (light.color * light.intensity).as_dvec3() / dist2;
-        out.diffuse += albedo / PI * e * n_l;
+        out.diffuse += diffuse_in(m, n, n_l) * e * n_l;
         // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
         out.lobes[i] = reflector_lobe(m, n, l, n_l.max(1e-3), e, 0.0);
     }
@@ -172,7 +186,7 @@ pub fn reflector(
         let n_l = n.dot(l);
         let (irr, omega) = emitter_irradiance(a, c, n);
         let irradiance = visibility(i) * irr;
-        out.diffuse += albedo / PI * irradiance;
+        out.diffuse += diffuse_in(m, n, n_l) * irradiance;
         if n_l <= 0.0 || irradiance.max_element() <= 0.0 {
             continue;
         }
