@@ -70,9 +70,11 @@ fn bench_writes_consistent_figures() {
         assert!((0.0..0.03).contains(&err), "cut error {err} in {culled}");
         let per_pixel = culled["evaluations_per_pixel"].as_f64().unwrap();
         assert!((per_pixel - kept / (32.0 * 24.0)).abs() < 1e-9, "{culled}");
-        // Against the uncut `exact` image: the cut's error plus the mode's own.
+        // Against the uncut `exact` image: the cut's error plus the mode's own (`ltc` is the
+        // paper's chain, whose receiver differs from `exact`'s refined one: 0.18 here).
         let vs_exact = culled["relative_rmse_vs_unculled_exact"].as_f64().unwrap();
-        assert!(vs_exact.is_finite() && vs_exact < 0.1, "{culled}");
+        let most = if culled["mode"] == "ltc" { 0.3 } else { 0.1 };
+        assert!(vs_exact.is_finite() && vs_exact < most, "{culled}");
     }
     assert!(image::open(dir.join("bench.png")).is_ok(), "plot written beside the JSON");
 }

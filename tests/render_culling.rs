@@ -152,12 +152,14 @@ fn the_bound_holds_and_is_nearly_reached_where_a_representative_misses() {
 /// the image's light, when they were); weighted by light, 3.4e-3 and −0.2%. On the glossy
 /// field, one radiance lobe per light left the cut at 2.2e-2 (−0.8% of the light); four
 /// intensity lobes, 1.45e-2 (−1.5%: what is left of the cut's error is a deficit,
-/// docs/method.md §2.7).
+/// docs/method.md §2.7). With the coupled diffuse term and the refined receiver, 2.1e-2
+/// (−2.3%): a triangle's diffuse part reaches each receiver through its exitance factor
+/// toward it, a cluster's is its triangles' mean over directions (docs/method.md §1.2).
 #[test]
 fn a_coarse_cut_follows_bright_near_and_glossy_clusters() {
     let gpu = common::gpu();
     let (w, h) = (48, 48);
-    for (glossy, rmse_max, light_max) in [(false, 1e-2, 5e-3), (true, 1.8e-2, 2.5e-2)] {
+    for (glossy, rmse_max, light_max) in [(false, 1e-2, 5e-3), (true, 2.5e-2, 3e-2)] {
         let mut scene = synthetic::panel_field(2048, 7);
         if !glossy {
             scene.materials[0].f0 = Vec3::ZERO;

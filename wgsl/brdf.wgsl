@@ -37,6 +37,19 @@ fn brdf_schlick(f0: vec3f, cos_d: f32) -> vec3f {
     return f0 + (vec3f(brdf_f90(f0)) - f0) * (m2 * m2 * m);
 }
 
+// The GGX part of f(l, v) · (n·l) for unit n, l, v; zero below either horizon
+// (brdf::spec_eval_cos).
+fn brdf_spec_eval_cos(n: vec3f, l: vec3f, v: vec3f, f0: vec3f, alpha: f32) -> vec3f {
+    let n_l = dot(n, l);
+    let n_v = dot(n, v);
+    if (n_l <= 0.0 || n_v <= 0.0) {
+        return vec3f(0.0);
+    }
+    let h = normalize(l + v);
+    let spec = brdf_ggx_d(max(dot(n, h), 0.0), alpha) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
+    return brdf_schlick(f0, dot(h, v)) * spec;
+}
+
 // Anisotropic GGX D(h) for unit h in the tangent frame (x the tangent, z the normal), α_t
 // along the tangent and α_b across (brdf::ggx_d_aniso).
 fn brdf_ggx_d_aniso(h: vec3f, alpha_t: f32, alpha_b: f32) -> f32 {

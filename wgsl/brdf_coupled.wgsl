@@ -45,6 +45,12 @@ fn brdf_diffuse_coupling(f0: vec3f, alpha: f32, cos_i: f32, cos_o: f32) -> vec3f
     return (vec3f(1.0) - brdf_spec_albedo(f0, alpha, cos_i)) * brdf_diffuse_exitance(f0, alpha, cos_o);
 }
 
+// The coupled diffuse term's albedo for light arriving at cos θ_i, given `albedo_out` = ρ (1 −
+// E(μ_o)) / (1 − Ē) for the view (brdf_diffuse_exitance): ρ (1 − E(μ_i)) (1 − E(μ_o)) / (1 − Ē).
+fn brdf_coupled_albedo(albedo_out: vec3f, f0: vec3f, alpha: f32, cos_i: f32) -> vec3f {
+    return albedo_out * (vec3f(1.0) - brdf_spec_albedo(f0, alpha, max(cos_i, 0.0)));
+}
+
 // f(l, v) · (n·l) for unit n, l, v: the coupled diffuse term + GGX; zero below either horizon.
 fn brdf_eval_cos(n: vec3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> vec3f {
     let n_l = dot(n, l);
@@ -52,9 +58,7 @@ fn brdf_eval_cos(n: vec3f, l: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, alpha: 
     if (n_l <= 0.0 || n_v <= 0.0) {
         return vec3f(0.0);
     }
-    let h = normalize(l + v);
-    let spec = brdf_ggx_d(max(dot(n, h), 0.0), alpha) * brdf_smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
-    return albedo * brdf_diffuse_coupling(f0, alpha, n_l, n_v) * (n_l / PI) + brdf_schlick(f0, dot(h, v)) * spec;
+    return albedo * brdf_diffuse_coupling(f0, alpha, n_l, n_v) * (n_l / PI) + brdf_spec_eval_cos(n, l, v, f0, alpha);
 }
 
 // f(l, v) · (n·l) of the coupled diffuse term plus anisotropic GGX in the tangent frame `tf`

@@ -47,7 +47,7 @@ fn area_light(i: u32, x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, al
     for (var t = light.area.y; t < light.area.y + light.area.z; t++) {
         var q = emitter_polygon(t, x, n);
         if (q.n >= 3u) {
-            let kd = polygon_diffuse_albedo(&q, albedo_out, f0, alpha);
+            let kd = brdf_coupled_albedo(albedo_out, f0, alpha, polygon_mean_direction(&q).z);
             sum += polygon_light(light.intensity.rgb, &q, o_local, kd, f0, alpha, glossy);
         }
     }

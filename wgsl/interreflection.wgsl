@@ -7,6 +7,7 @@
 // #import sg_integrals
 // #import ggx_ltc
 // #import polygon_light
+// #import broad
 // #import asg
 // #import asg_integrals
 // #import material
@@ -36,6 +37,11 @@ const SG_METHOD_LTC: u32 = 0u;    // the paper: one LTC per λ
 const SG_METHOD_TAYLOR: u32 = 1u; // sgltc's `taylor` (`best`)
 const SG_METHOD_EXACT: u32 = 2u;  // exact boundary integrals
 const SG_METHOD: u32 = SG_METHOD_TAYLOR;
+// Whether the receiver takes its GGX as its SG lobe plus the rest of the true GGX at each
+// polygon's mean direction, and its Lambert term exactly over the reflector's lobes (`best`,
+// `exact`); false for the paper's chain (`ltc`): the GGX LTC for a diffuse reflector, the
+// cosine SG for a glossy one. docs/method.md §2.2.
+const REFINED: bool = SG_METHOD != SG_METHOD_LTC;
 // Whether the scene has anisotropic materials: the ASG paths below are compiled only then
 // (src/render/passes/receiver.rs specialises it): untaken, they still cost llvmpipe 40%.
 const ANISOTROPIC: bool = true;
@@ -176,6 +182,15 @@ fn ir_spec_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
     return ir_sg_integral(sg_product(inc.sg, r.spec_lobe), q);
 }
 
+// The receiver's GGX · cos along unit w (its frame) beyond what its SG lobe gives, where that
+// is positive (the tails). w is lifted 1e-3 off the horizon, where clipped vertices lie: GGX·cos
+// does not vanish there (G1 is clamped), and a vertex on either side of it must agree.
+fn ir_rest(r: Receiver, w: vec3f) -> vec3f {
+    let l = normalize(vec3f(w.xy, max(w.z, 0.0) + 1e-3));
+    let g = brdf_spec_eval_cos(vec3f(0.0, 0.0, 1.0), l, r.o_local, r.f0, r.alpha);
+    return max(g - r.spec_h * sg_eval(r.spec_lobe, l), vec3f(0.0));
+}
+
 // What a cluster's representative (src/render/hierarchy.rs) sends toward x, as factors on its
 // record (cluster.wgsl) over its own area. Its diffuse part is its triangles' mean radiance:
 // the triangles of total area A show x the area f(w) = Σ A_t max(n_t·w, 0) = ½(Σ A_t |n_t·w|
@@ -270,13 +285,53 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         let to_x = normalize(x - (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0);
         rad.diffuse = vec4f(rad.diffuse.rgb * brdf_diffuse_exitance(m.f0.rgb, material_diffuse_alpha(m, nt), dot(nt, to_x)), 0.0);
     }
-    // The receiver's coupled diffuse term for light from T.
-    let albedo = polygon_diffuse_albedo(&q, r.albedo_out, r.f0, r.diffuse_alpha);
-    // Diffuse part of T: a uniform polygonal light (polygon_light.wgsl); for an anisotropic
-    // receiver, its GGX part through the receiver's ASG lobe.
-    var c = polygon_light(rad.diffuse.rgb, &q, r.o_local, albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
-    if (ANISOTROPIC && r.glossy && r.aniso) {
-        c += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, &q);
+    // What varies slowly over T is taken at the mean direction of q: the receiver's coupled
+    // diffuse term, and (REFINED) what its GGX is beyond its SG lobe.
+    let mean = polygon_mean_direction(&q);
+    let cos_c = max(mean.z, 0.0);
+    let albedo = brdf_coupled_albedo(r.albedo_out, r.f0, r.diffuse_alpha, cos_c);
+    var unit = q;
+    for (var k = 0u; k < unit.n; k++) {
+        unit.v[k] = normalize(unit.v[k]);
+    }
+    // The refined form's weight: 1 up to REFINED_FULL_SOLID_ANGLE, 0 from REFINED_MAX_SOLID_ANGLE,
+    // linear between (a switch would draw seams where a triangle crosses it).
+    var refined = 0.0;
+    if (REFINED && !(ANISOTROPIC && r.aniso)) {
+        let omega = abs(broad_solid_angle(&unit));
+        refined = clamp((REFINED_MAX_SOLID_ANGLE - omega) / (REFINED_MAX_SOLID_ANGLE - REFINED_FULL_SOLID_ANGLE), 0.0, 1.0);
+    }
+    var rest = vec3f(0.0);
+    if (refined > 0.0 && r.glossy) {
+        // GGX's tails beyond the SG, where they are smooth: their mean over q's mean direction
+        // (weight 2) and its vertices (one each; q can be large beside the receiver); near the
+        // lobe's core, where the SG is the larger and neither is smooth, nothing.
+        rest = 2.0 * ir_rest(r, mean);
+        for (var k = 0u; k < q.n; k++) {
+            rest += ir_rest(r, normalize(q.v[k]));
+        }
+        rest /= f32(q.n + 2u);
+    }
+    var c = vec3f(0.0);
+    if (refined > 0.0) {
+        // Diffuse part of T: Lambert exactly (the form factor), GGX as its SG lobe plus the
+        // rest, constant over q per unit cosine.
+        let ff = ltc_integral(&q, 1.0);
+        var d = albedo * ff;
+        if (r.glossy) {
+            d += r.spec_h * ir_sg_integral(r.spec_lobe, &q) + rest * (PI * ff / max(cos_c, 1e-4));
+        }
+        c = refined * rad.diffuse.rgb * d;
+    }
+    if (refined < 1.0) {
+        // The paper's chain: the diffuse part of T a uniform polygonal light through the
+        // receiver's Lambert lobe and its GGX LTC (polygon_light.wgsl); for an anisotropic
+        // receiver, its GGX part through the receiver's ASG lobe.
+        var d = polygon_light(rad.diffuse.rgb, &q, r.o_local, albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
+        if (ANISOTROPIC && r.glossy && r.aniso) {
+            d += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, &q);
+        }
+        c += (1.0 - refined) * d;
     }
     // Glossy part of T: light arriving along ω left T along -ω.
     for (var l = 0u; l < lobes; l++) {
@@ -286,7 +341,14 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
             continue;
         }
         let incoming = ir_incoming(lobe, n);
-        c += amp * albedo * (ir_cosine_term(incoming, r, &q) / PI);
+        // The Lambert term through the cosine SG (the paper's); refined, the true cosine and the
+        // GGX's rest at the mean direction in its place, as that SG's value there scales them
+        // (the product's integral is better conditioned than the lobe's own, whose axis may lie
+        // below the horizon, where q is clipped).
+        let w = select(refined, 0.0, ANISOTROPIC && incoming.is_asg);
+        let shown = ir_cosine_term(incoming, r, &q);
+        let per_cosine_sg = (albedo * (cos_c / PI) + rest) / sg_eval(r.cos_lobe, mean);
+        c += amp * shown * (w * per_cosine_sg + (1.0 - w) * albedo / PI);
         if (r.glossy) {
             c += amp * r.spec_h * ir_spec_term(incoming, r, &q);
         }

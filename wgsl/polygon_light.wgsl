@@ -15,7 +15,8 @@
 
 // What a receiver of albedo, F0 and α, viewed along o_local (receiver frame), reflects of a
 // polygon `q` of radiance L (q: clipped to the receiver's hemisphere, receiver frame).
-// `albedo` is the coupled diffuse term's for this polygon (polygon_diffuse_albedo).
+// `albedo` is the coupled diffuse term's for this polygon (brdf_coupled_albedo at its mean
+// direction).
 fn polygon_light(l: vec3f, q: ptr<function, Polygon>, o_local: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, glossy: bool) -> vec3f {
     var c = albedo * l * ltc_integral(q, 1.0);
     if (glossy) {
@@ -24,17 +25,22 @@ fn polygon_light(l: vec3f, q: ptr<function, Polygon>, o_local: vec3f, albedo: ve
     return c;
 }
 
-// The coupled diffuse term (brdf.wgsl) seen through a polygon: ρ (1 − E(μ_i)) (1 − E(μ_o)) /
-// (1 − Ē), with `albedo_out` = ρ (1 − E(μ_o)) / (1 − Ē) for the view (brdf_diffuse_exitance)
-// and μ_i taken at the mean of q's directions (receiver frame): over a small polygon the
-// factor hardly changes (docs/method.md §2.4).
-fn polygon_diffuse_albedo(q: ptr<function, Polygon>, albedo_out: vec3f, f0: vec3f, alpha: f32) -> vec3f {
+// Polygons up to REFINED_FULL_SOLID_ANGLE (sr) take the chain's refined receiver
+// (interreflection.wgsl), from REFINED_MAX_SOLID_ANGLE on the paper's, blended between: over
+// a large polygon (beside the receiver) what the refined form takes as constant is not, and
+// the paper's does better (src/render/mirror/chain.rs `REFINED_SOLID_ANGLES`).
+const REFINED_FULL_SOLID_ANGLE: f32 = 0.2;
+const REFINED_MAX_SOLID_ANGLE: f32 = 0.4;
+
+// The mean of a polygon's unit directions (q relative to the shading point, receiver frame),
+// normalised: where the chain takes what varies slowly over it (the coupled diffuse term's
+// factor, the receiver's BRDF beyond its SG; docs/method.md §2.2).
+fn polygon_mean_direction(q: ptr<function, Polygon>) -> vec3f {
     var s = vec3f(0.0);
     for (var k = 0u; k < (*q).n; k++) {
         s += normalize((*q).v[k]);
     }
-    let cos_i = clamp(s.z / max(length(s), 1e-30), 0.0, 1.0);
-    return albedo_out * (vec3f(1.0) - brdf_spec_albedo(f0, alpha, cos_i));
+    return s / max(length(s), 1e-30);
 }
 
 // The triangle (a, b, c), counter-clockwise seen from its front, as the spherical polygon it

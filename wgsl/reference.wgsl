@@ -6,6 +6,7 @@
 // #import ggx_table
 // #import polygon_light
 // #import material
+// #import broad
 //
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
 // points y on the reflector triangles, each lit directly (with its shadow) and reflecting
@@ -23,12 +24,15 @@ const REF_APPROX_CONSTANT: u32 = 1u;
 const REF_APPROX_REFLECTOR_SG: u32 = 2u;
 // With REF_APPROX_REFLECTOR_SG: the smooth factor F·G/(4 cos) at the lobe's axis.
 const REF_APPROX_REFLECTOR_AXIS: u32 = 4u;
-// The receiver's lobes for the reflector's glossy part as SGs (cosine SG, warped NDF SG),
-// the smooth factor per direction.
+// The receiver's lobes for the reflector's glossy part as the chain has them: the refined
+// receiver's (ref_refined: Lambert and the GGX's rest at the mean direction, the warped NDF SG
+// with its factor at the axis), or beside the receiver the paper's (cosine SG, warped NDF SG,
+// the smooth factor per direction).
 const REF_APPROX_RECEIVER_SG: u32 = 8u;
 // With REF_APPROX_RECEIVER_SG: the receiver's smooth factor at its lobe's axis.
 const REF_APPROX_RECEIVER_AXIS: u32 = 16u;
-// The receiver's GGX for the reflector's diffuse part through the fitted LTC table.
+// The receiver's GGX for the reflector's diffuse part as the chain has it: the refined
+// receiver's SG lobe plus its rest, or beside the receiver the fitted LTC table.
 const REF_APPROX_RECEIVER_LTC: u32 = 32u;
 
 fn ref_approx(bit: u32) -> bool {
@@ -210,10 +214,56 @@ fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<
     return out;
 }
 
+// What the refined receiver (interreflection.wgsl, `best` and `exact`) takes constant over a
+// reflector triangle seen from x: its coupled diffuse albedo and its GGX's rest beyond the SG
+// lobe, at the clipped polygon's mean direction (`rest` averaged as ir_triangle does); `weight`
+// the refined form's share, as the chain blends it with the paper's by the polygon's solid angle.
+struct RefRefined {
+    weight: f32,
+    cos_c: f32,
+    albedo: vec3f,
+    rest: vec3f,
+}
+
+
+fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> RefRefined {
+    var out = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
+    let tri = reflectors[t];
+    var q = front_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, n);
+    if (q.n < 3u) {
+        return out;
+    }
+    var unit = q;
+    for (var k = 0u; k < unit.n; k++) {
+        unit.v[k] = normalize(unit.v[k]);
+    }
+    let mean = polygon_mean_direction(&q);
+    let omega = abs(broad_solid_angle(&unit));
+    out.weight = clamp((REFINED_MAX_SOLID_ANGLE - omega) / (REFINED_MAX_SOLID_ANGLE - REFINED_FULL_SOLID_ANGLE), 0.0, 1.0);
+    out.cos_c = max(mean.z, 0.0);
+    let o_local = frame_to_local(o, n);
+    let n_o = max(o_local.z, 1e-4);
+    out.albedo = brdf_coupled_albedo(albedo * brdf_diffuse_exitance(f0, alpha, o_local.z), f0, alpha, out.cos_c);
+    if (max(f0.r, max(f0.g, f0.b)) > 0.0) {
+        let up = vec3f(0.0, 0.0, 1.0);
+        let lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
+        let h = normalize(lobe.axis + o_local);
+        let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(max(lobe.axis.z, 1e-4), n_o, alpha) / (4.0 * n_o));
+        var rest = 2.0 * max(brdf_spec_eval_cos(up, mean, o_local, f0, alpha) - spec_h * sg_eval(lobe, mean), vec3f(0.0));
+        for (var k = 0u; k < q.n; k++) {
+            rest += max(brdf_spec_eval_cos(up, unit.v[k], o_local, f0, alpha) - spec_h * sg_eval(lobe, unit.v[k]), vec3f(0.0));
+        }
+        out.rest = rest / f32(q.n + 2u);
+    }
+    return out;
+}
+
 // The receiver's BRDF · cos for light from w: exact, or as the chain weighs the reflector's
-// diffuse part (`for_glossy` false: Lambert exact, GGX through the LTC table) or its glossy
-// part (`for_glossy` true: cosine SG and warped NDF SG).
-fn ref_receiver(n: vec3f, w: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, for_glossy: bool) -> vec3f {
+// diffuse part (`for_glossy` false: Lambert exact, GGX through the LTC table, or for the
+// refined receiver its SG lobe plus the rest per unit cosine) or its glossy part (`for_glossy`
+// true: cosine SG and warped NDF SG, or for the refined receiver the Lambert term and the rest
+// at the mean direction and the warped NDF SG).
+fn ref_receiver(n: vec3f, w: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, for_glossy: bool, refined: RefRefined) -> vec3f {
     let sg = select(ref_approx(REF_APPROX_RECEIVER_LTC), ref_approx(REF_APPROX_RECEIVER_SG), for_glossy);
     if (!sg) {
         return brdf_eval_cos(n, w, o, albedo, f0, alpha);
@@ -225,6 +275,33 @@ fn ref_receiver(n: vec3f, w: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f
     }
     let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
     let kd = albedo * brdf_diffuse_coupling(f0, alpha, n_w, n_o);
+    let lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), o);
+    var fine = vec3f(0.0);
+    if (refined.weight > 0.0) {
+        var spec = vec3f(0.0);
+        if (glossy) {
+            let h = normalize(lobe.axis + o);
+            let spec_h = brdf_schlick(f0, dot(h, o)) * (brdf_smith_g2(max(dot(lobe.axis, n), 1e-4), n_o, alpha) / (4.0 * n_o));
+            spec = spec_h * sg_eval(lobe, w);
+        }
+        if (!for_glossy) {
+            fine = refined.albedo * (n_w / PI) + spec + refined.rest * (n_w / max(refined.cos_c, 1e-4));
+        } else {
+            fine = refined.albedo * (refined.cos_c / PI) + spec + refined.rest;
+        }
+        if (refined.weight >= 1.0) {
+            return fine;
+        }
+    }
+    return refined.weight * fine + (1.0 - refined.weight) * ref_receiver_paper(n, w, o, kd, f0, alpha, for_glossy);
+}
+
+// The paper's receiver for ref_receiver (n·w > 0, n·o > 0; kd the coupled diffuse albedo).
+fn ref_receiver_paper(n: vec3f, w: vec3f, o: vec3f, kd: vec3f, f0: vec3f, alpha: f32, for_glossy: bool) -> vec3f {
+    let n_w = dot(n, w);
+    let n_o = max(dot(n, o), 1e-4);
+    let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    let lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), o);
     if (!for_glossy) {
         var spec = vec3f(0.0);
         if (glossy) {
@@ -245,7 +322,6 @@ fn ref_receiver(n: vec3f, w: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f
     let cos_lobe = sg_clamped_cosine(n);
     var c = kd / PI * (cos_lobe.amplitude * exp(cos_lobe.sharpness * (n_w - 1.0)));
     if (glossy) {
-        let lobe = sg_warp_ndf(sg_ggx_ndf(n, alpha), o);
         var fg: vec3f;
         if (ref_approx(REF_APPROX_RECEIVER_AXIS)) {
             let n_l = max(dot(lobe.axis, n), 1e-4);
@@ -276,8 +352,13 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     if (frame.reference_approx == 0u) {
         return (r.diffuse + r.glossy) * brdf_eval_cos_aniso(brdf_tangent_frame(n, aniso.xyz), w, o, albedo, f0, aniso.w, alpha);
     }
-    return r.diffuse * ref_receiver(n, w, o, albedo, f0, alpha, false)
-        + r.glossy * ref_receiver(n, w, o, albedo, f0, alpha, true);
+    // The chain's refined receiver (`best`, `exact`), for the receiver approximations.
+    var refined = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
+    if (ref_approx(REF_APPROX_RECEIVER_SG | REF_APPROX_RECEIVER_LTC)) {
+        refined = ref_refined(t, x, n, o, albedo, f0, alpha);
+    }
+    return r.diffuse * ref_receiver(n, w, o, albedo, f0, alpha, false, refined)
+        + r.glossy * ref_receiver(n, w, o, albedo, f0, alpha, true, refined);
 }
 
 // The solid angle of the spherical triangle of unit vectors a, b, c (Van Oosterom & Strackee).

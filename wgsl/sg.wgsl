@@ -9,6 +9,11 @@ struct Sg {
     amplitude: f32,
 }
 
+// The SG's value c exp(λ(μ·v − 1)) along unit v.
+fn sg_eval(s: Sg, v: vec3f) -> f32 {
+    return s.amplitude * exp(s.sharpness * (dot(s.axis, v) - 1.0));
+}
+
 fn sg_product(a: Sg, b: Sg) -> Sg {
     let u = a.axis * a.sharpness + b.axis * b.sharpness;
     let lambda = length(u);

@@ -1,5 +1,6 @@
 //! `sgltc compare A B --out err.png` (each a PFM or an OpenEXR file): the error image |a − b|
-//! with a colour map and a scale bar, and RMSE and relative RMSE (against B, the reference).
+//! with a colour map and a scale bar, and RMSE, relative RMSE and the ratio of the two images'
+//! total light (against B, the reference).
 
 use super::Failure;
 use sgltc::plot::{write_png_atomic, Colormap, Heatmap};
@@ -48,7 +49,11 @@ pub fn run(a: &Path, b: &Path, out: &Path, scale: Option<f64>) -> Result<(), Fai
     if !rel.is_finite() {
         eprintln!("sgltc: {} is black everywhere: the relative RMSE is undefined", b.display());
     }
-    println!("{{\"rmse\": {rmse}, \"relative_rmse\": {rel_json}}}");
+    // How much light a carries relative to b, over the whole image (the bias RMSE hides).
+    let total = |img: &HdrImage| img.rgb.iter().map(|p| p.iter().map(|c| *c as f64).sum::<f64>()).sum::<f64>();
+    let ratio = total(&ia) / total(&ib);
+    let ratio_json = if ratio.is_finite() { ratio.to_string() } else { "null".into() };
+    println!("{{\"rmse\": {rmse}, \"relative_rmse\": {rel_json}, \"mean_ratio\": {ratio_json}}}");
     // Per pixel, the mean over channels of |a − b|.
     let err: Vec<f64> = ia
         .rgb

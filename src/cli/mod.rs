@@ -103,6 +103,10 @@ enum Command {
         /// reflector triangle
         #[arg(long)]
         mis: bool,
+        /// Seed of the reference's random numbers: two seeds give independent estimates, whose
+        /// difference measures its noise
+        #[arg(long, default_value_t = 0)]
+        seed: u32,
         /// Resolution of the interreflection: 1, or 0.5 (one pixel in four shaded, the rest
         /// upsampled with depth- and normal-aware weights)
         #[arg(long, value_parser = indirect_scale, default_value = "1")]
@@ -285,7 +289,7 @@ pub fn main() -> ExitCode {
             integrate::Lobe::Sg => bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only),
             integrate::Lobe::Asg => bench_accuracy_asg::run(count, gpu_batch, seed, json.as_deref(), cpu_only),
         },
-        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis, indirect_scale } => {
+        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis, seed, indirect_scale } => {
             render::run(render::RenderArgs {
                 scene: scene.as_deref(),
                 mode,
@@ -297,6 +301,7 @@ pub fn main() -> ExitCode {
                 hdr: hdr.as_deref(),
                 cull,
                 mis,
+                seed,
                 indirect_scale,
             })
         }

@@ -20,6 +20,7 @@ pub struct RenderArgs<'a> {
     pub hdr: Option<&'a Path>,
     pub cull: Option<f32>,
     pub mis: bool,
+    pub seed: u32,
     pub indirect_scale: IndirectScale,
 }
 
@@ -132,6 +133,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         reference_samples_per_frame: 16.min(args.spp.max(1)),
         cull: args.cull,
         reference_mis: args.mis,
+        reference_seed: args.seed,
         indirect_scale: args.indirect_scale,
         ..Default::default()
     };

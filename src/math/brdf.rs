@@ -187,6 +187,18 @@ pub fn reflect(o: DVec3, h: DVec3) -> DVec3 {
     2.0 * o.dot(h) * h - o
 }
 
+/// The GGX part of `f(l, v) · (n·l)` for unit `n`, `l`, `v`, zero below either horizon
+/// (`brdf_spec_eval_cos`).
+pub fn spec_eval_cos(n: DVec3, l: DVec3, v: DVec3, f0: DVec3, alpha: f64) -> DVec3 {
+    let (n_l, n_v) = (n.dot(l), n.dot(v));
+    if n_l <= 0.0 || n_v <= 0.0 {
+        return DVec3::ZERO;
+    }
+    let h = (l + v).normalize();
+    let spec = ggx_d(n.dot(h).max(0.0), alpha) * smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
+    schlick(f0, h.dot(v)) * spec
+}
+
 /// `f(l, v) · (n·l)` for unit `n`, `l`, `v`: the coupled diffuse term plus GGX, zero below
 /// either horizon (`brdf_eval_cos`).
 pub fn eval_cos(n: DVec3, l: DVec3, v: DVec3, albedo: DVec3, f0: DVec3, alpha: f64) -> DVec3 {
@@ -194,9 +206,7 @@ pub fn eval_cos(n: DVec3, l: DVec3, v: DVec3, albedo: DVec3, f0: DVec3, alpha: f
     if n_l <= 0.0 || n_v <= 0.0 {
         return DVec3::ZERO;
     }
-    let h = (l + v).normalize();
-    let spec = ggx_d(n.dot(h).max(0.0), alpha) * smith_g2(n_l, n_v, alpha) / (4.0 * n_v);
-    albedo * diffuse_coupling(f0, alpha, n_l, n_v) * (n_l / PI) + schlick(f0, h.dot(v)) * spec
+    albedo * diffuse_coupling(f0, alpha, n_l, n_v) * (n_l / PI) + spec_eval_cos(n, l, v, f0, alpha)
 }
 
 #[cfg(test)]

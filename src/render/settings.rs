@@ -199,9 +199,17 @@ impl Approximations {
         (Approximations::CONSTANT_PER_TRIANGLE, "constant", "radiance and lobe constant over a reflector triangle"),
         (Approximations(2), "reflector-sg", "the reflector's glossy lobe as one SG"),
         (Approximations(4), "reflector-axis", "the reflector lobe's smooth factor at its axis"),
-        (Approximations(8), "receiver-sg", "the receiver's lobes as SGs"),
+        (
+            Approximations(8),
+            "receiver-sg",
+            "the receiver's lobes for glossy reflectors as the chain has them (SG core and rest)",
+        ),
         (Approximations(16), "receiver-axis", "the receiver lobe's smooth factor at its axis"),
-        (Approximations::RECEIVER_LTC, "receiver-ltc", "the receiver's GGX by the LTC table (diffuse reflectors)"),
+        (
+            Approximations::RECEIVER_LTC,
+            "receiver-ltc",
+            "the receiver's GGX for diffuse reflectors as the chain has it (SG core and rest; LTC beside it)",
+        ),
     ];
 
     /// The bits of `Frame::reference_approx`.

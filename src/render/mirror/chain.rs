@@ -6,7 +6,7 @@ use super::radiance::{diffuse_alpha as diffuse_alpha_of, Radiance};
 use crate::math::asg::Asg;
 use crate::math::asg_method;
 use crate::math::asg_table::AsgTable;
-use crate::math::brdf::{diffuse_exitance, schlick, smith_g1_aniso, smith_g2, spec_albedo};
+use crate::math::brdf::{diffuse_exitance, schlick, smith_g1_aniso, smith_g2, spec_albedo, spec_eval_cos};
 use crate::math::frame;
 use crate::math::method::{integrate, Method};
 use crate::math::polygon::clip_upper;
@@ -36,6 +36,18 @@ pub struct Receiver {
     pub alpha_t: f64,
     /// Unit anisotropy tangent, across `n`.
     pub tangent: DVec3,
+}
+
+/// Polygons up to the first solid angle (sr) take the refined receiver, from the second on the
+/// paper's form, blended linearly between (`REFINED_FULL_SOLID_ANGLE`, `REFINED_MAX_SOLID_ANGLE`
+/// in `wgsl/interreflection.wgsl`): what the refined form takes as constant over a polygon is
+/// not, over one that fills much of the view beside the receiver, and the paper's does better.
+pub const REFINED_SOLID_ANGLES: [f64; 2] = [0.2, 0.4];
+
+/// The refined form's weight for a polygon of solid angle `omega`.
+pub fn refined_weight(omega: f64) -> f64 {
+    let [full, max] = REFINED_SOLID_ANGLES;
+    ((max - omega) / (max - full)).clamp(0.0, 1.0)
 }
 
 /// One SG integral of the chain: the case, and the RGB factor it is multiplied by.
@@ -104,6 +116,8 @@ pub fn indirect(
     let o_local = frame::to_local(r.o, r.n);
     let spec = spec_lobe(r, o_local);
     let aniso = r.alpha_t != r.alpha;
+    // `REFINED` of the shader: every method but the paper's, for an isotropic receiver.
+    let refined = method != Method::Ltc && !aniso;
     let cos_lobe = Sg::clamped_cosine(DVec3::Z);
     // The coupled diffuse term: its roughness and the view's factor (`ir_receiver`).
     let diffuse_alpha = (r.alpha * r.alpha_t).sqrt();
@@ -122,16 +136,27 @@ pub fn indirect(
             continue;
         }
         let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, &q), 1.0);
-        // T's coupled diffuse term toward x, and the receiver's for light from T
-        // (`polygon_diffuse_albedo`: at the mean of q's directions).
+        let unit: Vec<DVec3> = q.iter().map(|v| v.normalize()).collect();
+        let weight = if refined { refined_weight(crate::math::broad::solid_angle(&unit).abs()) } else { 0.0 };
+        // T's coupled diffuse term toward x; at the mean direction of q, the receiver's coupled
+        // diffuse term and (refined) the rest of its GGX beyond the SG lobe.
         let nt = d3(tri.normal_area);
         let m = &reflectors.materials[tri.v0[3] as usize];
         let to_x = (r.x - (v0 + v1 + v2) / 3.0).normalize();
         let diffuse = rad.diffuse * diffuse_exitance(m.f0.as_dvec3(), diffuse_alpha_of(m, nt), nt.dot(to_x));
         let mean = q.iter().map(|v| v.normalize()).sum::<DVec3>();
-        let cos_i = (mean.z / mean.length().max(1e-30)).clamp(0.0, 1.0);
-        let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_i));
-        let mut c = albedo * diffuse * ff;
+        let mean = mean / mean.length().max(1e-30);
+        let cos_c = mean.z.max(0.0);
+        let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
+        // `ir_rest`, averaged over the mean direction (weight 2) and q's vertices.
+        let rest_at =
+            |w: DVec3| (spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w)).max(DVec3::ZERO);
+        let rest = if weight > 0.0 && glossy {
+            (2.0 * rest_at(mean) + q.iter().map(|v| rest_at(v.normalize())).sum::<DVec3>()) / (q.len() + 2) as f64
+        } else {
+            DVec3::ZERO
+        };
+        let mut c = DVec3::ZERO;
         let mut add = |lobe: Sg, weight: DVec3| {
             if lobe.amplitude <= 0.0 {
                 return DVec3::ZERO;
@@ -144,12 +169,23 @@ pub fn indirect(
         let product = |p: Option<(Asg, f64)>, amplitude: f64| {
             p.map_or(0.0, |(lobe, a)| asg_integral(method, &lobe, amplitude * a, &q, asg_table))
         };
-        if glossy {
-            match spec.asg {
-                None if !aniso => c += diffuse * crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
-                None => {}
-                Some((lobe, amp)) => c += diffuse * spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
+        if weight > 0.0 {
+            let mut d = albedo * ff;
+            if glossy {
+                d += add(spec.sg, spec.h) + rest * (PI * ff / cos_c.max(1e-4));
             }
+            c += weight * diffuse * d;
+        }
+        if weight < 1.0 {
+            let mut d = albedo * ff;
+            if glossy {
+                match spec.asg {
+                    None if !aniso => d += crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
+                    None => {}
+                    Some((lobe, amp)) => d += spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
+                }
+            }
+            c += (1.0 - weight) * diffuse * d;
         }
         for lobe in rad.lobes.iter().take(lights) {
             let amp = lobe.amplitude;
@@ -160,12 +196,18 @@ pub fn indirect(
             let incoming = Sg::new(axis, lobe.sharpness, 1.0);
             let incoming_asg =
                 lobe.tangent_mu.and_then(|(t, mu)| Asg::new(axis, frame::to_local(t, r.n), lobe.sharpness, mu).ok());
+            // The Lambert term through the cosine SG; refined, the true cosine and the GGX's rest
+            // at the mean direction, over that SG's value there.
             match incoming_asg {
                 Some(a) => {
                     let p = a.product_with_sg(cos_lobe.axis, cos_lobe.sharpness);
                     c += amp * albedo / PI * product(p, cos_lobe.amplitude);
                 }
-                None => c += add(incoming.product(&cos_lobe), amp * albedo / PI),
+                None => {
+                    let per_cosine_sg = (albedo * (cos_c / PI) + rest) / cos_lobe.eval(mean);
+                    c +=
+                        add(incoming.product(&cos_lobe), amp * (weight * per_cosine_sg + (1.0 - weight) * albedo / PI));
+                }
             }
             if !glossy {
                 continue;

@@ -1,0 +1,118 @@
+//! The chain against the integral it stands for, at single receiver points of the default
+//! scene, with no GPU and no noise: the f64 mirror of the receiver pass
+//! (`render::mirror::chain`) against a quadrature of the true one-bounce integrand — every
+//! reflector triangle cut into k² pieces, each point lit by the point light through the true
+//! BRDF (ray-cast shadows), seen by the receiver through its true BRDF. What it shows is the
+//! receiver's share of the chain's error (docs/method.md §2.2): the reflector's own record
+//! (its SG lobes, constant per triangle) is common to every method.
+//!
+//! Run with `-- --nocapture` for the table (README, *The refined receiver*).
+
+use glam::DVec3;
+use sgltc::math::asg_table::AsgTable;
+use sgltc::math::brdf::eval_cos;
+use sgltc::math::method::Method;
+use sgltc::math::sg_table::SgTable;
+use sgltc::render::gpu_scene::reflectors;
+use sgltc::render::mirror::chain::{indirect, Receiver};
+use sgltc::render::mirror::radiance::all;
+use sgltc::render::mirror::visibility::{occluded, triangles};
+use sgltc::scene::Scene;
+
+/// The true indirect light at `r` from every reflector of `scene`, by the midpoint rule on each
+/// triangle cut into `k²` similar pieces.
+fn quadrature(scene: &Scene, r: &Receiver, k: usize) -> DVec3 {
+    let set = reflectors(scene);
+    let blockers = triangles(scene);
+    let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+    let mut sum = DVec3::ZERO;
+    for tri in &set.triangles {
+        let (a, b, c) = (d3(tri.v0), d3(tri.v1), d3(tri.v2));
+        let nt = d3(tri.normal_area);
+        if nt.dot(r.x - a) <= 1e-4 {
+            continue;
+        }
+        let m = &set.materials[tri.v0[3] as usize];
+        let piece = tri.normal_area[3] as f64 / (k * k) as f64;
+        // The centroids of the k² pieces: (i + 1/3, j + 1/3) / k and, pointing the other
+        // way, (i + 2/3, j + 2/3) / k.
+        for i in 0..k {
+            for j in 0..k - i {
+                for (up, o) in [(false, 1.0 / 3.0), (true, 2.0 / 3.0)] {
+                    if up && i + j + 1 >= k {
+                        continue;
+                    }
+                    let (u, v) = ((i as f64 + o) / k as f64, (j as f64 + o) / k as f64);
+                    let y = a + (b - a) * u + (c - a) * v;
+                    let d = y - r.x;
+                    let d2 = d.length_squared();
+                    let w = d / d2.sqrt();
+                    let cos_y = -nt.dot(w);
+                    if r.n.dot(w) <= 0.0 || cos_y <= 0.0 {
+                        continue;
+                    }
+                    let mut leaving = DVec3::ZERO;
+                    for light in &scene.lights {
+                        let lp = light.position.as_dvec3();
+                        let l = (lp - y).normalize();
+                        if nt.dot(l) <= 0.0 || occluded(&blockers, y, lp, 1e-5) {
+                            continue;
+                        }
+                        let e = (light.color * light.intensity).as_dvec3() / (lp - y).length_squared();
+                        leaving += e * eval_cos(nt, l, -w, m.albedo.as_dvec3(), m.f0.as_dvec3(), m.roughness as f64);
+                    }
+                    let seen = eval_cos(r.n, w, r.o, r.albedo, r.f0, r.alpha);
+                    sum += leaving * seen * (cos_y / d2 * piece);
+                }
+            }
+        }
+    }
+    sum
+}
+
+#[test]
+fn the_refined_receiver_carries_the_light_the_papers_loses() {
+    let scene = sgltc::scene::default_scene::load().unwrap();
+    let set = reflectors(&scene);
+    let radiance = all(&scene);
+    let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
+    let (lo, hi) = scene.bounds();
+    let eye = scene.camera.eye.as_dvec3();
+    let material = |name: &str| {
+        let mesh = scene.meshes.iter().find(|m| m.name == name).unwrap();
+        scene.materials[mesh.material].clone()
+    };
+    // (surface, point, normal, how far the refined chain may be from the quadrature).
+    let points = [
+        ("floor", DVec3::new(0.3, 0.0, 0.8), DVec3::Y, 0.05),
+        ("floor", DVec3::new(-0.9, 0.0, 1.2), DVec3::Y, 0.12),
+        ("floor", DVec3::new(1.0, 0.0, -0.5), DVec3::Y, 0.05),
+        ("floor", DVec3::new(0.0, 0.0, 1.6), DVec3::Y, 0.05),
+        // Beside a wall the chain over-sends, whatever the receiver (the reflector's record,
+        // its SG lobes constant over the large wall triangle next to the point), and the
+        // refined receiver more than the paper's (measured 1.16 and 1.37, against 1.09 and
+        // 1.10): what it takes as constant over the wall's polygons is least so here.
+        ("floor", DVec3::new(1.9, 0.0, 2.0), DVec3::Y, 0.45),
+        ("floor", DVec3::new(-1.85, 0.0, 2.2), DVec3::Y, 0.45),
+        ("back_wall", DVec3::new(0.3, 1.0, lo.z as f64 + 1e-3), DVec3::Z, 0.02),
+        ("ceiling", DVec3::new(0.3, hi.y as f64 - 1e-3, 0.5), -DVec3::Y, 0.03),
+    ];
+    let sum = |v: DVec3| v.x + v.y + v.z;
+    eprintln!("| point | quadrature | refined (`exact`) / quadrature | paper's (`ltc` form) / quadrature |");
+    for (name, x, n, tolerance) in points {
+        let m = material(name);
+        let (albedo, f0, alpha) = (m.albedo.as_dvec3(), m.f0.as_dvec3(), m.roughness as f64);
+        let r = Receiver { x, n, o: (eye - x).normalize(), albedo, f0, alpha, alpha_t: alpha, tangent: DVec3::ZERO };
+        let truth = sum(quadrature(&scene, &r, 12));
+        let lights = scene.lights.len();
+        let refined = sum(indirect(&r, &set, &radiance, lights, Method::Exact, &table, &asg).0) / truth;
+        let paper = sum(indirect(&r, &set, &radiance, lights, Method::Ltc, &table, &asg).0) / truth;
+        eprintln!("| {name} {x} | {truth:.4e} | {refined:.3} | {paper:.3} |");
+        assert!((refined - 1.0).abs() <= tolerance, "{name} {x}: refined chain {refined} of the quadrature");
+        if name == "floor" && tolerance < 0.2 {
+            // The floor sees the coloured walls through its GGX lobe's tails: the paper's
+            // receiver (an SG, and the LTC for diffuse walls) loses near half of it.
+            assert!(paper < 0.7, "{name} {x}: the paper's chain {paper} of the quadrature");
+        }
+    }
+}
