@@ -226,6 +226,13 @@ struct RefRefined {
 }
 
 
+// ir_rest of interreflection.wgsl: w lifted 1e-3 off the horizon as there.
+fn ref_rest(w: vec3f, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
+    let l = normalize(vec3f(w.xy, max(w.z, 0.0) + 1e-3));
+    let g = brdf_spec_eval_cos(vec3f(0.0, 0.0, 1.0), l, o_local, f0, alpha);
+    return max(g - spec_h * sg_eval(lobe, l), vec3f(0.0));
+}
+
 fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> RefRefined {
     var out = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
     let tri = reflectors[t];
@@ -249,9 +256,9 @@ fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, a
         let lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
         let h = normalize(lobe.axis + o_local);
         let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(max(lobe.axis.z, 1e-4), n_o, alpha) / (4.0 * n_o));
-        var rest = 2.0 * max(brdf_spec_eval_cos(up, mean, o_local, f0, alpha) - spec_h * sg_eval(lobe, mean), vec3f(0.0));
+        var rest = 2.0 * ref_rest(mean, o_local, f0, alpha, spec_h, lobe);
         for (var k = 0u; k < q.n; k++) {
-            rest += max(brdf_spec_eval_cos(up, unit.v[k], o_local, f0, alpha) - spec_h * sg_eval(lobe, unit.v[k]), vec3f(0.0));
+            rest += ref_rest(unit.v[k], o_local, f0, alpha, spec_h, lobe);
         }
         out.rest = rest / f32(q.n + 2u);
     }
