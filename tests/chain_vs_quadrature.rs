@@ -90,12 +90,15 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
         ("floor", DVec3::new(0.0, 0.0, 1.6), DVec3::Y, 0.05),
         // Beside a wall the chain over-sends, whatever the receiver (the reflector's record,
         // its SG lobes constant over the large wall triangle next to the point), and the
-        // refined receiver more than the paper's (measured 1.16 and 1.37, against 1.09 and
-        // 1.10): what it takes as constant over the wall's polygons is least so here.
+        // refined receiver more than the paper's (measured 1.20 and 1.20, against 1.02 and
+        // 0.91; 1.16 and 1.37 without contact refinement): what it takes as constant over the
+        // wall's polygons is least so here.
         ("floor", DVec3::new(1.9, 0.0, 2.0), DVec3::Y, 0.45),
         ("floor", DVec3::new(-1.85, 0.0, 2.2), DVec3::Y, 0.45),
         ("back_wall", DVec3::new(0.3, 1.0, lo.z as f64 + 1e-3), DVec3::Z, 0.02),
-        ("ceiling", DVec3::new(0.3, hi.y as f64 - 1e-3, 0.5), -DVec3::Y, 0.03),
+        // 1.044 (0.989 without contact refinement: the walls' pieces along the ceiling are
+        // halved, and what was a cancellation is less of one).
+        ("ceiling", DVec3::new(0.3, hi.y as f64 - 1e-3, 0.5), -DVec3::Y, 0.06),
     ];
     let sum = |v: DVec3| v.x + v.y + v.z;
     eprintln!("| point | quadrature | refined (`exact`) / quadrature | paper's (`ltc` form) / quadrature |");
@@ -115,4 +118,46 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
             assert!(paper < 0.7, "{name} {x}: the paper's chain {paper} of the quadrature");
         }
     }
+}
+
+#[test]
+fn contact_refinement_gives_a_box_on_the_floor_its_light() {
+    // The white box's front face 13 cm above the glossy floor. Without contact refinement, the
+    // floor triangles it sees have their centroid in the box's shadow or under it: the chain
+    // carried a fifth of the light with the centroid's shadow (0.21), 0.41 with the triangle's
+    // mean shadow; halved once near other surfaces, 0.89.
+    let mut scene = sgltc::scene::default_scene::load().unwrap();
+    assert_eq!(scene.contact_levels, 1, "the default scene refines once");
+    let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
+    let m = {
+        let mesh = scene.meshes.iter().find(|m| m.name == "box").unwrap();
+        scene.materials[mesh.material].clone()
+    };
+    let (x, n) = (DVec3::new(-0.745, 0.127, 0.051), DVec3::new(0.42261797, 0.0, 0.90630794));
+    let r = Receiver {
+        x,
+        n,
+        o: (scene.camera.eye.as_dvec3() - x).normalize(),
+        albedo: m.albedo.as_dvec3(),
+        f0: m.f0.as_dvec3(),
+        alpha: m.roughness as f64,
+        alpha_t: m.roughness as f64,
+        tangent: DVec3::ZERO,
+    };
+    let sum = |v: DVec3| v.x + v.y + v.z;
+    let truth = sum(quadrature(&scene, &r, 12));
+    let mut ratios = Vec::new();
+    for levels in [0, 1] {
+        scene.contact_levels = levels;
+        let set = reflectors(&scene);
+        let chain = indirect(&r, &set, &all(&scene), scene.lights.len(), Method::Exact, &table, &asg).0;
+        ratios.push(sum(chain) / truth);
+        eprintln!(
+            "contact levels {levels}: {} reflectors, chain / quadrature {:.3}",
+            set.triangles.len(),
+            ratios[levels as usize]
+        );
+    }
+    assert!(ratios[0] < 0.5, "uniform subdivision: {}", ratios[0]);
+    assert!((ratios[1] - 1.0).abs() < 0.15, "contact refinement: {}", ratios[1]);
 }

@@ -35,13 +35,22 @@ fn bench_writes_consistent_figures() {
     let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     let all_rows = doc["rows"].as_array().unwrap();
     let (rows, half): (Vec<_>, Vec<_>) = all_rows.iter().cloned().partition(|r| r["indirect_scale"] == 1.0);
-    // default, cornell-glossy, synthetic-64, synthetic-256; ltc, taylor, exact; uncut and cut.
-    assert_eq!(rows.len(), 4 * 3 * 2, "{rows:#?}");
-    // Half resolution on the two real scenes (at 32x24, as asked by --half-size), cut and uncut.
-    assert_eq!(half.len(), 2 * 3 * 2, "{half:#?}");
+    // default and cornell-glossy, each also without contact refinement (`-uniform`),
+    // synthetic-64, synthetic-256; ltc, taylor, exact; uncut and cut.
+    assert_eq!(rows.len(), 6 * 3 * 2, "{rows:#?}");
+    assert!(stdout.contains("contact refinement (scene::refine) against uniform subdivision"), "{stdout}");
+    let triangles = |scene: &str| {
+        rows.iter().find(|r| r["scene"] == scene).and_then(|r| r["reflector_triangles"].as_u64()).unwrap()
+    };
+    for scene in ["default", "cornell-glossy"] {
+        let (uniform, refined) = (triangles(&format!("{scene}-uniform")), triangles(scene));
+        assert!(refined > uniform, "{scene}: contact refinement adds pieces ({uniform} -> {refined})");
+    }
+    // Half resolution on the four real scenes (at 32x24, as asked by --half-size), cut and uncut.
+    assert_eq!(half.len(), 4 * 3 * 2, "{half:#?}");
     for h in &half {
         assert_eq!(h["indirect_scale"], 0.5);
-        assert!(h["scene"] == "default" || h["scene"] == "cornell-glossy", "{h}");
+        assert!(!h["scene"].as_str().unwrap().starts_with("synthetic"), "{h}");
         let full = rows
             .iter()
             .find(|r| r["scene"] == h["scene"] && r["mode"] == h["mode"] && r["culled"] == h["culled"])

@@ -99,14 +99,20 @@ fn scene_json() -> impl Strategy<Value = String> {
             proptest::collection::vec(light, 0..6).prop_map(|l| format!(r#""lights": [{}]"#, l.join(", "))),
         ),
         prop::option::weighted(0.3, number().prop_map(|e| format!(r#""reflector_edge": {e}"#))),
+        // Contact levels: the accepted ones small (each level may multiply a piece by four).
+        prop::option::weighted(
+            0.2,
+            prop::sample::select(vec!["0", "2", "-1", "1.5", "9", "1e9", "4294967296", r#""x""#, "null"])
+                .prop_map(|k| format!(r#""contact_levels": {k}"#)),
+        ),
         prop::option::weighted(
             0.2,
             prop_oneof![Just(r#""reflectors": ["wall"]"#), Just(r#""reflectors": ["nothing"]"#), Just(r#""extra": 1"#)],
         ),
     );
-    parts.prop_map(|(c, l, e, r)| {
+    parts.prop_map(|(c, l, e, k, r)| {
         let mut fields = vec![r#""obj": "room.obj""#.to_string()];
-        fields.extend([c, l, e, r.map(str::to_string)].into_iter().flatten());
+        fields.extend([c, l, e, k, r.map(str::to_string)].into_iter().flatten());
         format!("{{{}}}", fields.join(", "))
     })
 }

@@ -114,6 +114,7 @@ fn glossy_speck_and_dim_sheet() -> Scene {
         camera: Camera { eye: v(0.0, 0.5, 1.5), target: Vec3::ZERO, up: Vec3::Y, fov_y: 40.0 },
         lights: vec![PointLight { position: v(0.0, 0.6, 0.0), color: Vec3::ONE, intensity: 4.0 }],
         reflector_edge: 10.0,
+        contact_levels: 0,
     }
 }
 

@@ -54,6 +54,7 @@ fn scene(side: f32, height: f32, emission: f32, point: Option<f32>) -> Scene {
             .map(|i| vec![PointLight { position: v(0.0, height, 0.0), color: Vec3::ONE, intensity: i }])
             .unwrap_or_default(),
         reflector_edge: 1.0,
+        contact_levels: 0,
     }
 }
 

@@ -48,15 +48,19 @@ fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
     assert!(truth_to_chain >= 1.5 * to_chain, "{name}: the true reference is as close ({truth_to_chain})");
 }
 
+// The scenes without contact refinement: the switches do not depend on how the reflectors are
+// cut, and the reference's BRDF samples test every reflector, so three times as many triangles
+// would take three times as long.
 #[test]
 fn with_every_approximation_the_reference_converges_to_the_chain() {
-    converges_to_the_chain("default", default_scene::load().unwrap());
+    let scene = default_scene::load().unwrap();
+    converges_to_the_chain("default", sgltc::scene::Scene { contact_levels: 0, ..scene });
 }
 
 #[test]
 fn with_every_approximation_the_reference_converges_to_the_chain_under_an_emitter() {
     let scene = sgltc::scene::file::load(std::path::Path::new("assets/cornell/glossy.json")).unwrap();
-    converges_to_the_chain("cornell-glossy", scene);
+    converges_to_the_chain("cornell-glossy", sgltc::scene::Scene { contact_levels: 0, ..scene });
 }
 
 #[test]

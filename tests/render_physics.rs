@@ -67,3 +67,21 @@ fn farther_receivers_get_less_and_reflectors_facing_away_give_nothing() {
         assert!(c.iter().all(|p| p.iter().all(|&v| v == 0.0)), "{}: a reflector facing away lights the tile", m.name());
     }
 }
+
+#[test]
+fn contact_levels_refine_the_wall_near_the_tile_and_refuse_too_many() {
+    // The tile lies 0.1 from the wall's foot: the wall's pieces along it are halved.
+    let gpu = common::gpu();
+    let mut r = common::renderer(&gpu, common::wall_and_tile(0.1, false), W, H);
+    let count = |r: &sgltc::render::Renderer| sgltc::render::gpu_scene::reflectors(r.scene()).triangles.len();
+    let uniform = count(&r);
+    r.set_contact_levels(2).unwrap();
+    let refined = count(&r);
+    assert!(refined > uniform && refined < 16 * uniform, "{uniform} -> {refined}");
+    assert_eq!(r.scene().reflector_pieces() as usize, refined, "the budget check counts what is uploaded");
+    let err = r.set_contact_levels(99).unwrap_err().to_string();
+    assert!(err.contains("contact levels must be at most 8, got 99"), "{err}");
+    assert_eq!(r.scene().contact_levels, 2, "a refused change keeps the last subdivision");
+    let rgb = common::hdr(&mut r, Mode::Exact, Output::Indirect, 1);
+    assert!(rgb.iter().flatten().all(|v| v.is_finite()) && rgb.iter().flatten().any(|&v| v > 0.0));
+}

@@ -7,6 +7,7 @@
 // #import sg_integrals
 // #import ggx_ltc
 // #import polygon_light
+// #import refined
 // #import broad
 // #import asg
 // #import asg_integrals
@@ -182,15 +183,6 @@ fn ir_spec_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
     return ir_sg_integral(sg_product(inc.sg, r.spec_lobe), q);
 }
 
-// The receiver's GGX · cos along unit w (its frame) beyond what its SG lobe gives, where that
-// is positive (the tails). w is lifted 1e-3 off the horizon, where clipped vertices lie: GGX·cos
-// does not vanish there (G1 is clamped), and a vertex on either side of it must agree.
-fn ir_rest(r: Receiver, w: vec3f) -> vec3f {
-    let l = normalize(vec3f(w.xy, max(w.z, 0.0) + 1e-3));
-    let g = brdf_spec_eval_cos(vec3f(0.0, 0.0, 1.0), l, r.o_local, r.f0, r.alpha);
-    return max(g - r.spec_h * sg_eval(r.spec_lobe, l), vec3f(0.0));
-}
-
 // What a cluster's representative (src/render/hierarchy.rs) sends toward x, as factors on its
 // record (cluster.wgsl) over its own area. Its diffuse part is its triangles' mean radiance:
 // the triangles of total area A show x the area f(w) = Σ A_t max(n_t·w, 0) = ½(Σ A_t |n_t·w|
@@ -287,30 +279,21 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     }
     // What varies slowly over T is taken at the mean direction of q: the receiver's coupled
     // diffuse term, and (REFINED) what its GGX is beyond its SG lobe.
-    let mean = polygon_mean_direction(&q);
-    let cos_c = max(mean.z, 0.0);
-    let albedo = brdf_coupled_albedo(r.albedo_out, r.f0, r.diffuse_alpha, cos_c);
+    // q's unit directions, normalised once for its mean, its solid angle and the rest.
     var unit = q;
     for (var k = 0u; k < unit.n; k++) {
         unit.v[k] = normalize(unit.v[k]);
     }
-    // The refined form's weight: 1 up to REFINED_FULL_SOLID_ANGLE, 0 from REFINED_MAX_SOLID_ANGLE,
-    // linear between (a switch would draw seams where a triangle crosses it).
+    let mean = polygon_mean_direction(&unit);
+    let cos_c = max(mean.z, 0.0);
+    let albedo = brdf_coupled_albedo(r.albedo_out, r.f0, r.diffuse_alpha, cos_c);
     var refined = 0.0;
     if (REFINED && !(ANISOTROPIC && r.aniso)) {
-        let omega = abs(broad_solid_angle(&unit));
-        refined = clamp((REFINED_MAX_SOLID_ANGLE - omega) / (REFINED_MAX_SOLID_ANGLE - REFINED_FULL_SOLID_ANGLE), 0.0, 1.0);
+        refined = refined_weight(abs(broad_solid_angle(&unit)));
     }
     var rest = vec3f(0.0);
     if (refined > 0.0 && r.glossy) {
-        // GGX's tails beyond the SG, where they are smooth: their mean over q's mean direction
-        // (weight 2) and its vertices (one each; q can be large beside the receiver); near the
-        // lobe's core, where the SG is the larger and neither is smooth, nothing.
-        rest = 2.0 * ir_rest(r, mean);
-        for (var k = 0u; k < q.n; k++) {
-            rest += ir_rest(r, normalize(q.v[k]));
-        }
-        rest /= f32(q.n + 2u);
+        rest = refined_rest(&unit, mean, r.o_local, r.f0, r.alpha, r.spec_h, r.spec_lobe);
     }
     var c = vec3f(0.0);
     if (refined > 0.0) {

@@ -7,7 +7,7 @@
 // #import material
 //
 // Outgoing radiance of each reflector triangle (docs/method.md §2): irradiance at its
-// centroid from each light (with its shadow), giving a diffuse part (as a Lambert surface of
+// centroid from each light (with its shadow's mean over the triangle), giving a diffuse part (as a Lambert surface of
 // the coupled diffuse term's exitance sends it; diffuse.w its peak) and, per light, the
 // GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis;
 // an anisotropic reflector's lobe is the anisotropic GGX as an ASG (asg.wgsl) warped through
@@ -74,13 +74,13 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         let l = d * inverseSqrt(dist2);
         let n_l = dot(n, l);
         if (lights[i].area.x != 0u) {
-            out = area_light_radiance(out, i, m, n, c, l, n_l);
+            out = area_light_radiance(out, i, m, tri, c, l, n_l);
             continue;
         }
         if (n_l <= 0.0) {
             continue;
         }
-        let vis = shadow_visibility(i, lp, c, n, frame.shadow_bias);
+        let vis = shadow_visibility_triangle(i, lp, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, n, frame.shadow_bias);
         let e = vis * lights[i].intensity.rgb / dist2; // irradiance / cos
         out.diffuse += vec4f(diffuse_in(m, n, n_l) * e * n_l, 0.0);
         // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
@@ -105,9 +105,10 @@ fn diffuse_in(m: Material, n: vec3f, cos_i: f32) -> vec3f {
 // widened by the light's own extent: its radiance arrives over a solid angle Ω, taken as an
 // SG of sharpness 2π/Ω (the SG of that effective solid angle) convolved with the lobe, whose
 // sharpness then becomes λλ'/(λ + λ'), its integral kept (docs/method.md §2.1).
-fn area_light_radiance(acc: ReflectorRadiance, i: u32, m: Material, n: vec3f, c: vec3f, l: vec3f, n_l: f32) -> ReflectorRadiance {
+fn area_light_radiance(acc: ReflectorRadiance, i: u32, m: Material, tri: Reflector, c: vec3f, l: vec3f, n_l: f32) -> ReflectorRadiance {
     var out = acc;
-    let vis = shadow_visibility(i, lights[i].position.xyz, c, n, frame.shadow_bias);
+    let n = tri.normal_area.xyz;
+    let vis = shadow_visibility_triangle(i, lights[i].position.xyz, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, n, frame.shadow_bias);
     let a = emitter_irradiance(i, c, n);
     let irradiance = vis * a.rgb;
     // (1 − E) at the direction to the light's centroid, for all of it.

@@ -5,6 +5,7 @@
 // #import frame
 // #import ggx_table
 // #import polygon_light
+// #import refined
 // #import material
 // #import broad
 //
@@ -136,12 +137,14 @@ fn ref_diffuse(m: Material, nt: vec3f, cos_i: f32, v: vec3f) -> vec3f {
 
 // Radiance leaving reflector point y (normal nt, material m) toward direction -w:
 // its direct lighting through its true BRDF (or the chain's lobe, see ref_glossy).
-fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> RefReflected {
+// With `whole` (REF_APPROX_CONSTANT: y is the centroid of reflector triangle t) each light's
+// shadow is the triangle's mean, as the radiance pass takes it.
+fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, t: u32, whole: bool, seed: ptr<function, u32>) -> RefReflected {
     var out = RefReflected(vec3f(0.0), vec3f(0.0));
     for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
         if (lights[i].area.x != 0u) {
-            let a = ref_area_light(i, y, nt, w, m, seed);
+            let a = ref_area_light(i, y, nt, w, m, ref_visibility(i, y, nt, t, whole), seed);
             out.diffuse += a.diffuse;
             out.glossy += a.glossy;
             continue;
@@ -153,7 +156,7 @@ fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function,
         if (n_l <= 0.0) {
             continue;
         }
-        let vis = shadow_visibility(i, lp, y, nt, frame.shadow_bias);
+        let vis = ref_visibility(i, y, nt, t, whole);
         let e = vis * lights[i].intensity.rgb / dl2;
         out.diffuse += e * ref_diffuse(m, nt, n_l, -w) * (n_l / PI);
         out.glossy += ref_glossy(nt, l, -w, m, e, 0.0);
@@ -161,11 +164,21 @@ fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function,
     return out;
 }
 
+// Light i's shadow at reflector point y, or with `whole` reflector triangle t's mean.
+fn ref_visibility(i: u32, y: vec3f, nt: vec3f, t: u32, whole: bool) -> f32 {
+    let lp = lights[i].position.xyz;
+    if (whole) {
+        let tri = reflectors[t];
+        return shadow_visibility_triangle(i, lp, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, nt, frame.shadow_bias);
+    }
+    return shadow_visibility(i, lp, y, nt, frame.shadow_bias);
+}
+
 // One sample of what area light i sends from y toward -w: a point on the light, its triangle
 // chosen by area, then uniform on it; shadowed like the SG chain (the cube map drawn from the
 // light's centroid). With REF_APPROX_REFLECTOR_SG the glossy part is the chain's widened lobe
 // toward the light's centroid instead (the diffuse part stays the sample's: same mean).
-fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<function, u32>) -> RefReflected {
+fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, vis: f32, seed: ptr<function, u32>) -> RefReflected {
     let light = lights[i];
     var total = 0.0;
     for (var t = light.area.y; t < light.area.y + light.area.z; t++) {
@@ -186,7 +199,6 @@ fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, seed: ptr<
         }
     }
     var out = RefReflected(vec3f(0.0), vec3f(0.0));
-    let vis = shadow_visibility(i, light.position.xyz, y, nt, frame.shadow_bias);
     if (vis <= 0.0) {
         return out;
     }
@@ -226,13 +238,6 @@ struct RefRefined {
 }
 
 
-// ir_rest of interreflection.wgsl: w lifted 1e-3 off the horizon as there.
-fn ref_rest(w: vec3f, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
-    let l = normalize(vec3f(w.xy, max(w.z, 0.0) + 1e-3));
-    let g = brdf_spec_eval_cos(vec3f(0.0, 0.0, 1.0), l, o_local, f0, alpha);
-    return max(g - spec_h * sg_eval(lobe, l), vec3f(0.0));
-}
-
 fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> RefRefined {
     var out = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
     let tri = reflectors[t];
@@ -244,9 +249,8 @@ fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, a
     for (var k = 0u; k < unit.n; k++) {
         unit.v[k] = normalize(unit.v[k]);
     }
-    let mean = polygon_mean_direction(&q);
-    let omega = abs(broad_solid_angle(&unit));
-    out.weight = clamp((REFINED_MAX_SOLID_ANGLE - omega) / (REFINED_MAX_SOLID_ANGLE - REFINED_FULL_SOLID_ANGLE), 0.0, 1.0);
+    let mean = polygon_mean_direction(&unit);
+    out.weight = refined_weight(abs(broad_solid_angle(&unit)));
     out.cos_c = max(mean.z, 0.0);
     let o_local = frame_to_local(o, n);
     let n_o = max(o_local.z, 1e-4);
@@ -256,11 +260,7 @@ fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, a
         let lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
         let h = normalize(lobe.axis + o_local);
         let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(max(lobe.axis.z, 1e-4), n_o, alpha) / (4.0 * n_o));
-        var rest = 2.0 * ref_rest(mean, o_local, f0, alpha, spec_h, lobe);
-        for (var k = 0u; k < q.n; k++) {
-            rest += ref_rest(unit.v[k], o_local, f0, alpha, spec_h, lobe);
-        }
-        out.rest = rest / f32(q.n + 2u);
+        out.rest = refined_rest(&unit, mean, o_local, f0, alpha, spec_h, lobe);
     }
     return out;
 }
@@ -345,7 +345,7 @@ fn ref_receiver_paper(n: vec3f, w: vec3f, o: vec3f, kd: vec3f, f0: vec3f, alpha:
 
 // Reflector triangles up to which the reference also samples the receiver's BRDF (each such
 // sample tests every triangle); beyond, it samples points on the reflectors alone.
-const REF_MIS_MAX_REFLECTORS: u32 = 1024u;
+const REF_MIS_MAX_REFLECTORS: u32 = 2048u;
 
 // The integrand in solid angle: what reflector triangle t sends to x along -w from its point
 // y, through the receiver's BRDF · cos.
@@ -355,7 +355,7 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     if (ref_approx(REF_APPROX_CONSTANT)) {
         at = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
     }
-    let r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], seed);
+    let r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), seed);
     if (frame.reference_approx == 0u) {
         return (r.diffuse + r.glossy) * brdf_eval_cos_aniso(brdf_tangent_frame(n, aniso.xyz), w, o, albedo, f0, aniso.w, alpha);
     }

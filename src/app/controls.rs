@@ -28,6 +28,8 @@ pub struct Controls {
     pub reflector_material: Vec<bool>,
     /// Largest reflector edge after subdivision (scene units); a change subdivides anew.
     pub reflector_edge: f32,
+    /// Times a reflector piece near another surface is halved again; a change subdivides anew.
+    pub contact_levels: u32,
     /// Image width in pixels.
     pub width: u32,
     /// Image height in pixels.
@@ -66,6 +68,7 @@ impl Controls {
             materials: Vec::new(),
             reflector_material: Vec::new(),
             reflector_edge: 1.0,
+            contact_levels: 0,
             width: options.width,
             height: options.height,
             orbit: Orbit::from_camera(&scene.camera),
@@ -88,6 +91,7 @@ impl Controls {
         self.reflector_material =
             (0..scene.materials.len()).map(|i| scene.meshes.iter().any(|m| m.reflector && m.material == i)).collect();
         self.reflector_edge = scene.reflector_edge;
+        self.contact_levels = scene.contact_levels;
         self.orbit = Orbit::from_camera(&scene.camera);
     }
 

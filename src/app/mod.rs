@@ -558,5 +558,6 @@ fn empty_scene() -> crate::scene::Scene {
         camera: crate::scene::Camera { eye: glam::Vec3::Z, target: glam::Vec3::ZERO, up: glam::Vec3::Y, fov_y: 45.0 },
         lights: Vec::new(),
         reflector_edge: 1.0,
+        contact_levels: 0,
     }
 }

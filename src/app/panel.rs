@@ -231,6 +231,8 @@ impl ViewerApp {
                     .logarithmic(true)
                     .text("reflector edge"),
             );
+            ui.add(egui::Slider::new(&mut c.contact_levels, 0..=4).text("contact levels"))
+                .on_hover_text("Times a reflector piece near another surface is halved again");
             for (i, m) in c.materials.iter_mut().enumerate() {
                 let role = if c.reflector_material.get(i).copied().unwrap_or(false) { "reflector" } else { "receiver" };
                 ui.push_id(i, |ui| {

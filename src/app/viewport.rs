@@ -186,6 +186,7 @@ impl Viewport {
         c.lights = s.lights.clone();
         c.materials = s.materials.clone();
         c.reflector_edge = s.reflector_edge;
+        c.contact_levels = s.contact_levels;
         (c.width, c.height) = self.size();
     }
 
@@ -233,6 +234,7 @@ impl Viewport {
             || c.lights != s.lights
             || c.materials != s.materials
             || c.reflector_edge != s.reflector_edge
+            || c.contact_levels != s.contact_levels
             || c.orbit.camera() != s.camera
     }
 
@@ -254,6 +256,10 @@ impl Viewport {
         }
         if c.reflector_edge != self.renderer.scene().reflector_edge {
             self.renderer.set_reflector_edge(c.reflector_edge)?;
+            self.generation += 1;
+        }
+        if c.contact_levels != self.renderer.scene().contact_levels {
+            self.renderer.set_contact_levels(c.contact_levels)?;
             self.generation += 1;
         }
         let camera = c.orbit.camera();

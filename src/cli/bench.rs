@@ -102,15 +102,23 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     // less than `half_min`: its error is that of pixels twice as large, and grows as they
     // coarsen. Smaller images measure it apart, at `half_min`.
     let big_enough = w * h >= half_min.0 * half_min.1;
-    let apart = if big_enough { 0 } else { 2 };
+    let apart = if big_enough { 0 } else { 4 };
     let bar =
-        Progress::new((sizes.len() * (counts.len() + 2 + apart) * modes.len()) as u64, "scene × mode measurements");
+        Progress::new((sizes.len() * (counts.len() + 4 + apart) * modes.len()) as u64, "scene × mode measurements");
     for &(w, h) in &sizes {
         let cornell = super::render::load_scene(Some(Path::new("assets/cornell/glossy.json"))).or_else(|_| {
             super::render::load_scene(Some(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/cornell/glossy.json")))
         })?;
-        let mut scenes: Vec<(String, Scene)> =
-            vec![("default".into(), default_scene::load().map_err(fail)?), ("cornell-glossy".into(), cornell)];
+        let default = default_scene::load().map_err(fail)?;
+        // Each real scene also without contact refinement (`scene::refine`), the baseline of
+        // what it costs.
+        let uniform = |s: &Scene| Scene { contact_levels: 0, ..s.clone() };
+        let mut scenes: Vec<(String, Scene)> = vec![
+            ("default-uniform".into(), uniform(&default)),
+            ("default".into(), default),
+            ("cornell-glossy-uniform".into(), uniform(&cornell)),
+            ("cornell-glossy".into(), cornell),
+        ];
         for &n in &counts {
             scenes.push((format!("synthetic-{n}"), synthetic::panel_field(n, 7)));
         }
@@ -362,6 +370,26 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
                 h.ms,
                 f.map_or(f64::NAN, |f| f.ms / h.ms),
                 h.error.unwrap_or(f64::NAN)
+            ));
+        }
+    }
+    out(String::new());
+    out("contact refinement (scene::refine) against uniform subdivision, same run:".into());
+    for r in rows.iter().filter(|r| r.scale == IndirectScale::Full && r.scene.ends_with("-uniform")) {
+        let name = r.scene.trim_end_matches("-uniform");
+        let refined = rows.iter().find(|o| {
+            o.scene == name && o.mode == r.mode && o.culled == r.culled && o.size == r.size && o.scale == r.scale
+        });
+        if let Some(o) = refined {
+            out(format!(
+                "  {name:<16} {:<7} {:<5} {:>6} -> {:>6} triangles, {:>9.1} -> {:>9.1} ms ({:.2}x)",
+                r.mode.name(),
+                if r.culled { "cut" } else { "uncut" },
+                r.triangles,
+                o.triangles,
+                r.ms,
+                o.ms,
+                o.ms / r.ms
             ));
         }
     }

@@ -41,6 +41,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("direct", include_str!("../../wgsl/direct.wgsl")),
     ("surface", include_str!("../../wgsl/surface.wgsl")),
     ("polygon_light", include_str!("../../wgsl/polygon_light.wgsl")),
+    ("refined", include_str!("../../wgsl/refined.wgsl")),
     ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
     ("upsample", include_str!("../../wgsl/upsample.wgsl")),
     ("cluster", include_str!("../../wgsl/cluster.wgsl")),

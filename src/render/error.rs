@@ -49,6 +49,14 @@ pub enum RenderError {
     /// A reflector subdivision edge that is not a positive length.
     #[error("reflector edge must be positive, got {0}")]
     ReflectorEdge(f32),
+    /// More contact-refinement levels than a scene may ask for.
+    #[error("contact levels must be at most {max}, got {got}")]
+    ContactLevels {
+        /// Asked.
+        got: u32,
+        /// The most allowed (`scene::file::MAX_CONTACT_LEVELS`).
+        max: u32,
+    },
     /// A pixel outside the image.
     #[error("pixel ({x}, {y}) is outside the {width}x{height} image")]
     Pixel {

@@ -100,13 +100,15 @@ impl FrameUniform {
 }
 
 /// Reflector triangles up to which the reference also samples the receiver's BRDF, testing
-/// every triangle per sample (`REF_MIS_MAX_REFLECTORS` in `wgsl/reference.wgsl`).
-pub const REF_MIS_MAX_REFLECTORS: u32 = 1024;
+/// every triangle per sample (`REF_MIS_MAX_REFLECTORS` in `wgsl/reference.wgsl`): enough for
+/// the default scene and the glossy Cornell box after contact refinement (1345 and 1680), which
+/// without it show the fireflies of sampling the reflectors alone.
+pub const REF_MIS_MAX_REFLECTORS: u32 = 2048;
 
 /// Reference samples one pass adds per pixel: as many as asked for, but with multiple importance
 /// sampling (at most [`REF_MIS_MAX_REFLECTORS`] reflectors) no more than keep one
 /// invocation's loop iterations (a loop over the reflectors per sample) near 6000: lavapipe
-/// silently ends long loops early, and on the default scene (418 reflectors) 32 samples a
+/// silently ends long loops early, and on the default scene when it had 418 reflectors 32 samples a
 /// pass (about 14000 iterations) lost 40% of the light while 16 (about 7000) lost none
 /// (`tests/render_error_budget.rs` checks the mean).
 pub fn reference_samples_per_pass(settings: &Settings, reflector_count: u32) -> u32 {

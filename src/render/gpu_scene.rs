@@ -4,7 +4,7 @@
 
 use super::hierarchy::Hierarchy;
 use super::RenderError;
-use crate::scene::{subdivide::subdivide, texture::Texture, Material, PointLight, Scene};
+use crate::scene::{refine, texture::Texture, Material, PointLight, Scene, MAX_REFLECTORS};
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
@@ -232,12 +232,15 @@ fn uv_at(tri: [Vec3; 3], uv: [glam::Vec2; 3], p: Vec3) -> glam::Vec2 {
     (ua + (ub - ua) * v + (uc - ua) * w).as_vec2()
 }
 
-/// Reflector triangles of the scene, subdivided to `scene.reflector_edge`; the face normal
+/// Reflector triangles of the scene, subdivided to `scene.reflector_edge` and refined near other
+/// surfaces (`scene::refine`); the face normal
 /// is oriented like the mesh's vertex normals. A triangle of a textured material gets a
 /// material of its own: the mean of albedo, F0 and α over it; so does one of an anisotropic
 /// mesh with tangents, with their sum over the face as its direction.
 pub fn reflectors(scene: &Scene) -> Reflectors {
     let mut out = Reflectors { triangles: Vec::new(), materials: scene.materials.clone() };
+    let surfaces = refine::scene_surfaces(scene);
+    let mut pieces = Vec::new();
     for mesh in scene.meshes.iter().filter(|m| m.reflector) {
         let base = &scene.materials[mesh.material];
         let maps = base.maps.as_ref().filter(|m| m.is_textured());
@@ -256,7 +259,10 @@ pub fn reflectors(scene: &Scene) -> Reflectors {
                     t
                 }
             });
-            for piece in subdivide(p[0], p[1], p[2], scene.reflector_edge) {
+            pieces.clear();
+            let budget = (MAX_REFLECTORS as usize).saturating_sub(out.triangles.len());
+            refine::pieces(scene, p, surfaces.as_ref(), budget, &mut pieces);
+            for piece in &pieces {
                 let (a, b, c) = if flip { (piece[0], piece[2], piece[1]) } else { (piece[0], piece[1], piece[2]) };
                 let cross = (b - a).cross(c - a);
                 let area = 0.5 * cross.length();

@@ -182,7 +182,24 @@ impl Renderer {
         if !(edge.is_finite() && edge > 0.0) {
             return Err(RenderError::ReflectorEdge(edge));
         }
-        let previous = std::mem::replace(&mut self.res.scene.reflector_edge, edge);
+        self.set_subdivision(edge, self.res.scene.contact_levels)
+    }
+
+    /// Refines the reflectors near other surfaces `levels` times instead (`scene::refine`),
+    /// refusing what [`Renderer::set_reflector_edge`] refuses.
+    pub fn set_contact_levels(&mut self, levels: u32) -> Result<(), RenderError> {
+        let max = crate::scene::file::MAX_CONTACT_LEVELS;
+        if levels > max {
+            return Err(RenderError::ContactLevels { got: levels, max });
+        }
+        self.set_subdivision(self.res.scene.reflector_edge, levels)
+    }
+
+    /// Subdivides the reflectors anew, keeping the old subdivision if the new one does not fit.
+    fn set_subdivision(&mut self, edge: f32, levels: u32) -> Result<(), RenderError> {
+        let scene = &mut self.res.scene;
+        let previous = (scene.reflector_edge, scene.contact_levels);
+        (scene.reflector_edge, scene.contact_levels) = (edge, levels);
         let (w, h) = self.size();
         let fits = self
             .res
@@ -191,7 +208,7 @@ impl Renderer {
             .map_err(RenderError::from)
             .and_then(|_| budget::check(&self.res.device.limits(), w, h, self.res.scene.reflector_pieces() as u64));
         if let Err(e) = fits {
-            self.res.scene.reflector_edge = previous;
+            (self.res.scene.reflector_edge, self.res.scene.contact_levels) = previous;
             return Err(e);
         }
         self.checked(|r| r.res.set_reflectors())?;

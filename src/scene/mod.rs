@@ -11,6 +11,7 @@ pub mod default_scene;
 pub mod file;
 pub mod gltf;
 pub mod obj;
+pub mod refine;
 pub mod subdivide;
 pub mod synthetic;
 pub mod texture;
@@ -173,6 +174,8 @@ pub struct Scene {
     pub lights: Vec<PointLight>,
     /// Reflector triangles are split until no edge is longer than this (scene units).
     pub reflector_edge: f32,
+    /// How many times a reflector piece near another surface is split again ([`refine`]).
+    pub contact_levels: u32,
 }
 
 /// Why a scene could not be loaded; every message names the file and the problem.
@@ -239,7 +242,9 @@ pub const MAX_REFLECTORS: u64 = 1 << 19;
 pub const MAX_LIGHT_SCALE: f32 = 1e20;
 
 impl Scene {
-    /// Reflector triangles after subdivision to `reflector_edge`, counted without subdividing.
+    /// Reflector triangles after subdivision to `reflector_edge`, counted without subdividing,
+    /// and, when that count fits [`MAX_REFLECTORS`], after contact refinement (counted by
+    /// refining, as the renderer does, within the same budget).
     pub fn reflector_pieces(&self) -> f64 {
         let mut total = 0.0;
         for mesh in self.meshes.iter().filter(|m| m.reflector) {
@@ -248,7 +253,20 @@ impl Scene {
                 total += subdivide::pieces_per_side(p[0], p[1], p[2], self.reflector_edge).powi(2);
             }
         }
-        total
+        let Some(surfaces) = refine::scene_surfaces(self).filter(|_| total <= MAX_REFLECTORS as f64) else {
+            return total;
+        };
+        let mut pieces = Vec::new();
+        let mut count = 0usize;
+        for mesh in self.meshes.iter().filter(|m| m.reflector) {
+            for t in mesh.indices.chunks_exact(3) {
+                let p = [0, 1, 2].map(|k| mesh.positions.get(t[k] as usize).copied().unwrap_or(Vec3::ZERO));
+                pieces.clear();
+                refine::pieces(self, p, Some(&surfaces), (MAX_REFLECTORS as usize).saturating_sub(count), &mut pieces);
+                count += pieces.len();
+            }
+        }
+        count as f64
     }
 
     /// The meshes whose material emits, as area lights (after the point lights in the

@@ -123,6 +123,7 @@ pub fn panel_field(n_triangles: u32, seed: u64) -> Scene {
         lights: vec![PointLight { position: v(0.0, 2.5, 0.0), color: Vec3::ONE, intensity: 12.0 }],
         // Panels stay whole: the triangle count is exactly 2 × panels.
         reflector_edge: 100.0,
+        contact_levels: 0,
     }
 }
 

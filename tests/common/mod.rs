@@ -100,6 +100,7 @@ pub fn wall_and_tile(distance: f32, facing_away: bool) -> Scene {
         camera: Camera { eye: centre + v(0.0, 1.2, 0.9), target: centre, up: Vec3::Y, fov_y: 30.0 },
         lights: vec![PointLight { position: v(0.0, 1.6, 1.6), color: Vec3::ONE, intensity: 6.0 }],
         reflector_edge: 0.25,
+        contact_levels: 0,
     }
 }
 

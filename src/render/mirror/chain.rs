@@ -40,7 +40,7 @@ pub struct Receiver {
 
 /// Polygons up to the first solid angle (sr) take the refined receiver, from the second on the
 /// paper's form, blended linearly between (`REFINED_FULL_SOLID_ANGLE`, `REFINED_MAX_SOLID_ANGLE`
-/// in `wgsl/interreflection.wgsl`): what the refined form takes as constant over a polygon is
+/// in `wgsl/polygon_light.wgsl`, applied by `refined_weight` in `wgsl/refined.wgsl`): what the refined form takes as constant over a polygon is
 /// not, over one that fills much of the view beside the receiver, and the paper's does better.
 pub const REFINED_SOLID_ANGLES: [f64; 2] = [0.2, 0.4];
 
@@ -148,7 +148,7 @@ pub fn indirect(
         let mean = mean / mean.length().max(1e-30);
         let cos_c = mean.z.max(0.0);
         let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
-        // `ir_rest`, averaged over the mean direction (weight 2) and q's vertices.
+        // `refined_rest` (`wgsl/refined.wgsl`): the rest averaged over the mean direction (weight 2) and q's vertices.
         let rest_at =
             |w: DVec3| (spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w)).max(DVec3::ZERO);
         let rest = if weight > 0.0 && glossy {

@@ -1,5 +1,5 @@
 //! The reflector-radiance pass (`wgsl/radiance.wgsl`) in f64: per reflector triangle, the
-//! irradiance at its centroid from each point light, a diffuse part and one SG per light in
+//! irradiance at its centroid from each point light (its shadow the triangle's mean), a diffuse part and one SG per light in
 //! the outgoing direction. Visibility is an input (the GPU's comes from its shadow maps).
 
 use super::visibility::{occluded, triangles};
@@ -196,7 +196,7 @@ pub fn reflector(
     out
 }
 
-/// Every reflector's radiance, with `visibility(triangle, light)` at its centroid.
+/// Every reflector's radiance, with `visibility(triangle, light)` its shadow's mean over it.
 pub fn all_with(scene: &Scene, visibility: impl Fn(usize, usize) -> f64) -> Vec<Radiance> {
     let set = reflectors(scene);
     set.triangles
@@ -206,7 +206,21 @@ pub fn all_with(scene: &Scene, visibility: impl Fn(usize, usize) -> f64) -> Vec<
         .collect()
 }
 
-/// Every reflector's radiance, each light's visibility at the centroid by a ray cast.
+/// Where the radiance pass samples a reflector triangle's shadow, as barycentric weights
+/// (`shadow_visibility_triangle` in `wgsl/shadow.wgsl`): its centroid, and halfway from it to
+/// each corner and to each edge's midpoint.
+pub const TRIANGLE_SHADOW_POINTS: [[f64; 3]; 7] = [
+    [1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0],
+    [2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0],
+    [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+    [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
+    [5.0 / 12.0, 5.0 / 12.0, 1.0 / 6.0],
+    [1.0 / 6.0, 5.0 / 12.0, 5.0 / 12.0],
+    [5.0 / 12.0, 1.0 / 6.0, 5.0 / 12.0],
+];
+
+/// Every reflector's radiance, each light's visibility the fraction of
+/// [`TRIANGLE_SHADOW_POINTS`] a ray cast finds unblocked.
 pub fn all(scene: &Scene) -> Vec<Radiance> {
     let blockers = triangles(scene);
     let (lo, hi) = scene.bounds();
@@ -221,18 +235,16 @@ pub fn all(scene: &Scene) -> Vec<Radiance> {
         .collect();
     all_with(scene, |t, l| {
         let tri = &tris[t];
-        let c =
-            [tri.v0, tri.v1, tri.v2].iter().map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).sum::<DVec3>()
-                / 3.0;
-        if occluded(&blockers, c, sources[l], eps) {
-            0.0
-        } else {
-            1.0
-        }
+        let v = [tri.v0, tri.v1, tri.v2].map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64));
+        let lit = TRIANGLE_SHADOW_POINTS
+            .iter()
+            .filter(|w| !occluded(&blockers, v[0] * w[0] + v[1] * w[1] + v[2] * w[2], sources[l], eps))
+            .count();
+        lit as f64 / TRIANGLE_SHADOW_POINTS.len() as f64
     })
 }
 
-/// The light visibility the GPU's shadow maps gave at each reflector's centroid, recovered
+/// The light visibility the GPU's shadow maps gave over each reflector (its mean), recovered
 /// from the GPU's radiance `gpu`: per light the ratio of its lobe's amplitude to the
 /// unshadowed mirror's, or (for a reflector without a lobe) the diffuse part's ratio when
 /// there is one light. What the mirror cannot compute itself where shadow maps and ray casts
