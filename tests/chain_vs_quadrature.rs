@@ -96,9 +96,7 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
         ("floor", DVec3::new(1.9, 0.0, 2.0), DVec3::Y, 0.45),
         ("floor", DVec3::new(-1.85, 0.0, 2.2), DVec3::Y, 0.45),
         ("back_wall", DVec3::new(0.3, 1.0, lo.z as f64 + 1e-3), DVec3::Z, 0.02),
-        // 1.044 (0.989 without contact refinement: the walls' pieces along the ceiling are
-        // halved, and what was a cancellation is less of one).
-        ("ceiling", DVec3::new(0.3, hi.y as f64 - 1e-3, 0.5), -DVec3::Y, 0.06),
+        ("ceiling", DVec3::new(0.3, hi.y as f64 - 1e-3, 0.5), -DVec3::Y, 0.03),
     ];
     let sum = |v: DVec3| v.x + v.y + v.z;
     eprintln!("| point | quadrature | refined (`exact`) / quadrature | paper's (`ltc` form) / quadrature |");
