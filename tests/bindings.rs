@@ -49,11 +49,11 @@ fn a_binding_whose_type_differs_from_rust_is_an_error_naming_it() {
     let (name, problem) = binding_error(build_with(
         &gpu,
         "scene_types",
-        "    indirect_step: u32,\n}",
-        "    indirect_step: u32,\n    extra: vec4f,\n}",
+        "    reference_visibility: u32,\n}",
+        "    reference_visibility: u32,\n    extra: vec4f,\n}",
     ));
     assert_eq!(name, "frame");
-    assert!(problem.contains("needs 160 bytes") && problem.contains("144"), "{problem}");
+    assert!(problem.contains("needs 176 bytes") && problem.contains("160"), "{problem}");
 }
 
 #[test]

@@ -59,7 +59,8 @@ fn host_structs_match_wgsl_layouts() {
             indirect_source,
             reference_approx,
             reference_mis,
-            indirect_step
+            indirect_step,
+            reference_visibility
         }),
     );
     check(
@@ -68,6 +69,9 @@ fn host_structs_match_wgsl_layouts() {
         rust_layout!(GpuMaterial { albedo_roughness, f0, emission, base_metallic, maps, anisotropy }),
     );
     check(&scene, "Reflector", rust_layout!(GpuReflector { v0, v1, v2, normal_area }));
+    let reference = reflect("reference_accumulate");
+    check(&reference, "OccluderNode", rust_layout!(sgltc::render::occluders::GpuOccluderNode { lo, first, hi, count }));
+    check(&reference, "Occluder", rust_layout!(sgltc::render::occluders::GpuOccluder { v0, v1, v2 }));
     check(&scene, "Light", rust_layout!(GpuLight { position, intensity, area }));
     check(&scene, "EmitterTriangle", rust_layout!(GpuEmitterTriangle { v0, v1, v2 }));
     check(&scene, "Lobe", rust_layout!(GpuLobe { axis_sharpness, amplitude, tangent_mu }));

@@ -8,11 +8,13 @@
 // #import refined
 // #import material
 // #import broad
+// #import occlusion
 //
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
 // points y on the reflector triangles, each lit directly (with its shadow) and reflecting
-// toward x. Same visibility assumptions as the SG chain: none
-// between reflector and receiver.
+// toward x. Between reflector and receiver, the SG chain's assumption (none: reflectors light
+// receivers through anything), or with frame.reference_visibility a ray cast through the
+// scene's hierarchy for each sample (occlusion.wgsl).
 //
 // For the error budget (`sgltc error-budget`, docs/method.md §2.7) the reference can make
 // any of the SG chain's approximations, chosen by the bits of `frame.reference_approx`, each
@@ -428,20 +430,42 @@ fn ref_hit(t: u32, x: vec3f, w: vec3f) -> f32 {
     return select(-1.0, d, u >= 0.0 && v >= 0.0 && u + v <= 1.0 && d > 0.0);
 }
 
+// Rays leave and stop this far from their ends: 1e-4 of the scene's diagonal (the shadow
+// bias is 0.002 of it), so that a ray meets neither the surface it leaves nor the one it ends on.
+fn ref_ray_epsilon() -> f32 {
+    return 0.05 * frame.shadow_bias;
+}
+
+// Whether a surface stands between receiver point x and reflector point y.
+fn ref_occluded(x: vec3f, y: vec3f) -> bool {
+    let d = y - x;
+    let dist = length(d);
+    let eps = ref_ray_epsilon();
+    if (dist <= 2.0 * eps) {
+        return false;
+    }
+    return occlusion_blocked(x, d / dist, eps, dist - eps);
+}
+
 // One sample of the indirect radiance toward o at x: one direction from the reflectors (a
 // triangle chosen by area; in it a direction uniform in its solid angle, or a point uniform
 // on it when it subtends at most 0.01 sr, so no 1/d² blow-up near the receiver) and, when
-// frame.reference_mis is set and there are at most REF_MIS_MAX_REFLECTORS reflectors, one
-// from the receiver's BRDF (which
-// finds every reflector along it: none shadows another, as in the chain), combined by the
-// balance heuristic (multiple importance sampling, Veach 1997).
+// frame.reference_mis is set, one from the receiver's BRDF, combined by the balance heuristic
+// (multiple importance sampling, Veach 1997). Without visibility the BRDF strategy finds every
+// reflector along its direction (none shadows another, as in the chain), testing each, so it
+// runs for at most REF_MIS_MAX_REFLECTORS of them; with visibility a reflector sample counts
+// only when no surface stands between, and the BRDF strategy takes the first surface its ray
+// meets.
 //
 // `aniso` is the receiver's unit tangent and its roughness α_t along it (α_t = alpha:
 // isotropic); the BRDF strategy samples the isotropic VNDF of roughness √(α α_t), any density
 // being unbiased under the balance heuristic.
 fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
     let alpha = sqrt(alpha_b * aniso.w);
-    let mis = frame.reference_mis != 0u && frame.reflector_count <= REF_MIS_MAX_REFLECTORS;
+    let visibility = frame.reference_visibility != 0u;
+    // With visibility the BRDF strategy's ray finds its reflector through the hierarchy, so
+    // it needs no loop over the reflectors and no limit on their count.
+    let mis = frame.reference_mis != 0u && (visibility || frame.reflector_count <= REF_MIS_MAX_REFLECTORS);
     // Only the BRDF strategy needs these (none of it runs per sample without MIS).
     var o_local = vec3f(0.0, 0.0, 1.0);
     var p_spec = 0.0;
@@ -470,7 +494,7 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f
             y = tri.v0.xyz * (1.0 - r1) + tri.v1.xyz * (r1 * (1.0 - u2)) + tri.v2.xyz * (r1 * u2);
             w = normalize(y - x);
         }
-        if (dot(n, w) > 0.0 && dot(nt, w) < 0.0) {
+        if (dot(n, w) > 0.0 && dot(nt, w) < 0.0 && !(visibility && ref_occluded(x, y))) {
             var pdf = ref_pdf_reflector(t, x, w);
             if (mis) {
                 pdf += ref_pdf_brdf(frame_to_local(w, n), o_local, alpha, p_spec);
@@ -498,6 +522,18 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f
         return sum;
     }
     let w = normalize(frame_to_world(wl, n));
+    if (visibility) {
+        // The first surface along w, if it is a reflector piece facing x.
+        let hit = occlusion_closest(x, w, ref_ray_epsilon(), 3.0e38);
+        if (hit.reflector >= 0) {
+            let k = u32(hit.reflector);
+            if (dot(reflectors[k].normal_area.xyz, w) < 0.0) {
+                let f = ref_integrand(k, x + w * hit.t, x, n, o, w, albedo, f0, alpha_b, aniso, seed);
+                sum += f / (pdf_brdf + ref_pdf_reflector(k, x, w));
+            }
+        }
+        return sum;
+    }
     for (var k = 0u; k < frame.reflector_count; k++) {
         let d = ref_hit(k, x, w);
         if (d > 0.0) {

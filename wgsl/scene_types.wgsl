@@ -40,6 +40,24 @@ struct Reflector {
     normal_area: vec4f,
 }
 
+// A node of the ray casts' bounding-volume hierarchy (src/render/occluders.rs
+// `GpuOccluderNode`): its box and either two children (first, first + 1; count 0) or the
+// triangles first..first + count of `occluders`.
+struct OccluderNode {
+    lo: vec3f,
+    first: u32,
+    hi: vec3f,
+    count: u32,
+}
+
+// A triangle the ray casts meet (`GpuOccluder`); v0.w is the reflector piece it is, or -1 for
+// a triangle that only blocks.
+struct Occluder {
+    v0: vec4f,
+    v1: vec4f,
+    v2: vec4f,
+}
+
 // Outgoing radiance of a reflector triangle: a diffuse part, and per light one lobe in the
 // outgoing direction: an SG, L(ω_o) = amplitude · exp(λ(axis·ω_o - 1)), when tangent_mu.w is
 // 0; else an anisotropic reflector's ASG (asg.wgsl) of sharpness λ along tangent_mu.xyz and
@@ -162,4 +180,6 @@ struct Frame {
     // Image pixels per pixel the receiver passes shade, along each axis: 1, or 2 for
     // half-resolution indirect (upsample.wgsl).
     indirect_step: u32,
+    // 1 when the reference casts rays between reflector and receiver (occlusion.wgsl).
+    reference_visibility: u32,
 }

@@ -49,11 +49,14 @@ pub struct Controls {
     pub cull: Option<f32>,
     /// The interreflection's resolution.
     pub indirect_scale: IndirectScale,
+    /// The reference casts rays between reflector and receiver (the SG modes have none).
+    pub visibility: bool,
 }
 
-/// The cost reductions of a frame ([`Controls::reductions`]): the cut's ε (as bits) and the
-/// indirect scale. A frame made with others is out of date.
-pub type Reductions = (Option<u32>, IndirectScale);
+/// How a frame is made besides its mode and output ([`Controls::choices`]): the cut's ε (as
+/// bits), the indirect scale and the reference's visibility. A frame made with others is out
+/// of date.
+pub type Choices = (Option<u32>, IndirectScale, bool);
 
 impl Controls {
     /// The start state for `scene`: view settings from `options`; lights, materials and camera from the scene.
@@ -78,6 +81,7 @@ impl Controls {
             fit_to_view: false,
             cull: options.cull,
             indirect_scale: options.indirect_scale,
+            visibility: false,
         };
         c.take_scene(scene);
         c
@@ -104,12 +108,13 @@ impl Controls {
             reference_samples_per_frame: self.samples_per_frame.max(1),
             cull: self.cull,
             indirect_scale: self.indirect_scale,
+            reference_visibility: self.visibility,
             ..Default::default()
         }
     }
 
-    /// The cost reductions the frames are made with.
-    pub fn reductions(&self) -> Reductions {
-        (self.cull.map(f32::to_bits), self.indirect_scale)
+    /// What the frames are made with.
+    pub fn choices(&self) -> Choices {
+        (self.cull.map(f32::to_bits), self.indirect_scale, self.visibility)
     }
 }

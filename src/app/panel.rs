@@ -155,6 +155,10 @@ impl ViewerApp {
                 ui.label("stop at (spp)");
                 ui.add(egui::Slider::new(&mut c.reference_cap, 16..=65536).logarithmic(true));
                 ui.end_row();
+                ui.label("");
+                ui.checkbox(&mut c.visibility, "visibility (reference)")
+                    .on_hover_text("rays between reflector and receiver: what stands between casts its shadow");
+                ui.end_row();
             }
         });
         if let (ViewOutput::Error, Some(vp)) = (self.controls.output, &self.viewport) {

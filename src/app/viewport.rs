@@ -6,7 +6,7 @@
 //! `reference` mode adds samples only until it reaches its cap.
 
 use super::clock;
-use super::controls::{Controls, Reductions};
+use super::controls::{Choices, Controls};
 use super::error::AppError;
 use super::error_view::{ErrorView, Slot};
 use super::options::ViewOutput;
@@ -42,7 +42,7 @@ struct LightKey {
     generation: u64,
     mode: Mode,
     output: Output,
-    reductions: Reductions,
+    choices: Choices,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,7 +50,7 @@ struct ErrorKey {
     generation: u64,
     a: Mode,
     b: Mode,
-    reductions: Reductions,
+    choices: Choices,
 }
 
 /// A step submitted in the browser, where completion arrives by callback.
@@ -200,19 +200,15 @@ impl Viewport {
         }
         match c.output {
             ViewOutput::Light(output) => {
-                let key = LightKey { generation: self.generation, mode: c.mode, output, reductions: c.reductions() };
+                let key = LightKey { generation: self.generation, mode: c.mode, output, choices: c.choices() };
                 self.light_key != Some(key)
                     || self.shown != Shown::Display
                     || self.accumulating(c, c.mode, output)
                     || self.toned_exposure != c.exposure
             }
             ViewOutput::Error => {
-                let key = ErrorKey {
-                    generation: self.generation,
-                    a: c.mode,
-                    b: c.error_reference,
-                    reductions: c.reductions(),
-                };
+                let key =
+                    ErrorKey { generation: self.generation, a: c.mode, b: c.error_reference, choices: c.choices() };
                 self.error_key != Some(key)
                     || self.shown != Shown::Error
                     || progressive(c.mode, c.error_reference)
@@ -290,7 +286,7 @@ impl Viewport {
     }
 
     fn step_light(&mut self, c: &Controls, output: Output, stats: &mut FrameStats) -> Result<(), AppError> {
-        let key = LightKey { generation: self.generation, mode: c.mode, output, reductions: c.reductions() };
+        let key = LightKey { generation: self.generation, mode: c.mode, output, choices: c.choices() };
         let settings = c.settings(c.mode, output);
         if self.light_key != Some(key) || self.accumulating(c, c.mode, output) {
             self.frame(&settings, stats)?;
@@ -312,7 +308,7 @@ impl Viewport {
             self.targets_generation += 1;
             self.error_key = None;
         }
-        let key = ErrorKey { generation: self.generation, a: c.mode, b: c.error_reference, reductions: c.reductions() };
+        let key = ErrorKey { generation: self.generation, a: c.mode, b: c.error_reference, choices: c.choices() };
         let progressive = progressive(c.mode, c.error_reference);
         let mut drew = false;
         if self.error_key != Some(key) {

@@ -107,6 +107,11 @@ enum Command {
         /// difference measures its noise
         #[arg(long, default_value_t = 0)]
         seed: u32,
+        /// Visibility between reflector and receiver, for the reference: on casts a ray per
+        /// sample so that what stands between them casts its shadow; off (the SG chain's
+        /// assumption) lets reflectors light receivers through anything
+        #[arg(long, value_parser = on_off, default_value = "off")]
+        visibility: bool,
         /// Resolution of the interreflection: 1, or 0.5 (one pixel in four shaded, the rest
         /// upsampled with depth- and normal-aware weights)
         #[arg(long, value_parser = indirect_scale, default_value = "1")]
@@ -239,6 +244,15 @@ enum Command {
 }
 
 /// `--output` of `view`: a light output or `error`.
+/// `on` or `off`.
+fn on_off(s: &str) -> Result<bool, String> {
+    match s {
+        "on" => Ok(true),
+        "off" => Ok(false),
+        _ => Err(format!("invalid value {s:?} (possible values: on, off)")),
+    }
+}
+
 fn indirect_scale(s: &str) -> Result<IndirectScale, String> {
     IndirectScale::parse(s).ok_or_else(|| format!("invalid value {s:?} (possible values: 1, 0.5)"))
 }
@@ -289,22 +303,35 @@ pub fn main() -> ExitCode {
             integrate::Lobe::Sg => bench_accuracy::run(count, gpu_batch, seed, json.as_deref(), cpu_only),
             integrate::Lobe::Asg => bench_accuracy_asg::run(count, gpu_batch, seed, json.as_deref(), cpu_only),
         },
-        Command::Render { scene, mode, output, size, spp, exposure, hdr, out, cull, mis, seed, indirect_scale } => {
-            render::run(render::RenderArgs {
-                scene: scene.as_deref(),
-                mode,
-                output,
-                size: &size,
-                spp,
-                exposure,
-                out: &out,
-                hdr: hdr.as_deref(),
-                cull,
-                mis,
-                seed,
-                indirect_scale,
-            })
-        }
+        Command::Render {
+            scene,
+            mode,
+            output,
+            size,
+            spp,
+            exposure,
+            hdr,
+            out,
+            cull,
+            mis,
+            seed,
+            visibility,
+            indirect_scale,
+        } => render::run(render::RenderArgs {
+            scene: scene.as_deref(),
+            mode,
+            output,
+            size: &size,
+            spp,
+            exposure,
+            out: &out,
+            hdr: hdr.as_deref(),
+            cull,
+            mis,
+            seed,
+            visibility,
+            indirect_scale,
+        }),
         Command::MakeDefaultScene { dir } => scene_files::run(&dir),
         Command::Montage { images, out } => montage::run(&images, &out),
         Command::View {

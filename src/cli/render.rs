@@ -21,6 +21,7 @@ pub struct RenderArgs<'a> {
     pub cull: Option<f32>,
     pub mis: bool,
     pub seed: u32,
+    pub visibility: bool,
     pub indirect_scale: IndirectScale,
 }
 
@@ -106,6 +107,12 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
             return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {e}")));
         }
     }
+    if args.visibility && args.mode != Mode::Reference {
+        return Err(Failure::Input(format!(
+            "--visibility on is the reference's (--mode reference): mode {} has no visibility between reflector and receiver",
+            args.mode.name()
+        )));
+    }
     check_extension(args.out, "png", "--out")?;
     check_writable(args.out)?;
     if let Some(p) = args.hdr {
@@ -134,6 +141,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         cull: args.cull,
         reference_mis: args.mis,
         reference_seed: args.seed,
+        reference_visibility: args.visibility,
         indirect_scale: args.indirect_scale,
         ..Default::default()
     };

@@ -46,6 +46,8 @@ pub const MODULES: &[(&str, &str)] = &[
     ("upsample", include_str!("../../wgsl/upsample.wgsl")),
     ("cluster", include_str!("../../wgsl/cluster.wgsl")),
     ("cluster_radiance", include_str!("../../wgsl/cluster_radiance.wgsl")),
+    ("bindings/occluders", include_str!("../../wgsl/bindings/occluders.wgsl")),
+    ("occlusion", include_str!("../../wgsl/occlusion.wgsl")),
     ("reference", include_str!("../../wgsl/reference.wgsl")),
     ("fullscreen", include_str!("../../wgsl/fullscreen.wgsl")),
     ("material", include_str!("../../wgsl/material.wgsl")),

@@ -45,6 +45,10 @@ pub struct FrameUniform {
     pub reference_mis: u32,
     /// Image pixels per shaded pixel of the receiver passes, along each axis (1 or 2).
     pub indirect_step: u32,
+    /// 1 when the reference casts rays between reflector and receiver.
+    pub reference_visibility: u32,
+    /// WGSL's padding of the struct to 16 bytes.
+    pub _pad: [u32; 3],
 }
 
 /// What the frame uniform is made from besides the settings.
@@ -95,6 +99,8 @@ impl FrameUniform {
             reference_approx: settings.reference_approximations.bits(),
             reference_mis: settings.reference_mis as u32,
             indirect_step: settings.indirect_scale.step(),
+            reference_visibility: settings.reference_visibility as u32,
+            _pad: [0; 3],
         }
     }
 }
@@ -105,14 +111,22 @@ impl FrameUniform {
 /// without it show the fireflies of sampling the reflectors alone.
 pub const REF_MIS_MAX_REFLECTORS: u32 = 2048;
 
+/// Reference samples one pass adds per pixel at most when it casts rays (two per sample).
+pub const REF_VISIBILITY_SAMPLES_PER_PASS: u32 = 8;
+
 /// Reference samples one pass adds per pixel: as many as asked for, but with multiple importance
 /// sampling (at most [`REF_MIS_MAX_REFLECTORS`] reflectors) no more than keep one
 /// invocation's loop iterations (a loop over the reflectors per sample) near 6000: lavapipe
 /// silently ends long loops early, and on the default scene when it had 418 reflectors 32 samples a
 /// pass (about 14000 iterations) lost 40% of the light while 16 (about 7000) lost none
-/// (`tests/render_error_budget.rs` checks the mean).
+/// (`tests/render_error_budget.rs` checks the mean). With visibility each sample casts two rays
+/// through the hierarchy instead (a few hundred nodes' tests), and the BRDF strategy needs no
+/// loop over the reflectors: [`REF_VISIBILITY_SAMPLES_PER_PASS`].
 pub fn reference_samples_per_pass(settings: &Settings, reflector_count: u32) -> u32 {
     let requested = settings.reference_samples_per_frame.max(1);
+    if settings.reference_visibility {
+        return requested.min(REF_VISIBILITY_SAMPLES_PER_PASS);
+    }
     if !settings.reference_mis || reflector_count > REF_MIS_MAX_REFLECTORS {
         return requested;
     }

@@ -183,6 +183,11 @@ pub struct GpuScene {
     pub reflector_cdf: wgpu::Buffer,
     /// Reflector triangles.
     pub reflector_count: u32,
+    /// The ray casts' hierarchy ([`super::occluders::GpuOccluderNode`]s).
+    pub occluder_nodes: wgpu::Buffer,
+    /// Its triangles ([`super::occluders::GpuOccluder`]s): the reflector pieces and every
+    /// other triangle.
+    pub occluders: wgpu::Buffer,
     /// Their total area.
     pub reflector_area: f32,
     /// [`GpuRadiance`] per entry: the triangles' written by the radiance pass, the clusters'
@@ -505,6 +510,8 @@ impl GpuScene {
             entry_count: 0,
             reflector_cdf: storage(device, "reflector_cdf", &placeholder),
             reflector_count: 0,
+            occluder_nodes: storage(device, "occluder_nodes", &placeholder),
+            occluders: storage(device, "occluders", &placeholder),
             reflector_area: 0.0,
             radiance: storage(device, "radiance", &placeholder),
             materials: storage(device, "materials", &placeholder),
@@ -569,6 +576,17 @@ impl GpuScene {
             mapped_at_creation: false,
         });
         self.materials = storage(device, "materials", bytemuck::cast_slice(&material_data(&materials, &self.textures)));
+        let occ = super::occluders::occluders(scene, &tris);
+        self.occluder_nodes = storage(
+            device,
+            "occluder_nodes",
+            if occ.nodes.is_empty() { &placeholder } else { bytemuck::cast_slice(&occ.nodes) },
+        );
+        self.occluders = storage(
+            device,
+            "occluders",
+            if occ.triangles.is_empty() { &placeholder } else { bytemuck::cast_slice(&occ.triangles) },
+        );
         self.reflector_count = tris.len() as u32;
         self.reflector_area = total as f32;
         self.uploads.reflectors += 1;

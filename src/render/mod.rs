@@ -32,6 +32,7 @@ pub mod frame;
 pub mod gpu_scene;
 pub mod hierarchy;
 pub mod mirror;
+pub mod occluders;
 pub mod output;
 pub mod passes;
 #[cfg(not(target_arch = "wasm32"))]
@@ -74,7 +75,7 @@ pub struct Renderer {
     last_mode: Option<Mode>,
     /// The reference's approximations and sampling of the last frame: a change restarts its
     /// sums.
-    last_estimator: (Approximations, bool),
+    last_estimator: (Approximations, bool, bool),
     last_cull: Option<f32>,
     dirty: Dirty,
 }
@@ -93,7 +94,7 @@ impl Renderer {
             reference_frames: 0,
             reference_samples: 0,
             last_mode: None,
-            last_estimator: (Approximations::NONE, false),
+            last_estimator: (Approximations::NONE, false, false),
             last_cull: None,
             dirty: Dirty { shadows: true, radiance: true, gbuffer: true, reference: true, cull: true },
         })
@@ -290,7 +291,7 @@ impl Renderer {
     /// Records and submits one frame: the passes whose inputs changed, then the receiver (or
     /// reference), compose and tonemap passes.
     fn encode_frame(&mut self, settings: &Settings, timer: Option<&Timer>) -> Result<(), RenderError> {
-        let estimator = (settings.reference_approximations, settings.reference_mis);
+        let estimator = (settings.reference_approximations, settings.reference_mis, settings.reference_visibility);
         if self.last_mode != Some(settings.mode) || self.last_estimator != estimator {
             self.dirty.reference |= settings.mode == Mode::Reference;
             self.last_mode = Some(settings.mode);

@@ -135,7 +135,7 @@ impl Resources {
             clusters: ClusterPass::new(device, &sets)?,
             gbuffer: GBufferPass::new(device, &sets)?,
             cull: CullPass::new(device, &sets)?,
-            reference: ReferencePass::new(device, &sets, width, height)?,
+            reference: ReferencePass::new(device, &sets, &gpu_scene, width, height)?,
             receiver: ReceiverPass::new(device, &sets, width, height, reflectors, anisotropic)?,
             compose: ComposePass::new(device, &sets)?,
             tonemap: TonemapPass::new(device, &sets)?,
@@ -151,7 +151,7 @@ impl Resources {
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
         self.targets = Targets::new(&self.device, width, height);
         self.tiles = Tiles::new(&self.device, width, height, self.gpu_scene.entry_count);
-        self.reference.resize(&self.device, width, height)?;
+        self.reference.resize(&self.device, &self.gpu_scene, width, height)?;
         self.receiver.resize(&self.device, width, height);
         self.rebind()
     }
@@ -195,6 +195,7 @@ impl Resources {
             ],
         )?);
         self.radiance.rebind(device, scene)?;
+        self.reference.rebind(device, scene)?;
         self.clusters.rebind(device, &self.queue, scene)?;
         self.gbuffer.rebind(device, scene)?;
         self.cull.rebind(device, &self.tiles, &scene.clusters)?;

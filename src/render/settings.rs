@@ -122,6 +122,10 @@ pub struct Settings {
     /// multiple importance sampling: converges where glossy receivers see glossy reflectors,
     /// but each sample tests every reflector triangle (slow on a software adapter).
     pub reference_mis: bool,
+    /// The reference casts a ray between each reflector point and the receiver, so that
+    /// what stands between them casts its shadow (`wgsl/occlusion.wgsl`); off, reflectors
+    /// light receivers through anything, as the SG chain does.
+    pub reference_visibility: bool,
     /// The resolution the receiver passes shade at (the SG modes; the reference is always
     /// full): half shades one pixel of each 2×2 block and the compose pass upsamples.
     pub indirect_scale: IndirectScale,
@@ -247,6 +251,7 @@ impl Default for Settings {
             cull: None,
             reference_approximations: Approximations::NONE,
             reference_mis: false,
+            reference_visibility: false,
             indirect_scale: IndirectScale::Full,
         }
     }

@@ -17,10 +17,10 @@
 //! point lights, else the scene's emitters alone, else one white light just above the camera
 //! (a headlight: a light inside the bounds would sit inside a closed object);
 //! `reflectors` adds object, node, mesh or material names to the `reflector*` material rule
-//! (and glTF's `"reflector": true` extras); `reflector_edge` (default: an eighth of the
-//! bounds' diagonal) is the largest edge of a reflector triangle after subdivision, and
-//! `contact_levels` (default 3, at most 8; 0 for none) how many times a piece near another
-//! surface is halved again (`scene::refine`). A model given directly gets all the defaults.
+//! (and glTF's `"reflector": true` extras), `"*"` every mesh; `reflector_edge` (default: an
+//! eighth of the bounds' diagonal) is the largest edge of a reflector triangle after
+//! subdivision, and `contact_levels` (default 1, at most 8; 0 for none) how many times a piece
+//! near another surface is halved again (`scene::refine`). A model given directly gets all the defaults.
 
 use super::{gltf, obj, Camera, Model, PointLight, Scene, SceneError};
 use glam::Vec3;
@@ -40,7 +40,8 @@ pub struct SceneFile {
     /// Point lights; `None` puts one white light just above the camera, unless a mesh
     /// emits (then the scene's emitters are its lights).
     pub lights: Option<Vec<LightDesc>>,
-    /// Object or material names whose meshes are reflectors, besides the `reflector*` material rule.
+    /// Object or material names whose meshes are reflectors, besides the `reflector*` material
+    /// rule; `"*"` ([`super::EVERY_MESH`]) makes every mesh one.
     #[serde(default)]
     pub reflectors: Vec<String>,
     /// Largest reflector edge after subdivision (scene units); `None`: an eighth of the bounds' diagonal.

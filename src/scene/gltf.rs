@@ -120,7 +120,8 @@ fn marked(extras: &gltf::json::Extras) -> bool {
 
 impl Loader<'_> {
     fn listed(&self, name: Option<&str>) -> bool {
-        name.is_some_and(|n| self.reflectors.iter().any(|r| r == n))
+        self.reflectors.iter().any(|r| r == super::EVERY_MESH)
+            || name.is_some_and(|n| self.reflectors.iter().any(|r| r == n))
     }
 
     fn texture(

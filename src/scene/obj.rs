@@ -9,7 +9,8 @@
 //! each surface. OBJ has no tangent frame, so the PBR extension's `anisor` (a rotation in it)
 //! is refused rather than ignored.
 //! A mesh is a **reflector** when its material's name starts with `reflector` (any case) or
-//! its object or material name is listed by the caller (the scene file's `reflectors`).
+//! its object or material name is listed by the caller (the scene file's `reflectors`, where
+//! `"*"` lists every mesh).
 //! Every mesh is a receiver.
 
 use super::{Anisotropy, Material, Mesh, SceneError};
@@ -79,8 +80,8 @@ pub fn load_text(
     let mut out_materials: Vec<Material> = tobj_materials.iter().map(convert_material).collect::<Result<_, _>>()?;
     let default_index = out_materials.len();
     out_materials.push(default_material());
-    let listed = |name: &str| reflectors.iter().any(|r| r == name);
-    for r in reflectors {
+    let listed = |name: &str| reflectors.iter().any(|r| r == name || r == super::EVERY_MESH);
+    for r in reflectors.iter().filter(|r| *r != super::EVERY_MESH) {
         if !models.iter().any(|m| &m.name == r) && !out_materials.iter().any(|m| &m.name == r) {
             let objects: Vec<&str> = models.iter().map(|m| m.name.as_str()).collect();
             let names: Vec<&str> = out_materials.iter().map(|m| m.name.as_str()).filter(|n| *n != "default").collect();
@@ -302,6 +303,8 @@ mod tests {
         assert_eq!(meshes[1].normals[0], Vec3::Z);
         let (meshes, _) = load_text("t.obj", obj, &|_| Ok(MTL.to_string()), &["box".to_string()]).unwrap();
         assert!(meshes[1].reflector, "listed by object name");
+        let (meshes, _) = load_text("t.obj", obj, &|_| Ok(MTL.to_string()), &["*".to_string()]).unwrap();
+        assert!(meshes.iter().all(|m| m.reflector), "\"*\" lists every mesh");
     }
 
     #[test]

@@ -11,71 +11,32 @@
 //! [`crate::scene::Scene::contact_levels`] times. Lights, materials and the camera play no part,
 //! so the reflectors change only when the geometry does.
 
+use super::bvh::Bvh;
 use glam::Vec3;
 
 /// Another surface counts as near a piece within this many of its longest edges.
 const NEAR: f32 = 1.0;
 
-/// A triangle of the scene, for [`Surfaces::near`].
-#[derive(Clone, Copy)]
-struct Tri {
-    v: [Vec3; 3],
-    n: Vec3,
-}
-
-/// A bounding-volume hierarchy node: its box and either two children or a run of triangles.
-#[derive(Clone, Copy)]
-struct Node {
-    lo: Vec3,
-    hi: Vec3,
-    /// Children (`first`, `first + 1`) for an inner node; triangles `first..first + count`
-    /// of the sorted list for a leaf.
-    first: u32,
-    count: u32,
-}
-
 /// Every triangle of a scene, in a bounding-volume hierarchy for "is any surface within `r`
 /// of this point" queries.
 pub struct Surfaces {
-    tris: Vec<Tri>,
-    nodes: Vec<Node>,
+    tris: Vec<[Vec3; 3]>,
+    normals: Vec<Vec3>,
+    bvh: Bvh,
 }
 
 impl Surfaces {
     /// The hierarchy over `triangles` (degenerate ones, which face nowhere, are left out).
     pub fn new(triangles: impl IntoIterator<Item = [Vec3; 3]>) -> Surfaces {
-        let mut tris: Vec<Tri> = triangles
+        let (tris, normals): (Vec<[Vec3; 3]>, Vec<Vec3>) = triangles
             .into_iter()
             .filter_map(|v| {
                 let n = (v[1] - v[0]).cross(v[2] - v[0]).normalize_or_zero();
-                (n != Vec3::ZERO && v.iter().all(|p| p.is_finite())).then_some(Tri { v, n })
+                (n != Vec3::ZERO && v.iter().all(|p| p.is_finite())).then_some((v, n))
             })
-            .collect();
-        let mut nodes = vec![Node { lo: Vec3::ZERO, hi: Vec3::ZERO, first: 0, count: tris.len() as u32 }];
-        let mut stack = vec![0usize];
-        while let Some(i) = stack.pop() {
-            let Node { first, count, .. } = nodes[i];
-            let run = &mut tris[first as usize..(first + count) as usize];
-            let (lo, hi) = run
-                .iter()
-                .flat_map(|t| t.v)
-                .fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
-            (nodes[i].lo, nodes[i].hi) = (lo, hi);
-            if count <= 4 {
-                continue;
-            }
-            // Split at the median centroid along the box's longest axis.
-            let axis = (hi - lo).max_position();
-            let key = |t: &Tri| (t.v[0] + t.v[1] + t.v[2])[axis];
-            run.sort_unstable_by(|a, b| key(a).total_cmp(&key(b)));
-            let half = count / 2;
-            let children = nodes.len() as u32;
-            nodes.push(Node { lo, hi, first, count: half });
-            nodes.push(Node { lo, hi, first: first + half, count: count - half });
-            nodes[i] = Node { lo, hi, first: children, count: 0 };
-            stack.extend([children as usize, children as usize + 1]);
-        }
-        Surfaces { tris, nodes }
+            .unzip();
+        let bvh = Bvh::new(&tris);
+        Surfaces { tris, normals, bvh }
     }
 
     /// Whether a surface that could receive light from a reflector at `p` facing `n` lies
@@ -83,30 +44,16 @@ impl Surfaces {
     /// the way it does (which leaves out the reflector's own plane and its neighbours on a
     /// smooth mesh).
     pub fn near(&self, p: Vec3, n: Vec3, r: f32) -> bool {
-        if self.tris.is_empty() {
-            return false;
-        }
         let ahead = 1e-4 * r;
-        let mut stack = vec![0usize];
-        while let Some(i) = stack.pop() {
-            let node = self.nodes[i];
-            if (p.clamp(node.lo, node.hi) - p).length_squared() > r * r {
-                continue;
-            }
-            if node.count == 0 {
-                stack.extend([node.first as usize, node.first as usize + 1]);
-                continue;
-            }
-            let run = &self.tris[node.first as usize..(node.first + node.count) as usize];
-            if run.iter().any(|t| {
-                t.n.dot(n) < 0.85
-                    && t.v.iter().any(|v| n.dot(*v - p) > ahead)
-                    && (closest_point(p, t.v) - p).length_squared() <= r * r
-            }) {
-                return true;
-            }
-        }
-        false
+        self.bvh.any(
+            |node| (p.clamp(node.lo, node.hi) - p).length_squared() <= r * r,
+            |t| {
+                let (v, tn) = (self.tris[t as usize], self.normals[t as usize]);
+                tn.dot(n) < 0.85
+                    && v.iter().any(|q| n.dot(*q - p) > ahead)
+                    && (closest_point(p, v) - p).length_squared() <= r * r
+            },
+        )
     }
 }
 

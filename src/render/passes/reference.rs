@@ -1,10 +1,12 @@
 //! The progressive Monte Carlo reference (`wgsl/reference_accumulate.wgsl`, compute): each
-//! dispatch adds samples per pixel to a running sum that the compose pass divides out.
+//! dispatch adds samples per pixel to a running sum that the compose pass divides out. Its own
+//! group also holds the ray casts' hierarchy (`wgsl/bindings/occluders.wgsl`).
 
 use super::storage_buffer;
 use crate::gpu::bind::{SetGroups, SetLayouts, Shader};
 use crate::gpu::shader::ShaderSpec;
 use crate::gpu::GpuError;
+use crate::render::gpu_scene::GpuScene;
 
 /// The reference pass's shader.
 pub const SHADER: ShaderSpec = ShaderSpec::new("reference_accumulate");
@@ -20,19 +22,30 @@ pub struct ReferencePass {
 }
 
 impl ReferencePass {
-    /// The pipeline and sums for a `width`×`height` image.
-    pub fn new(device: &wgpu::Device, sets: &SetLayouts, width: u32, height: u32) -> Result<ReferencePass, GpuError> {
+    /// The pipeline and sums for a `width`×`height` image of `scene`.
+    pub fn new(
+        device: &wgpu::Device,
+        sets: &SetLayouts,
+        scene: &GpuScene,
+        width: u32,
+        height: u32,
+    ) -> Result<ReferencePass, GpuError> {
         let shader = Shader::new(device, &SHADER, sets, &[])?;
         let pipeline = shader.compute_pipeline(device, "main");
         let sum = pixel_sums(device, "reference_sum", width, height);
-        let own = shader.own()?.bind(device, &[("reference_sum", sum.as_entire_binding())])?;
+        let own = own_group(&shader, device, &sum, scene)?;
         Ok(ReferencePass { shader, pipeline, own, sum })
     }
 
     /// New sums for a new image size.
-    pub fn resize(&mut self, device: &wgpu::Device, width: u32, height: u32) -> Result<(), GpuError> {
+    pub fn resize(&mut self, device: &wgpu::Device, scene: &GpuScene, width: u32, height: u32) -> Result<(), GpuError> {
         self.sum = pixel_sums(device, "reference_sum", width, height);
-        self.own = self.shader.own()?.bind(device, &[("reference_sum", self.sum.as_entire_binding())])?;
+        self.rebind(device, scene)
+    }
+
+    /// Binds the scene's current hierarchy (after the reflectors changed).
+    pub fn rebind(&mut self, device: &wgpu::Device, scene: &GpuScene) -> Result<(), GpuError> {
+        self.own = own_group(&self.shader, device, &self.sum, scene)?;
         Ok(())
     }
 
@@ -54,6 +67,22 @@ impl ReferencePass {
         pass.dispatch_workgroups(x, y, 1);
         Ok(())
     }
+}
+
+fn own_group(
+    shader: &Shader,
+    device: &wgpu::Device,
+    sum: &wgpu::Buffer,
+    scene: &GpuScene,
+) -> Result<wgpu::BindGroup, GpuError> {
+    shader.own()?.bind(
+        device,
+        &[
+            ("reference_sum", sum.as_entire_binding()),
+            ("occluder_nodes", scene.occluder_nodes.as_entire_binding()),
+            ("occluders", scene.occluders.as_entire_binding()),
+        ],
+    )
 }
 
 /// One `vec4f` per pixel, cleared by `clear_buffer`.
