@@ -374,8 +374,8 @@ fn gltf_files_never_panic_and_accepted_ones_render_finite_pixels() {
 }
 
 /// The browser page's options (`ViewerOptions::from_json`, JSON the page's URL carries) and
-/// the `--indirect-scale` value: any text is refused with a reason or gives options that
-/// validate; the scale is 1 or 0.5 and nothing else.
+/// the `--indirect-scale` and `--visibility` values: any text is refused with a reason or gives
+/// options that validate; the scale is 1 or 0.5 and nothing else, the switch on or off.
 #[test]
 fn page_options_and_indirect_scale_never_panic() {
     use sgltc::app::options::ViewerOptions;
@@ -390,6 +390,9 @@ fn page_options_and_indirect_scale_never_panic() {
         Just("nan".to_string()),
         Just("inf".to_string()),
         Just(String::new()),
+        Just("on".to_string()),
+        Just("off".to_string()),
+        Just("On ".to_string()),
         (-2.0f64..2.0).prop_map(|v| v.to_string()),
         ".{0,6}",
     ];
@@ -408,6 +411,14 @@ fn page_options_and_indirect_scale_never_panic() {
                     prop_assert!(v == s.value() as f64 && (v == 1.0 || v == 0.5), "{scale:?} gave {s:?}");
                 }
                 None => prop_assert!(!matches!(scale.trim().parse::<f64>(), Ok(v) if v == 1.0 || v == 0.5)),
+            }
+            // The same texts as a --visibility value.
+            match sgltc::render::settings::parse_on_off(&scale) {
+                Some(on) => {
+                    let want = if on { "on" } else { "off" };
+                    prop_assert!(scale == want, "{scale:?} gave {on}");
+                }
+                None => prop_assert!(scale != "on" && scale != "off"),
             }
             Ok(())
         })

@@ -110,7 +110,7 @@ enum Command {
         /// Visibility between reflector and receiver, for the reference: on casts a ray per
         /// sample so that what stands between them casts its shadow; off (the SG chain's
         /// assumption) lets reflectors light receivers through anything
-        #[arg(long, value_parser = on_off, default_value = "off")]
+        #[arg(long, value_parser = on_off, default_value = "off", action = clap::ArgAction::Set)]
         visibility: bool,
         /// Resolution of the interreflection: 1, or 0.5 (one pixel in four shaded, the rest
         /// upsampled with depth- and normal-aware weights)
@@ -244,13 +244,8 @@ enum Command {
 }
 
 /// `--output` of `view`: a light output or `error`.
-/// `on` or `off`.
 fn on_off(s: &str) -> Result<bool, String> {
-    match s {
-        "on" => Ok(true),
-        "off" => Ok(false),
-        _ => Err(format!("invalid value {s:?} (possible values: on, off)")),
-    }
+    sgltc::render::settings::parse_on_off(s).ok_or_else(|| format!("invalid value {s:?} (possible values: on, off)"))
 }
 
 fn indirect_scale(s: &str) -> Result<IndirectScale, String> {

@@ -131,6 +131,15 @@ pub struct Settings {
     pub indirect_scale: IndirectScale,
 }
 
+/// A switch as the command line writes it (`--visibility on|off`): `on` or `off`, exactly.
+pub fn parse_on_off(s: &str) -> Option<bool> {
+    match s {
+        "on" => Some(true),
+        "off" => Some(false),
+        _ => None,
+    }
+}
+
 /// The resolution of the interreflection, relative to the image (`--indirect-scale`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum IndirectScale {
