@@ -246,9 +246,28 @@ class OneBounce(mi.SamplingIntegrator):
         mi.SamplingIntegrator.__init__(self, props)
         ids = props["bounce"] if "bounce" in props else ""
         self.bounce = set(ids.split("|")) if ids and ids != "all" else None
+        # The camera (width, height, tan(fov_y/2), eye, forward, right, up): every camera ray
+        # is moved to its pixel's centre, which is what sgltc's rasterised G-buffer shades.
+        c = [float(x) for x in props["centres"].split(",")] if "centres" in props else None
+        self.centres = None if c is None else (c[0], c[1], c[2], c[3:6], c[6:9], c[9:12], c[12:15])
+
+    def centre_ray(self, ray):
+        w, h, t, eye, f, r, u = self.centres
+        d = (ray.d.x, ray.d.y, ray.d.z)
+        dot = lambda a, b: a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+        a = dot(d, f)
+        aspect = w / h
+        px = min(max(math.floor((dot(d, r) / (a * t * aspect) + 1.0) * 0.5 * w), 0), int(w) - 1)
+        py = min(max(math.floor((1.0 - dot(d, u) / (a * t)) * 0.5 * h), 0), int(h) - 1)
+        nx, ny = (px + 0.5) / w * 2.0 - 1.0, 1.0 - (py + 0.5) / h * 2.0
+        g = [f[k] + r[k] * (nx * t * aspect) + u[k] * (ny * t) for k in range(3)]
+        n = math.sqrt(dot(g, g))
+        return mi.Ray3f(mi.Point3f(*eye), mi.Vector3f(g[0] / n, g[1] / n, g[2] / n))
 
     def sample(self, scene, sampler, ray, medium=None, active=True):
         black = (mi.Color3f(0.0), True, [])
+        if self.centres is not None:
+            ray = self.centre_ray(ray)
         si = scene.ray_intersect(ray)
         if not si.is_valid():
             return black
@@ -358,6 +377,14 @@ def load_scene(scene_path, width, height, spp, integrator):
     if not groups:
         fail(f"{model}: no faces")
     integrator = dict(integrator)
+    if integrator["type"] == "one_bounce":
+        eye, target = np.array(cam["eye"], float), np.array(cam["target"], float)
+        f = (target - eye) / np.linalg.norm(target - eye)
+        r = np.cross(f, np.array(cam.get("up", [0.0, 1.0, 0.0]), float))
+        r /= np.linalg.norm(r)
+        u = np.cross(r, f)
+        t = math.tan(math.radians(cam.get("fov_y", 45.0)) / 2.0)
+        integrator["centres"] = ",".join(str(float(x)) for x in [width, height, t, *eye, *f, *r, *u])
     if integrator.get("bounce") == "reflectors":
         ids = [f"mesh{k}" for k, (obj, mtl) in enumerate(groups) if is_reflector(desc, obj, mtl)]
         if not ids:
