@@ -1,13 +1,21 @@
 #!/usr/bin/env python3
 """Cross-checks sgltc's one-bounce indirect image against Mitsuba 3.
 
-Renders a scene file's one-bounce indirect light with Mitsuba 3 (variant ``scalar_rgb``) as
-the difference of two renders with the same seed, light paths of at most three segments minus
-paths of at most two (``max_depth`` 3 and 2: what arrives at the camera after exactly one
-bounce between the light and the visible surface), and compares sgltc images with it.
+Renders a scene file's one-bounce indirect light with Mitsuba 3 (variant ``scalar_rgb``) and
+compares sgltc images with it. Two estimators:
+
+- ``--integrator path``: Mitsuba's own path tracer, the difference of two renders with the same
+  seed, light paths of at most three segments minus paths of at most two (``max_depth`` 3 and
+  2: what arrives after exactly one bounce between the light and the visible surface); every
+  surface bounces, and each pixel is its area's mean (a box filter);
+- ``--integrator one_bounce`` (this script's, on Mitsuba's ray casts, BSDF sampling and
+  next-event estimation): the same light in one render, at each pixel's centre as sgltc's
+  G-buffer shades it, and with ``--bounce reflectors`` only the scene's reflector meshes as
+  bounce points (sgltc's model, with full visibility). At 16 spp the two agree to 0.4% in total
+  light on the default scene.
 
 Mitsuba is a different program: its own camera, ray casts, sampling and light transport, with
-every surface a possible bounce point and full visibility. What it shares with sgltc is the
+full visibility (light and bounce alike ray-traced). What it shares with sgltc is the
 material model, written a second time here as a Mitsuba BSDF plugin in Python (the coupled
 diffuse term plus GGX of docs/method.md §1, with the GGX's directional albedo integrated here by
 quadrature instead of read from sgltc's fitted table):
@@ -19,14 +27,16 @@ Surfaces are two-sided, as sgltc's receivers are.
 
     pip install mitsuba numpy
     python3 scripts/mitsuba_check.py assets/default_scene/scene.json --size 80x60 --spp 1024 \
-        --seeds 0,1 --out /tmp/mi --compare best=best.pfm --compare reference=ref.pfm
+        --seeds 0,1 --integrator one_bounce --bounce reflectors --out /tmp/mi \
+        --compare best=best.pfm --compare reference=ref.pfm
 
 writes ``mitsuba_indirect.pfm`` (the seeds' mean) in the output folder and prints one JSON line
 per compared image: its RMSE and relative RMSE against Mitsuba (as ``sgltc compare`` computes
 them), the ratio of its total light to Mitsuba's, and Mitsuba's own noise (relative RMSE of one
 seed against the other, over √2 for one seed's estimate and over 2 for their mean). It is slow
 (about a minute per 256 samples per pixel at 80×60 on two cores: the BSDF runs in Python), so
-it is not part of CI. docs/method.md §7.3 holds the numbers.
+it is not part of CI. README.md (*Visibility and a cross-check with Mitsuba 3*) holds the
+numbers, docs/method.md §7.3 the method.
 """
 
 import argparse
@@ -303,19 +313,36 @@ def fail(msg):
     sys.exit(f"mitsuba_check: {msg}")
 
 
+def records(path):
+    """The words of each line of an OBJ or MTL file that is neither blank nor a comment, with
+    its line number."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            lines = f.readlines()
+    except OSError as e:
+        fail(f"cannot read {path}: {e.strerror}")
+    for k, line in enumerate(lines, 1):
+        p = line.split()
+        if p and not p[0].startswith("#"):
+            yield k, p
+
+
+def numbers(path, k, words):
+    try:
+        return [float(x) for x in words]
+    except ValueError:
+        fail(f"{path}:{k}: {' '.join(words)!r} are not numbers")
+
+
 def read_mtl(path):
     mats, cur = {}, None
-    with open(path, encoding="utf-8", errors="replace") as f:
-        for line in f:
-            p = line.split()
-            if not p or p[0].startswith("#"):
-                continue
-            if p[0] == "newmtl":
-                cur = mats.setdefault(" ".join(p[1:]), {"Kd": [0.5] * 3, "Ks": [0.0] * 3, "Ke": [0.0] * 3})
-            elif cur is not None and p[0] in ("Kd", "Ks", "Ke") and len(p) >= 4:
-                cur[p[0]] = [float(x) for x in p[1:4]]
-            elif cur is not None and p[0] in ("Pr", "Ns") and len(p) >= 2:
-                cur[p[0]] = float(p[1])
+    for k, p in records(path):
+        if p[0] == "newmtl":
+            cur = mats.setdefault(" ".join(p[1:]), {"Kd": [0.5] * 3, "Ks": [0.0] * 3, "Ke": [0.0] * 3})
+        elif cur is not None and p[0] in ("Kd", "Ks", "Ke") and len(p) >= 4:
+            cur[p[0]] = numbers(path, k, p[1:4])
+        elif cur is not None and p[0] in ("Pr", "Ns") and len(p) >= 2:
+            cur[p[0]] = numbers(path, k, p[1:2])[0]
     for m in mats.values():
         alpha = m["Pr"] if "Pr" in m else math.sqrt(2.0 / (max(m.get("Ns", 0.0), 0.0) + 2.0))
         m["alpha"] = min(max(alpha, 0.02), 1.0)
@@ -326,32 +353,34 @@ def read_obj(path):
     """Triangles per (object, material), with per-corner normals where the OBJ gives them."""
     vs, vns, groups, mats = [], [], {}, {}
     obj, mtl = "default", None
-    with open(path, encoding="utf-8", errors="replace") as f:
-        for line in f:
-            p = line.split()
-            if not p or p[0].startswith("#"):
-                continue
-            if p[0] == "v":
-                vs.append([float(x) for x in p[1:4]])
-            elif p[0] == "vn":
-                vns.append([float(x) for x in p[1:4]])
-            elif p[0] in ("o", "g"):
-                obj = " ".join(p[1:]) or "default"
-            elif p[0] == "usemtl":
-                mtl = " ".join(p[1:])
-            elif p[0] == "mtllib":
-                mats.update(read_mtl(os.path.join(os.path.dirname(path), " ".join(p[1:]))))
-            elif p[0] == "f":
-                corners = []
-                for c in p[1:]:
-                    idx = c.split("/")
+    for k, p in records(path):
+        if p[0] == "v":
+            vs.append(numbers(path, k, p[1:4]))
+        elif p[0] == "vn":
+            vns.append(numbers(path, k, p[1:4]))
+        elif p[0] in ("o", "g"):
+            obj = " ".join(p[1:]) or "default"
+        elif p[0] == "usemtl":
+            mtl = " ".join(p[1:])
+        elif p[0] == "mtllib":
+            mats.update(read_mtl(os.path.join(os.path.dirname(path), " ".join(p[1:]))))
+        elif p[0] == "f":
+            corners = []
+            for c in p[1:]:
+                idx = c.split("/")
+                try:
                     vi = int(idx[0])
                     ni = int(idx[2]) if len(idx) > 2 and idx[2] else None
-                    corners.append((vi - 1 if vi > 0 else len(vs) + vi,
-                                    None if ni is None else (ni - 1 if ni > 0 else len(vns) + ni)))
-                g = groups.setdefault((obj, mtl), [])
-                for k in range(1, len(corners) - 1):  # a fan: the project's faces are convex
-                    g.append((corners[0], corners[k], corners[k + 1]))
+                except ValueError:
+                    fail(f"{path}:{k}: face corner {c!r}")
+                vi = vi - 1 if vi > 0 else len(vs) + vi
+                ni = None if ni is None else (ni - 1 if ni > 0 else len(vns) + ni)
+                if not 0 <= vi < len(vs) or (ni is not None and not 0 <= ni < len(vns)):
+                    fail(f"{path}:{k}: face corner {c!r} names no vertex")
+                corners.append((vi, ni))
+            g = groups.setdefault((obj, mtl), [])
+            for j in range(1, len(corners) - 1):  # a fan: the project's faces are convex
+                g.append((corners[0], corners[j], corners[j + 1]))
     return vs, vns, groups, mats
 
 
@@ -488,6 +517,36 @@ def write_pfm(path, img):
     os.replace(tmp, path)
 
 
+def montage(images, exposure=2.0, gap=4):
+    """The images side by side, tone-mapped as sgltc's PNGs are (exposure, ACES, sRGB), 8-bit."""
+    def tone(a):
+        x = np.maximum(a * exposure, 0.0)
+        x = np.clip((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0)
+        x = np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1.0 / 2.4) - 0.055)
+        return (np.clip(x, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+    h, w, _ = images[0].shape
+    out = np.zeros((h, len(images) * (w + gap) - gap, 3), dtype=np.uint8)
+    for k, img in enumerate(images):
+        out[:, k * (w + gap):k * (w + gap) + w] = tone(img)
+    return out
+
+
+def write_png(path, rgb):
+    """An 8-bit RGB PNG (zlib and struct: no imaging library needed), written whole or not at all."""
+    import struct
+    import zlib
+    h, w, _ = rgb.shape
+    raw = b"".join(b"\x00" + rgb[y].tobytes() for y in range(h))
+    chunk = lambda kind, data: (struct.pack(">I", len(data)) + kind + data
+                                + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+    png = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+           + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+    tmp = path + ".tmp"
+    with open(tmp, "wb") as f:
+        f.write(png)
+    os.replace(tmp, path)
+
+
 def rmse(a, b):
     """(RMSE, relative RMSE) of `a` against `b`, as `sgltc compare` computes them."""
     e = math.sqrt(float(np.mean((a - b) ** 2)))
@@ -527,6 +586,10 @@ def main():
     ap.add_argument("--out", default=".", help="folder for mitsuba_indirect.pfm (default .)")
     ap.add_argument("--compare", action="append", default=[], metavar="NAME=FILE.pfm",
                     help="an sgltc `indirect` image to compare with Mitsuba's (repeatable)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="read the seeds' renders from --out instead of rendering them again")
+    ap.add_argument("--montage", metavar="FILE.png",
+                    help="Mitsuba's image beside each compared one (exposure 2, ACES, sRGB), each pixel 3x3")
     args = ap.parse_args()
     try:
         width, height = (int(x) for x in args.size.lower().split("x"))
@@ -550,10 +613,16 @@ def main():
 
     estimates = []
     for seed in seeds:
-        img, took = one_bounce(args, width, height, seed)
-        print(f"mitsuba_check: seed {seed}: {took:.0f} s", file=sys.stderr, flush=True)
+        path = os.path.join(args.out, f"mitsuba_indirect_seed{seed}.pfm")
+        if args.reuse:
+            img = read_pfm(path)
+            if img.shape != (height, width, 3):
+                fail(f"{path} is {img.shape[1]}x{img.shape[0]}, not {width}x{height}")
+        else:
+            img, took = one_bounce(args, width, height, seed)
+            print(f"mitsuba_check: seed {seed}: {took:.0f} s", file=sys.stderr, flush=True)
+            write_pfm(path, img)
         estimates.append(img)
-        write_pfm(os.path.join(args.out, f"mitsuba_indirect_seed{seed}.pfm"), img)
     mean = np.mean(estimates, axis=0)
     write_pfm(os.path.join(args.out, "mitsuba_indirect.pfm"), mean)
 
@@ -572,6 +641,9 @@ def main():
         removed = None if mean_noise is None else math.sqrt(max(rel * rel - mean_noise * mean_noise, 0.0))
         print(json.dumps({"image": name, "file": path, "rmse": e, "relative_rmse": rel,
                           "relative_rmse_noise_removed": removed, "mean_ratio": ratio}))
+    if args.montage:
+        big = montage([mean] + [img for _, _, img in compares]).repeat(3, axis=0).repeat(3, axis=1)
+        write_png(args.montage, big)
 
 
 if __name__ == "__main__":

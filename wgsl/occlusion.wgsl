@@ -33,18 +33,17 @@ fn occlusion_slab(lo: vec3f, hi: vec3f, o: vec3f, inv: vec3f, far: f32) -> bool 
     return near <= exit;
 }
 
-// The distance along (o, d) to occluder k from either side, or -1 (Möller & Trumbore;
-// `bvh::ray_triangle`).
-fn occlusion_triangle(k: u32, o: vec3f, d: vec3f) -> f32 {
-    let tri = occluders[k];
-    let e1 = tri.v1.xyz - tri.v0.xyz;
-    let e2 = tri.v2.xyz - tri.v0.xyz;
+// The distance along (o, d) to triangle (a, b, c) from either side, negative when the ray
+// misses it or meets it behind o (Möller & Trumbore; `bvh::ray_triangle`).
+fn occlusion_ray_triangle(a: vec3f, b: vec3f, c: vec3f, o: vec3f, d: vec3f) -> f32 {
+    let e1 = b - a;
+    let e2 = c - a;
     let p = cross(d, e2);
     let det = dot(e1, p);
     if (det == 0.0) {
         return -1.0;
     }
-    let s = o - tri.v0.xyz;
+    let s = o - a;
     let u = dot(s, p) / det;
     let q = cross(s, e1);
     let v = dot(d, q) / det;
@@ -76,7 +75,8 @@ fn occlusion_cast(o: vec3f, d: vec3f, t_min: f32, t_max: f32, any: bool) -> Occl
             continue;
         }
         for (var k = node.first; k < node.first + node.count; k++) {
-            let t = occlusion_triangle(k, o, d);
+            let tri = occluders[k];
+            let t = occlusion_ray_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, o, d);
             if (t > t_min && t < far) {
                 far = t;
                 hit = OcclusionHit(t, i32(occluders[k].v0.w));

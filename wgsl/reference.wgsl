@@ -409,25 +409,14 @@ fn ref_pdf_brdf(w: vec3f, o: vec3f, alpha: f32, p_spec: f32) -> f32 {
     return p;
 }
 
-// The distance along the ray (x, w) to the front of triangle t, or -1 (Möller & Trumbore).
+// The distance along the ray (x, w) to the front of reflector triangle t, or -1.
 fn ref_hit(t: u32, x: vec3f, w: vec3f) -> f32 {
     let tri = reflectors[t];
     if (dot(tri.normal_area.xyz, w) >= 0.0) {
         return -1.0;
     }
-    let e1 = tri.v1.xyz - tri.v0.xyz;
-    let e2 = tri.v2.xyz - tri.v0.xyz;
-    let p = cross(w, e2);
-    let det = dot(e1, p);
-    if (det == 0.0) {
-        return -1.0;
-    }
-    let s = x - tri.v0.xyz;
-    let u = dot(s, p) / det;
-    let q = cross(s, e1);
-    let v = dot(w, q) / det;
-    let d = dot(e2, q) / det;
-    return select(-1.0, d, u >= 0.0 && v >= 0.0 && u + v <= 1.0 && d > 0.0);
+    let d = occlusion_ray_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, w);
+    return select(-1.0, d, d > 0.0);
 }
 
 // Rays leave and stop this far from their ends: 1e-4 of the scene's diagonal (the shadow
