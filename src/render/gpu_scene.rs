@@ -306,6 +306,13 @@ pub fn reflector_triangles(scene: &Scene) -> Vec<GpuReflector> {
     reflectors(scene).triangles
 }
 
+/// A storage buffer of `items`, or of 256 zero bytes when there are none (WebGPU has no empty
+/// bindings).
+fn storage_of<T: Pod>(device: &wgpu::Device, label: &str, items: &[T]) -> wgpu::Buffer {
+    let placeholder = [0u8; 256];
+    storage(device, label, if items.is_empty() { &placeholder } else { bytemuck::cast_slice(items) })
+}
+
 fn storage(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer {
     device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some(label),
@@ -493,11 +500,7 @@ impl GpuScene {
             }
         }
         let placeholder = [0u8; 256];
-        let vbuf = storage(
-            device,
-            "vertices",
-            if vertices.is_empty() { &placeholder } else { bytemuck::cast_slice(&vertices) },
-        );
+        let vbuf = storage_of(device, "vertices", &vertices);
         let textures = scene.textures();
         let mut gs = GpuScene {
             vertices: vbuf,
@@ -541,24 +544,11 @@ impl GpuScene {
             cdf.push(total);
         }
         let cdf: Vec<f32> = cdf.iter().map(|c| (c / total.max(1e-30)) as f32).collect();
-        let placeholder = [0u8; 256];
         let hierarchy = Hierarchy::build(&tris);
         let entries = [tris.as_slice(), &hierarchy.representatives].concat();
-        self.reflectors = storage(
-            device,
-            "reflectors",
-            if entries.is_empty() { &placeholder } else { bytemuck::cast_slice(&entries) },
-        );
-        self.clusters = storage(
-            device,
-            "clusters",
-            if hierarchy.clusters.is_empty() { &placeholder } else { bytemuck::cast_slice(&hierarchy.clusters) },
-        );
-        self.cluster_shapes = storage(
-            device,
-            "cluster_shapes",
-            if hierarchy.shapes.is_empty() { &placeholder } else { bytemuck::cast_slice(&hierarchy.shapes) },
-        );
+        self.reflectors = storage_of(device, "reflectors", &entries);
+        self.clusters = storage_of(device, "clusters", &hierarchy.clusters);
+        self.cluster_shapes = storage_of(device, "cluster_shapes", &hierarchy.shapes);
         self.cluster_moments = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("cluster_moments"),
             size: (std::mem::size_of::<GpuClusterMoments>() * hierarchy.clusters.len().max(1)) as u64,
@@ -567,8 +557,7 @@ impl GpuScene {
         });
         self.levels = hierarchy.levels;
         self.entry_count = entries.len() as u32;
-        self.reflector_cdf =
-            storage(device, "reflector_cdf", if cdf.is_empty() { &placeholder } else { bytemuck::cast_slice(&cdf) });
+        self.reflector_cdf = storage_of(device, "reflector_cdf", &cdf);
         self.radiance = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("radiance"),
             size: RADIANCE_STRIDE * entries.len().max(1) as u64,
@@ -577,16 +566,8 @@ impl GpuScene {
         });
         self.materials = storage(device, "materials", bytemuck::cast_slice(&material_data(&materials, &self.textures)));
         let occ = super::occluders::occluders(scene, &tris);
-        self.occluder_nodes = storage(
-            device,
-            "occluder_nodes",
-            if occ.nodes.is_empty() { &placeholder } else { bytemuck::cast_slice(&occ.nodes) },
-        );
-        self.occluders = storage(
-            device,
-            "occluders",
-            if occ.triangles.is_empty() { &placeholder } else { bytemuck::cast_slice(&occ.triangles) },
-        );
+        self.occluder_nodes = storage_of(device, "occluder_nodes", &occ.nodes);
+        self.occluders = storage_of(device, "occluders", &occ.triangles);
         self.reflector_count = tris.len() as u32;
         self.reflector_area = total as f32;
         self.uploads.reflectors += 1;

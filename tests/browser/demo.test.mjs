@@ -21,7 +21,9 @@ const SGLTC = path.join(TARGET, 'release', 'sgltc');
 const CHROMIUM = process.env.SGLTC_CHROMIUM ?? '/usr/bin/chromium';
 const OUT = path.join(TARGET, 'browser-test');
 const [W, H] = [160, 120];
-const FRAME_TIMEOUT_MS = 180_000;
+// The first frame compiles every pipeline in SwiftShader: 137 s on the 2-core machine at the
+// stop that added the reference's ray casts (8-25 s when the README's figure was taken).
+const FRAME_TIMEOUT_MS = 360_000;
 
 // The tolerance against the native lavapipe render, in 8-bit sRGB steps: the mean |difference|
 // over all channels at most 0.5, and at most 1% of pixels off by more than 3 in any channel.
