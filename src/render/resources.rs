@@ -151,7 +151,7 @@ impl Resources {
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
         self.targets = Targets::new(&self.device, width, height);
         self.tiles = Tiles::new(&self.device, width, height, self.gpu_scene.entry_count);
-        self.reference.resize(&self.device, &self.gpu_scene, width, height)?;
+        self.reference.resize(&self.device, width, height);
         self.receiver.resize(&self.device, width, height);
         self.rebind()
     }

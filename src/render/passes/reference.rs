@@ -37,13 +37,13 @@ impl ReferencePass {
         Ok(ReferencePass { shader, pipeline, own, sum })
     }
 
-    /// New sums for a new image size.
-    pub fn resize(&mut self, device: &wgpu::Device, scene: &GpuScene, width: u32, height: u32) -> Result<(), GpuError> {
+    /// New sums for a new image size; [`ReferencePass::rebind`] binds them.
+    pub fn resize(&mut self, device: &wgpu::Device, width: u32, height: u32) {
         self.sum = pixel_sums(device, "reference_sum", width, height);
-        self.rebind(device, scene)
     }
 
-    /// Binds the scene's current hierarchy (after the reflectors changed).
+    /// Binds the current sums and the scene's current hierarchy (after a resize, or after the
+    /// reflectors changed).
     pub fn rebind(&mut self, device: &wgpu::Device, scene: &GpuScene) -> Result<(), GpuError> {
         self.own = own_group(&self.shader, device, &self.sum, scene)?;
         Ok(())
