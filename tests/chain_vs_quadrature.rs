@@ -88,11 +88,10 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
         ("floor", DVec3::new(-0.9, 0.0, 1.2), DVec3::Y, 0.12),
         ("floor", DVec3::new(1.0, 0.0, -0.5), DVec3::Y, 0.05),
         ("floor", DVec3::new(0.0, 0.0, 1.6), DVec3::Y, 0.05),
-        // Beside a wall the chain over-sends, whatever the receiver (the reflector's record,
-        // its SG lobes constant over the large wall triangle next to the point), and the
-        // refined receiver more than the paper's (measured 1.20 and 1.20, against 1.02 and
-        // 0.91; 1.16 and 1.37 without contact refinement): what it takes as constant over the
-        // wall's polygons is least so here.
+        // Beside a wall the chain is furthest off (measured 1.15 and 1.05, the paper's 1.02 and
+        // 0.91; 1.20 and 1.20 before the rest was signed): the walls' glossy lobes as one SG
+        // each over-send, and what the refined receiver takes as constant over the wall's
+        // polygons is least so here.
         ("floor", DVec3::new(1.9, 0.0, 2.0), DVec3::Y, 0.45),
         ("floor", DVec3::new(-1.85, 0.0, 2.2), DVec3::Y, 0.45),
         ("back_wall", DVec3::new(0.3, 1.0, lo.z as f64 + 1e-3), DVec3::Z, 0.02),

@@ -288,12 +288,14 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     let cos_c = max(mean.z, 0.0);
     let albedo = brdf_coupled_albedo(r.albedo_out, r.f0, r.diffuse_alpha, cos_c);
     var refined = 0.0;
+    var omega = 0.0;
     if (REFINED && !(ANISOTROPIC && r.aniso)) {
-        refined = refined_weight(abs(broad_solid_angle(&unit)));
+        omega = abs(broad_solid_angle(&unit));
+        refined = refined_weight(omega);
     }
     var rest = vec3f(0.0);
     if (refined > 0.0 && r.glossy) {
-        rest = refined_rest(&unit, mean, r.o_local, r.f0, r.alpha, r.spec_h, r.spec_lobe);
+        rest = refined_rest(&unit, mean, omega, r.o_local, r.f0, r.alpha, r.spec_h, r.spec_lobe);
     }
     var c = vec3f(0.0);
     if (refined > 0.0) {
@@ -336,5 +338,7 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
             c += amp * r.spec_h * ir_spec_term(incoming, r, &q);
         }
     }
-    return c;
+    // The refined receiver's rest is signed (refined.wgsl): taken constant over q, it may
+    // take more than the SG core gave.
+    return max(c, vec3f(0.0));
 }

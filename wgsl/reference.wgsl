@@ -252,7 +252,8 @@ fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, a
         unit.v[k] = normalize(unit.v[k]);
     }
     let mean = polygon_mean_direction(&unit);
-    out.weight = refined_weight(abs(broad_solid_angle(&unit)));
+    let omega = abs(broad_solid_angle(&unit));
+    out.weight = refined_weight(omega);
     out.cos_c = max(mean.z, 0.0);
     let o_local = frame_to_local(o, n);
     let n_o = max(o_local.z, 1e-4);
@@ -262,7 +263,7 @@ fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, a
         let lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
         let h = normalize(lobe.axis + o_local);
         let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(max(lobe.axis.z, 1e-4), n_o, alpha) / (4.0 * n_o));
-        out.rest = refined_rest(&unit, mean, o_local, f0, alpha, spec_h, lobe);
+        out.rest = refined_rest(&unit, mean, omega, o_local, f0, alpha, spec_h, lobe);
     }
     return out;
 }

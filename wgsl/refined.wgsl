@@ -15,24 +15,38 @@ fn refined_weight(omega: f32) -> f32 {
     return clamp((REFINED_MAX_SOLID_ANGLE - omega) / (REFINED_MAX_SOLID_ANGLE - REFINED_FULL_SOLID_ANGLE), 0.0, 1.0);
 }
 
-// The receiver's GGX · cos at unit w (receiver frame: view o_local, F0, α) beyond its warped
-// SG `lobe` times spec_h, where positive (the tails). w is lifted 1e-3 off the horizon, where
-// clipped vertices lie: GGX·cos does not vanish there (G1 is clamped), and a vertex on either
-// side of it must agree.
+// The receiver's GGX · cos at unit w (receiver frame: view o_local, F0, α) minus its warped
+// SG `lobe` times spec_h: the tails where positive, and where negative what the SG has too
+// much (at grazing views the isotropic warp overshoots the GGX beside its core: left out, that
+// excess sent a glossy floor 27% too much of a diffuse wall's light, whatever the
+// subdivision). w is lifted 1e-3 off the horizon, where clipped vertices lie: GGX·cos does not
+// vanish there (G1 is clamped), and a vertex on either side of it must agree.
 fn refined_rest_at(w: vec3f, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
     let l = normalize(vec3f(w.xy, max(w.z, 0.0) + 1e-3));
-    let g = brdf_spec_eval_cos(vec3f(0.0, 0.0, 1.0), l, o_local, f0, alpha);
-    return max(g - spec_h * sg_eval(lobe, l), vec3f(0.0));
+    return brdf_spec_eval_cos(vec3f(0.0, 0.0, 1.0), l, o_local, f0, alpha) - spec_h * sg_eval(lobe, l);
+}
+
+// How much of the rest's negative part a polygon of solid angle omega takes: that excess lies
+// about the SG's core, of solid angle 2π/λ, and a few directions of a polygon much larger
+// than the core cannot stand for it (beside a wall they took 39% of the floor's light). All
+// of it up to half the core's solid angle, none from twice it, linear between.
+fn refined_negative_weight(omega: f32, lobe: Sg) -> f32 {
+    let core = 2.0 * PI / max(lobe.sharpness, 1e-4);
+    return clamp((2.0 * core - omega) / (1.5 * core), 0.0, 1.0);
 }
 
 // That rest taken constant over the polygon of unit directions `unit` with mean direction
-// `mean`: its mean over the mean direction (weight 2) and the vertices (one each; the polygon
-// can be large beside the receiver). Near the lobe's core, where the SG is the larger and
-// neither is smooth, it is nothing.
-fn refined_rest(unit: ptr<function, Polygon>, mean: vec3f, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
-    var rest = 2.0 * refined_rest_at(mean, o_local, f0, alpha, spec_h, lobe);
+// `mean` and solid angle `omega`: its positive part's mean over the mean direction (weight 2)
+// and the vertices (one each; the polygon can be large beside the receiver), its negative part
+// at the mean direction alone, as far as the polygon is small (refined_negative_weight; at the
+// vertices, which clipping lays on the horizon where the SG is largest beside the GGX, it
+// followed the f32 rounding of their positions). The chain keeps each triangle's sum
+// non-negative.
+fn refined_rest(unit: ptr<function, Polygon>, mean: vec3f, omega: f32, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
+    let at_mean = refined_rest_at(mean, o_local, f0, alpha, spec_h, lobe);
+    var rest = 2.0 * max(at_mean, vec3f(0.0));
     for (var k = 0u; k < (*unit).n; k++) {
-        rest += refined_rest_at((*unit).v[k], o_local, f0, alpha, spec_h, lobe);
+        rest += max(refined_rest_at((*unit).v[k], o_local, f0, alpha, spec_h, lobe), vec3f(0.0));
     }
-    return rest / f32((*unit).n + 2u);
+    return rest / f32((*unit).n + 2u) + refined_negative_weight(omega, lobe) * min(at_mean, vec3f(0.0));
 }

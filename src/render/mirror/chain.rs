@@ -44,6 +44,14 @@ pub struct Receiver {
 /// not, over one that fills much of the view beside the receiver, and the paper's does better.
 pub const REFINED_SOLID_ANGLES: [f64; 2] = [0.2, 0.4];
 
+/// How much of the refined receiver's negative rest a polygon of solid angle `omega` takes
+/// (`refined_negative_weight` in `wgsl/refined.wgsl`): all up to half the solid angle `2π/λ`
+/// of the SG core of sharpness `lambda`, none from twice it.
+pub fn negative_weight(omega: f64, lambda: f64) -> f64 {
+    let core = 2.0 * PI / lambda.max(1e-4);
+    ((2.0 * core - omega) / (1.5 * core)).clamp(0.0, 1.0)
+}
+
 /// The refined form's weight for a polygon of solid angle `omega`.
 pub fn refined_weight(omega: f64) -> f64 {
     let [full, max] = REFINED_SOLID_ANGLES;
@@ -137,7 +145,8 @@ pub fn indirect(
         }
         let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, &q), 1.0);
         let unit: Vec<DVec3> = q.iter().map(|v| v.normalize()).collect();
-        let weight = if refined { refined_weight(crate::math::broad::solid_angle(&unit).abs()) } else { 0.0 };
+        let omega = crate::math::broad::solid_angle(&unit).abs();
+        let weight = if refined { refined_weight(omega) } else { 0.0 };
         // T's coupled diffuse term toward x; at the mean direction of q, the receiver's coupled
         // diffuse term and (refined) the rest of its GGX beyond the SG lobe.
         let nt = d3(tri.normal_area);
@@ -148,11 +157,15 @@ pub fn indirect(
         let mean = mean / mean.length().max(1e-30);
         let cos_c = mean.z.max(0.0);
         let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
-        // `refined_rest` (`wgsl/refined.wgsl`): the rest averaged over the mean direction (weight 2) and q's vertices.
-        let rest_at =
-            |w: DVec3| (spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w)).max(DVec3::ZERO);
+        // `refined_rest` (`wgsl/refined.wgsl`): the rest's positive part averaged over the mean
+        // direction (weight 2) and q's vertices, its negative part at the mean direction, as
+        // far as the polygon is small beside the SG's core.
+        let rest_at = |w: DVec3| spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w);
         let rest = if weight > 0.0 && glossy {
-            (2.0 * rest_at(mean) + q.iter().map(|v| rest_at(v.normalize())).sum::<DVec3>()) / (q.len() + 2) as f64
+            let at_mean = rest_at(mean);
+            let positive = 2.0 * at_mean.max(DVec3::ZERO)
+                + q.iter().map(|v| rest_at(v.normalize()).max(DVec3::ZERO)).sum::<DVec3>();
+            positive / (q.len() + 2) as f64 + negative_weight(omega, spec.sg.sharpness) * at_mean.min(DVec3::ZERO)
         } else {
             DVec3::ZERO
         };
@@ -225,7 +238,8 @@ pub fn indirect(
                 (None, None) => c += add(incoming.product(&spec.sg), amp * spec.h),
             }
         }
-        sum += c;
+        // The rest is signed: each triangle's sum is kept non-negative (`ir_triangle`).
+        sum += c.max(DVec3::ZERO);
     }
     (sum, terms)
 }
