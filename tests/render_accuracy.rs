@@ -10,7 +10,7 @@ use sgltc::scene::default_scene;
 #[test]
 fn taylor_and_ltc_against_exact_and_reference() {
     let gpu = common::gpu();
-    let (w, h) = (64, 48);
+    let (w, h) = (32, 24);
     let mut r = common::renderer(&gpu, default_scene::load().unwrap(), w, h);
     let exact = common::hdr(&mut r, Mode::Exact, Output::Indirect, 1);
     let taylor = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
@@ -35,7 +35,7 @@ fn taylor_and_ltc_against_exact_and_reference() {
 #[test]
 fn the_anisotropic_chain_follows_the_anisotropic_reference() {
     let gpu = common::gpu();
-    let (w, h) = (64, 48);
+    let (w, h) = (32, 24);
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/default_scene/brushed.json");
     let mut r = common::renderer(&gpu, sgltc::scene::file::load(&path).unwrap(), w, h);
     let best = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
@@ -44,11 +44,12 @@ fn the_anisotropic_chain_follows_the_anisotropic_reference() {
     let isotropic = common::hdr(&mut iso, Mode::Taylor, Output::Indirect, 1);
     let (e, e_iso) = (common::relative_rmse(&best, &reference), common::relative_rmse(&isotropic, &reference));
     eprintln!("brushed floor, relative RMSE vs its reference: best {e:.4}; the isotropic floor's {e_iso:.4}");
-    // Measured: 0.502 against 0.583 (0.444 against 0.483 before the coupled diffuse term and
-    // the refined receiver, which isotropic floors take and anisotropic ones do not). Both
-    // carry the same reference's noise (a large share at 64×48 and 4096 spp); the difference
-    // is the structured error of ignoring the anisotropy.
-    assert!(e <= 0.55, "best against the anisotropic reference: {e}");
+    // Measured at 32×24: 0.249 against 0.317 (at 64×48, 0.502 against 0.583; 0.444 against
+    // 0.483 before the coupled diffuse term and the refined receiver, which isotropic floors
+    // take and anisotropic ones do not). Both carry the same reference's noise; the
+    // difference is the structured error of ignoring the anisotropy. (32×24 rather than 64×48:
+    // a quarter of the CI time, and the comparison is per pixel.)
+    assert!(e <= 0.35, "best against the anisotropic reference: {e}");
     assert!(
         e <= 0.95 * e_iso,
         "the ASG chain ({e}) must follow the anisotropic reference better than ignoring it ({e_iso})"

@@ -29,7 +29,9 @@ fn mean(v: &[[f32; 3]]) -> f64 {
 
 fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
     let gpu = common::gpu();
-    let mut r = common::renderer(&gpu, scene, 32, 24);
+    // 24×18: the statistics are per pixel, so fewer pixels change no margin, only the time
+    // (10 min at 32×24 on the 2-core CI machine).
+    let mut r = common::renderer(&gpu, scene, 24, 18);
     let spp = 512;
     let chain = indirect(&mut r, Mode::Exact, Approximations::NONE, 1, 0);
     let all = indirect(&mut r, Mode::Reference, Approximations::ALL, spp, 1);

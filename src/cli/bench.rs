@@ -184,6 +184,7 @@ fn gpu_timed(gpu: &Gpu) -> bool {
 
 /// Median frame time of `frames` frames (the cut redone every frame, as when the view moves).
 fn median_ms(gpu: &Gpu, r: &mut Renderer, s: &Settings, frames: usize) -> Result<f64, Failure> {
+    r.prepare(s).map_err(fail)?;
     let mut t = Vec::new();
     for _ in 0..frames {
         r.invalidate_culling();

@@ -432,6 +432,11 @@ impl Shader {
         })
     }
 
+    /// A compute pipeline of entry point `entry` that is built the first time it is used.
+    pub fn lazy_compute_pipeline(&self, entry: &'static str) -> LazyPipeline {
+        LazyPipeline { entry, pipeline: std::sync::OnceLock::new() }
+    }
+
     /// Workgroups of compute entry `entry` that cover `invocations` (at least one per axis).
     pub fn workgroups(&self, entry: &str, invocations: [u32; 3]) -> Result<[u32; 3], GpuError> {
         let size = self.reflection.workgroup_size(entry).ok_or_else(|| {
@@ -456,5 +461,21 @@ impl Shader {
         if let (true, Some(group)) = (self.uses[OWN_GROUP as usize], own) {
             pass.set_group(OWN_GROUP, group, offsets);
         }
+    }
+}
+
+/// A compute pipeline built on first use ([`Shader::lazy_compute_pipeline`]). Compiling a
+/// large pipeline is the slow part of a renderer's start on software adapters (SwiftShader
+/// took minutes for all of them), and a frame uses one receiver variant, or the reference.
+#[derive(Debug)]
+pub struct LazyPipeline {
+    entry: &'static str,
+    pipeline: std::sync::OnceLock<wgpu::ComputePipeline>,
+}
+
+impl LazyPipeline {
+    /// The pipeline of `shader` (the one this was made from), built now if it was not before.
+    pub fn get(&self, device: &wgpu::Device, shader: &Shader) -> &wgpu::ComputePipeline {
+        self.pipeline.get_or_init(|| shader.compute_pipeline(device, self.entry))
     }
 }

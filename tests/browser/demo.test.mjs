@@ -21,8 +21,9 @@ const SGLTC = path.join(TARGET, 'release', 'sgltc');
 const CHROMIUM = process.env.SGLTC_CHROMIUM ?? '/usr/bin/chromium';
 const OUT = path.join(TARGET, 'browser-test');
 const [W, H] = [160, 120];
-// The first frame compiles every pipeline in SwiftShader: 137 s on the 2-core machine at the
-// stop that added the reference's ray casts (8-25 s when the README's figure was taken).
+// The first frame compiles its pipelines in SwiftShader: 82 s on the 2-core machine once the
+// receiver and reference pipelines were built on first use (137 s when all were built at
+// start; 8-25 s when the README's figure was taken, before the reference's ray casts).
 const FRAME_TIMEOUT_MS = 360_000;
 
 // The tolerance against the native lavapipe render, in 8-bit sRGB steps: the mean |difference|

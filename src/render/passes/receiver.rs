@@ -11,7 +11,7 @@
 use super::cull::{Tiles, CULL_CAPACITY};
 use super::ranges::{range_buffer, range_offset, write_ranges, IndexRange};
 use super::reference::pixel_sums;
-use crate::gpu::bind::{GroupLayout, SetGroups, SetLayouts, Shader};
+use crate::gpu::bind::{GroupLayout, LazyPipeline, SetGroups, SetLayouts, Shader};
 use crate::gpu::shader::ShaderSpec;
 use crate::gpu::GpuError;
 use crate::render::settings::Settings;
@@ -39,7 +39,8 @@ pub struct ReceiverPass {
     /// Whether its shaders have the anisotropic paths.
     pub anisotropic: bool,
     /// By `SG_METHOD`; their own groups are identical, so one bind group serves all three.
-    shaders: Vec<(Shader, wgpu::ComputePipeline)>,
+    /// Each pipeline is built when its mode first draws.
+    shaders: Vec<(Shader, LazyPipeline)>,
     own: Option<wgpu::BindGroup>,
     /// `(first, last)` per chunk ([`ranges`]).
     chunks: wgpu::Buffer,
@@ -61,7 +62,7 @@ impl ReceiverPass {
         let mut shaders = Vec::new();
         for spec in if anisotropic { &ANISOTROPIC_SHADERS } else { &SHADERS } {
             let shader = Shader::new(device, spec, sets, &["chunk"])?;
-            let pipeline = shader.compute_pipeline(device, "main");
+            let pipeline = shader.lazy_compute_pipeline("main");
             shaders.push((shader, pipeline));
         }
         Ok(ReceiverPass {
@@ -112,11 +113,20 @@ impl ReceiverPass {
         chunks
     }
 
+    /// Builds the pipeline of `settings`' mode now rather than in its first frame.
+    pub fn prepare(&self, device: &wgpu::Device, settings: &Settings) {
+        if let Some(method) = settings.mode.sg_method() {
+            let (shader, lazy) = &self.shaders[method as usize];
+            lazy.get(device, shader);
+        }
+    }
+
     /// Clears the sum and adds `chunks` chunks (from [`ReceiverPass::write_chunks`]) of a
     /// `size` image in `settings`' mode and indirect scale, one dispatch each; the first
     /// dispatch takes `timestamps`.
     pub fn encode(
         &self,
+        device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         sets: &SetGroups<'_>,
         settings: &Settings,
@@ -126,7 +136,8 @@ impl ReceiverPass {
     ) -> Result<(), GpuError> {
         let Some(method) = settings.mode.sg_method() else { return Ok(()) };
         let step = settings.indirect_scale.step();
-        let (shader, pipeline) = &self.shaders[method as usize];
+        let (shader, lazy) = &self.shaders[method as usize];
+        let pipeline = lazy.get(device, shader);
         encoder.clear_buffer(&self.indirect_sum, 0, None);
         let [x, y, _] = shader.workgroups("main", [size.0.div_ceil(step), size.1.div_ceil(step), 1])?;
         for k in 0..chunks {

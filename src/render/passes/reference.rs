@@ -3,7 +3,7 @@
 //! group also holds the ray casts' hierarchy (`wgsl/bindings/occluders.wgsl`).
 
 use super::storage_buffer;
-use crate::gpu::bind::{SetGroups, SetLayouts, Shader};
+use crate::gpu::bind::{LazyPipeline, SetGroups, SetLayouts, Shader};
 use crate::gpu::shader::ShaderSpec;
 use crate::gpu::GpuError;
 use crate::render::gpu_scene::GpuScene;
@@ -15,7 +15,8 @@ pub const SHADER: ShaderSpec = ShaderSpec::new("reference_accumulate");
 #[derive(Debug)]
 pub struct ReferencePass {
     shader: Shader,
-    pipeline: wgpu::ComputePipeline,
+    /// Built when the reference first draws.
+    pipeline: LazyPipeline,
     own: wgpu::BindGroup,
     /// Per pixel: summed samples (rgb) and their count (w).
     pub sum: wgpu::Buffer,
@@ -31,7 +32,7 @@ impl ReferencePass {
         height: u32,
     ) -> Result<ReferencePass, GpuError> {
         let shader = Shader::new(device, &SHADER, sets, &[])?;
-        let pipeline = shader.compute_pipeline(device, "main");
+        let pipeline = shader.lazy_compute_pipeline("main");
         let sum = pixel_sums(device, "reference_sum", width, height);
         let own = own_group(&shader, device, &sum, scene)?;
         Ok(ReferencePass { shader, pipeline, own, sum })
@@ -49,9 +50,15 @@ impl ReferencePass {
         Ok(())
     }
 
+    /// Builds the pipeline now rather than in the reference's first frame.
+    pub fn prepare(&self, device: &wgpu::Device) {
+        self.pipeline.get(device, &self.shader);
+    }
+
     /// Adds `frame.reference_samples` samples to every pixel.
     pub fn encode(
         &self,
+        device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         sets: &SetGroups<'_>,
         size: (u32, u32),
@@ -62,7 +69,7 @@ impl ReferencePass {
             label: Some("reference"),
             timestamp_writes: timestamps,
         });
-        pass.set_pipeline(&self.pipeline);
+        pass.set_pipeline(self.pipeline.get(device, &self.shader));
         self.shader.bind(&mut pass, sets, Some(&self.own), &[]);
         pass.dispatch_workgroups(x, y, 1);
         Ok(())
