@@ -433,8 +433,8 @@ impl Shader {
     }
 
     /// A compute pipeline of entry point `entry` that is built the first time it is used.
-    pub fn lazy_compute_pipeline(&self, entry: &'static str) -> LazyPipeline {
-        LazyPipeline { entry, pipeline: std::sync::OnceLock::new() }
+    pub fn lazy_compute_pipeline(&self, device: &wgpu::Device, entry: &'static str) -> LazyPipeline {
+        LazyPipeline { device: device.clone(), entry, pipeline: std::sync::OnceLock::new() }
     }
 
     /// Workgroups of compute entry `entry` that cover `invocations` (at least one per axis).
@@ -469,13 +469,14 @@ impl Shader {
 /// took minutes for all of them), and a frame uses one receiver variant, or the reference.
 #[derive(Debug)]
 pub struct LazyPipeline {
+    device: wgpu::Device,
     entry: &'static str,
     pipeline: std::sync::OnceLock<wgpu::ComputePipeline>,
 }
 
 impl LazyPipeline {
     /// The pipeline of `shader` (the one this was made from), built now if it was not before.
-    pub fn get(&self, device: &wgpu::Device, shader: &Shader) -> &wgpu::ComputePipeline {
-        self.pipeline.get_or_init(|| shader.compute_pipeline(device, self.entry))
+    pub fn get(&self, shader: &Shader) -> &wgpu::ComputePipeline {
+        self.pipeline.get_or_init(|| shader.compute_pipeline(&self.device, self.entry))
     }
 }

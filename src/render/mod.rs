@@ -229,8 +229,8 @@ impl Renderer {
     pub fn prepare(&mut self, settings: &Settings) -> Result<(), RenderError> {
         self.checked(|r| {
             match settings.mode {
-                Mode::Reference => r.res.reference.prepare(&r.res.device),
-                _ => r.res.receiver.prepare(&r.res.device, settings),
+                Mode::Reference => r.res.reference.prepare(),
+                _ => r.res.receiver.prepare(settings),
             }
             Ok(())
         })
@@ -346,13 +346,13 @@ impl Renderer {
         let size = (res.targets.width, res.targets.height);
         if settings.output != Output::Direct {
             if reference {
-                res.reference.encode(&res.device, &mut encoder, &sets, size, begin.take())?;
+                res.reference.encode(&mut encoder, &sets, size, begin.take())?;
                 self.reference_frames += 1;
                 self.reference_samples += frame::reference_samples_per_pass(settings, res.gpu_scene.reflector_count);
             } else {
                 let total = if settings.cull.is_some() { res.tiles.capacity } else { res.gpu_scene.reflector_count };
                 let chunks = res.receiver.write_chunks(&res.queue, total);
-                res.receiver.encode(&res.device, &mut encoder, &sets, settings, size, chunks, &mut begin)?;
+                res.receiver.encode(&mut encoder, &sets, settings, size, chunks, &mut begin)?;
             }
         }
         let started = begin.is_none();

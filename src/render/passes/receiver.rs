@@ -62,7 +62,7 @@ impl ReceiverPass {
         let mut shaders = Vec::new();
         for spec in if anisotropic { &ANISOTROPIC_SHADERS } else { &SHADERS } {
             let shader = Shader::new(device, spec, sets, &["chunk"])?;
-            let pipeline = shader.lazy_compute_pipeline("main");
+            let pipeline = shader.lazy_compute_pipeline(device, "main");
             shaders.push((shader, pipeline));
         }
         Ok(ReceiverPass {
@@ -114,10 +114,10 @@ impl ReceiverPass {
     }
 
     /// Builds the pipeline of `settings`' mode now rather than in its first frame.
-    pub fn prepare(&self, device: &wgpu::Device, settings: &Settings) {
+    pub fn prepare(&self, settings: &Settings) {
         if let Some(method) = settings.mode.sg_method() {
             let (shader, lazy) = &self.shaders[method as usize];
-            lazy.get(device, shader);
+            lazy.get(shader);
         }
     }
 
@@ -126,7 +126,6 @@ impl ReceiverPass {
     /// dispatch takes `timestamps`.
     pub fn encode(
         &self,
-        device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         sets: &SetGroups<'_>,
         settings: &Settings,
@@ -137,7 +136,7 @@ impl ReceiverPass {
         let Some(method) = settings.mode.sg_method() else { return Ok(()) };
         let step = settings.indirect_scale.step();
         let (shader, lazy) = &self.shaders[method as usize];
-        let pipeline = lazy.get(device, shader);
+        let pipeline = lazy.get(shader);
         encoder.clear_buffer(&self.indirect_sum, 0, None);
         let [x, y, _] = shader.workgroups("main", [size.0.div_ceil(step), size.1.div_ceil(step), 1])?;
         for k in 0..chunks {

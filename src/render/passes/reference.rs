@@ -32,7 +32,7 @@ impl ReferencePass {
         height: u32,
     ) -> Result<ReferencePass, GpuError> {
         let shader = Shader::new(device, &SHADER, sets, &[])?;
-        let pipeline = shader.lazy_compute_pipeline("main");
+        let pipeline = shader.lazy_compute_pipeline(device, "main");
         let sum = pixel_sums(device, "reference_sum", width, height);
         let own = own_group(&shader, device, &sum, scene)?;
         Ok(ReferencePass { shader, pipeline, own, sum })
@@ -51,14 +51,13 @@ impl ReferencePass {
     }
 
     /// Builds the pipeline now rather than in the reference's first frame.
-    pub fn prepare(&self, device: &wgpu::Device) {
-        self.pipeline.get(device, &self.shader);
+    pub fn prepare(&self) {
+        self.pipeline.get(&self.shader);
     }
 
     /// Adds `frame.reference_samples` samples to every pixel.
     pub fn encode(
         &self,
-        device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         sets: &SetGroups<'_>,
         size: (u32, u32),
@@ -69,7 +68,7 @@ impl ReferencePass {
             label: Some("reference"),
             timestamp_writes: timestamps,
         });
-        pass.set_pipeline(self.pipeline.get(device, &self.shader));
+        pass.set_pipeline(self.pipeline.get(&self.shader));
         self.shader.bind(&mut pass, sets, Some(&self.own), &[]);
         pass.dispatch_workgroups(x, y, 1);
         Ok(())
