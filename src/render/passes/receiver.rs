@@ -113,11 +113,16 @@ impl ReceiverPass {
         chunks
     }
 
+    /// The shader and pipeline of `SG_METHOD` `method`, the pipeline built if it was not yet.
+    fn pipeline(&self, method: u32) -> (&Shader, &wgpu::ComputePipeline) {
+        let (shader, lazy) = &self.shaders[method as usize];
+        (shader, lazy.get(shader))
+    }
+
     /// Builds the pipeline of `settings`' mode now rather than in its first frame.
     pub fn prepare(&self, settings: &Settings) {
         if let Some(method) = settings.mode.sg_method() {
-            let (shader, lazy) = &self.shaders[method as usize];
-            lazy.get(shader);
+            self.pipeline(method);
         }
     }
 
@@ -135,8 +140,7 @@ impl ReceiverPass {
     ) -> Result<(), GpuError> {
         let Some(method) = settings.mode.sg_method() else { return Ok(()) };
         let step = settings.indirect_scale.step();
-        let (shader, lazy) = &self.shaders[method as usize];
-        let pipeline = lazy.get(shader);
+        let (shader, pipeline) = self.pipeline(method);
         encoder.clear_buffer(&self.indirect_sum, 0, None);
         let [x, y, _] = shader.workgroups("main", [size.0.div_ceil(step), size.1.div_ceil(step), 1])?;
         for k in 0..chunks {
