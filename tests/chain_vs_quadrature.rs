@@ -14,8 +14,8 @@ use sgltc::math::brdf::eval_cos;
 use sgltc::math::method::Method;
 use sgltc::math::sg_table::SgTable;
 use sgltc::render::gpu_scene::reflectors;
-use sgltc::render::mirror::chain::{indirect, Receiver};
-use sgltc::render::mirror::radiance::all;
+use sgltc::render::mirror::chain::{indirect, Lighting, Receiver};
+use sgltc::render::mirror::radiance::{all, ray_cast_shadow};
 use sgltc::render::mirror::visibility::{occluded, triangles};
 use sgltc::scene::Scene;
 
@@ -75,6 +75,7 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
     let scene = sgltc::scene::default_scene::load().unwrap();
     let set = reflectors(&scene);
     let radiance = all(&scene);
+    let shadow_at = ray_cast_shadow(&scene);
     let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
     let (lo, hi) = scene.bounds();
     let eye = scene.camera.eye.as_dvec3();
@@ -104,9 +105,9 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
         let (albedo, f0, alpha) = (m.albedo.as_dvec3(), m.f0.as_dvec3(), m.roughness as f64);
         let r = Receiver { x, n, o: (eye - x).normalize(), albedo, f0, alpha, alpha_t: alpha, tangent: DVec3::ZERO };
         let truth = sum(quadrature(&scene, &r, 12));
-        let lights = scene.lights.len();
-        let refined = sum(indirect(&r, &set, &radiance, lights, Method::Exact, &table, &asg).0) / truth;
-        let paper = sum(indirect(&r, &set, &radiance, lights, Method::Ltc, &table, &asg).0) / truth;
+        let lighting = Lighting { radiance: &radiance, lights: scene.lights.len(), shadow_at: &shadow_at };
+        let refined = sum(indirect(&r, &set, &lighting, Method::Exact, &table, &asg).0) / truth;
+        let paper = sum(indirect(&r, &set, &lighting, Method::Ltc, &table, &asg).0) / truth;
         eprintln!("| {name} {x} | {truth:.4e} | {refined:.3} | {paper:.3} |");
         assert!((refined - 1.0).abs() <= tolerance, "{name} {x}: refined chain {refined} of the quadrature");
         if name == "floor" && tolerance < 0.2 {
@@ -118,11 +119,13 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
 }
 
 #[test]
-fn contact_refinement_gives_a_box_on_the_floor_its_light() {
-    // The white box's front face 13 cm above the glossy floor. Without contact refinement, the
-    // floor triangles it sees have their centroid in the box's shadow or under it: the chain
-    // carried a fifth of the light with the centroid's shadow (0.21), 0.41 with the triangle's
-    // mean shadow; halved once near other surfaces, 0.89.
+fn a_box_on_the_floor_gets_its_light_with_and_without_contact_refinement() {
+    // The white box's front face 13 cm above the glossy floor. The floor triangles it sees lie
+    // partly in the box's shadow or under it: with uniform subdivision the chain carried a
+    // fifth of the light with the centroid's shadow (0.21), 0.41 with the triangle's mean
+    // shadow, and 0.89 once contact refinement halved them near other surfaces. Taking each
+    // lobe's shadow over its footprint (`ir_lobe_shadow`) gives 0.90 without the refinement
+    // and 0.89 with it.
     let mut scene = sgltc::scene::default_scene::load().unwrap();
     assert_eq!(scene.contact_levels, 1, "the default scene refines once");
     let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
@@ -147,7 +150,9 @@ fn contact_refinement_gives_a_box_on_the_floor_its_light() {
     for levels in [0, 1] {
         scene.contact_levels = levels;
         let set = reflectors(&scene);
-        let chain = indirect(&r, &set, &all(&scene), scene.lights.len(), Method::Exact, &table, &asg).0;
+        let (radiance, shadow_at) = (all(&scene), ray_cast_shadow(&scene));
+        let lighting = Lighting { radiance: &radiance, lights: scene.lights.len(), shadow_at: &shadow_at };
+        let chain = indirect(&r, &set, &lighting, Method::Exact, &table, &asg).0;
         ratios.push(sum(chain) / truth);
         eprintln!(
             "contact levels {levels}: {} reflectors, chain / quadrature {:.3}",
@@ -155,6 +160,6 @@ fn contact_refinement_gives_a_box_on_the_floor_its_light() {
             ratios[levels as usize]
         );
     }
-    assert!(ratios[0] < 0.5, "uniform subdivision: {}", ratios[0]);
+    assert!((ratios[0] - 1.0).abs() < 0.15, "uniform subdivision: {}", ratios[0]);
     assert!((ratios[1] - 1.0).abs() < 0.15, "contact refinement: {}", ratios[1]);
 }

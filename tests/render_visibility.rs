@@ -33,7 +33,7 @@ fn reference(r: &mut Renderer, visibility: bool, mis: bool, spp: u32) -> Vec<[f3
     let settings = Settings {
         reference_visibility: visibility,
         reference_mis: mis,
-        reference_samples_per_frame: sgltc::render::frame::REF_VISIBILITY_SAMPLES_PER_PASS,
+        reference_samples_per_frame: sgltc::render::frame::REF_RAY_SAMPLES_PER_PASS,
         ..common::settings(Mode::Reference, Output::Indirect)
     };
     r.render_converged(&settings, spp).unwrap();

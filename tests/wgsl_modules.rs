@@ -118,7 +118,6 @@ fn constants_agree_with_rust() {
         check(&reference, name, set.bits() as f64);
     }
     assert_eq!(A::EACH.iter().fold(A::NONE, |s, e| s.union(e.0)), A::ALL);
-    check(&reference, "REF_MIS_MAX_REFLECTORS", sgltc::render::frame::REF_MIS_MAX_REFLECTORS as f64);
     assert_eq!(checked, 24);
 }
 

@@ -55,7 +55,7 @@ fn lobe_sg_sharpness(l: Lobe) -> f32 {
 
 // How well one lobe stands for the lobes it merged, in (0, 1]: its sharpness over their mean
 // sharpness (1 when they all point one way; near 0 when they spread far wider than each is).
-// A triangle's lobe merged nothing.
+// A triangle's lobe merged nothing (its amplitude.w is its light's mean shadow, radiance.wgsl).
 fn lobe_coherence(l: Lobe) -> f32 {
     if (l.amplitude.w <= 0.0) {
         return 1.0;

@@ -51,39 +51,89 @@ fn occlusion_ray_triangle(a: vec3f, b: vec3f, c: vec3f, o: vec3f, d: vec3f) -> f
     return select(-1.0, t, u >= 0.0 && v >= 0.0 && u + v <= 1.0);
 }
 
+// A walk through the hierarchy along the ray o + t d, t in (t_min, far), that yields the
+// triangles it meets one at a time in no particular order (occlusion_walk_next). A nearest-hit
+// search lowers `far` as it finds them; the reference's BRDF strategy without visibility takes
+// every one (every reflector piece along a direction lights x, as in the SG chain).
+struct OcclusionWalk {
+    o: vec3f,
+    d: vec3f,
+    inv: vec3f,
+    t_min: f32,
+    far: f32,
+    stack: array<u32, OCCLUSION_STACK>,
+    top: u32,
+    visits: u32,
+    // The triangles of the leaf being tested: `next` up to `end`.
+    next: u32,
+    end: u32,
+}
+
+fn occlusion_walk(o: vec3f, d: vec3f, t_min: f32, t_max: f32) -> OcclusionWalk {
+    var walk: OcclusionWalk;
+    walk.o = o;
+    walk.d = d;
+    walk.inv = occlusion_recip(d);
+    walk.t_min = t_min;
+    walk.far = t_max;
+    walk.stack[0] = 0u;
+    walk.top = 1u;
+    walk.visits = 0u;
+    walk.next = 0u;
+    walk.end = 0u;
+    return walk;
+}
+
+// The next triangle the walk meets within (t_min, far), or t < 0 when there is none.
+fn occlusion_walk_next(walk: ptr<function, OcclusionWalk>) -> OcclusionHit {
+    loop {
+        while ((*walk).next < (*walk).end) {
+            let k = (*walk).next;
+            (*walk).next = k + 1u;
+            let tri = occluders[k];
+            let t = occlusion_ray_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, (*walk).o, (*walk).d);
+            if (t > (*walk).t_min && t < (*walk).far) {
+                return OcclusionHit(t, i32(tri.v0.w));
+            }
+        }
+        if ((*walk).top == 0u || (*walk).visits >= OCCLUSION_MAX_VISITS) {
+            return OcclusionHit(-1.0, -1);
+        }
+        (*walk).visits += 1u;
+        (*walk).top -= 1u;
+        let node = occluder_nodes[(*walk).stack[(*walk).top]];
+        if (!occlusion_slab(node.lo, node.hi, (*walk).o, (*walk).inv, (*walk).far)) {
+            continue;
+        }
+        if (node.count == 0u) {
+            let top = (*walk).top;
+            if (top + 2u <= OCCLUSION_STACK) {
+                (*walk).stack[top] = node.first;
+                (*walk).stack[top + 1u] = node.first + 1u;
+                (*walk).top = top + 2u;
+            }
+            continue;
+        }
+        (*walk).next = node.first;
+        (*walk).end = node.first + node.count;
+    }
+    return OcclusionHit(-1.0, -1);
+}
+
 // The nearest occluder along o + t d for t in (t_min, t_max); with `any`, the first found
 // (a shadow ray needs no more).
 fn occlusion_cast(o: vec3f, d: vec3f, t_min: f32, t_max: f32, any: bool) -> OcclusionHit {
     var hit = OcclusionHit(-1.0, -1);
-    let inv = occlusion_recip(d);
-    var far = t_max;
-    var stack: array<u32, OCCLUSION_STACK>;
-    var top = 1u;
-    stack[0] = 0u;
-    for (var visits = 0u; top > 0u && visits < OCCLUSION_MAX_VISITS; visits++) {
-        top -= 1u;
-        let node = occluder_nodes[stack[top]];
-        if (!occlusion_slab(node.lo, node.hi, o, inv, far)) {
-            continue;
+    var walk = occlusion_walk(o, d, t_min, t_max);
+    loop {
+        let next = occlusion_walk_next(&walk);
+        if (next.t < 0.0) {
+            return hit;
         }
-        if (node.count == 0u) {
-            if (top + 2u <= OCCLUSION_STACK) {
-                stack[top] = node.first;
-                stack[top + 1u] = node.first + 1u;
-                top += 2u;
-            }
-            continue;
-        }
-        for (var k = node.first; k < node.first + node.count; k++) {
-            let tri = occluders[k];
-            let t = occlusion_ray_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, o, d);
-            if (t > t_min && t < far) {
-                far = t;
-                hit = OcclusionHit(t, i32(occluders[k].v0.w));
-                if (any) {
-                    return hit;
-                }
-            }
+        hit = next;
+        walk.far = next.t;
+        if (any) {
+            return hit;
         }
     }
     return hit;

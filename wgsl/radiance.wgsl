@@ -9,7 +9,9 @@
 // Outgoing radiance of each reflector triangle (docs/method.md §2): irradiance at its
 // centroid from each light (with its shadow's mean over the triangle), giving a diffuse part (as a Lambert surface of
 // the coupled diffuse term's exitance sends it; diffuse.w its peak) and, per light, the
-// GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis;
+// GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis
+// (amplitude.w that shadow's mean, which the receiver trades for the shadow where the lobe
+// leaves the triangle toward it: interreflection.wgsl `ir_lobe_shadow`);
 // an anisotropic reflector's lobe is the anisotropic GGX as an ASG (asg.wgsl) warped through
 // the Jacobian. Mirrored in f64 by src/render/mirror/radiance.rs.
 
@@ -85,6 +87,7 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         out.diffuse += vec4f(diffuse_in(m, n, n_l) * e * n_l, 0.0);
         // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
         out.lobes[i] = reflector_lobe(m, n, l, max(n_l, 1e-3), e, 0.0);
+        out.lobes[i].amplitude.w = vis;
     }
     // The diffuse part's largest radiance in any direction, for the cut's bound (cluster.wgsl).
     let peak = out.diffuse.rgb * brdf_diffuse_exitance_peak(m.f0.rgb, material_diffuse_alpha(m, n));
@@ -119,5 +122,6 @@ fn area_light_radiance(acc: ReflectorRadiance, i: u32, m: Material, tri: Reflect
     let cos_l = max(n_l, 1e-3);
     let lambda_e = 2.0 * PI / max(a.w, 1e-6);
     out.lobes[i] = reflector_lobe(m, n, l, cos_l, irradiance / cos_l, lambda_e);
+    out.lobes[i].amplitude.w = vis;
     return out;
 }

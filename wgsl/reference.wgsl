@@ -346,10 +346,6 @@ fn ref_receiver_paper(n: vec3f, w: vec3f, o: vec3f, kd: vec3f, f0: vec3f, alpha:
     return c;
 }
 
-// Reflector triangles up to which the reference also samples the receiver's BRDF (each such
-// sample tests every triangle); beyond, it samples points on the reflectors alone.
-const REF_MIS_MAX_REFLECTORS: u32 = 2048u;
-
 // The integrand in solid angle: what reflector triangle t sends to x along -w from its point
 // y, through the receiver's BRDF · cos.
 fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
@@ -410,16 +406,6 @@ fn ref_pdf_brdf(w: vec3f, o: vec3f, alpha: f32, p_spec: f32) -> f32 {
     return p;
 }
 
-// The distance along the ray (x, w) to the front of reflector triangle t, or -1.
-fn ref_hit(t: u32, x: vec3f, w: vec3f) -> f32 {
-    let tri = reflectors[t];
-    if (dot(tri.normal_area.xyz, w) >= 0.0) {
-        return -1.0;
-    }
-    let d = occlusion_ray_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, w);
-    return select(-1.0, d, d > 0.0);
-}
-
 // Rays leave and stop this far from their ends: 1e-4 of the scene's diagonal (the shadow
 // bias is 0.002 of it), so that a ray meets neither the surface it leaves nor the one it ends on.
 fn ref_ray_epsilon() -> f32 {
@@ -441,11 +427,10 @@ fn ref_occluded(x: vec3f, y: vec3f) -> bool {
 // triangle chosen by area; in it a direction uniform in its solid angle, or a point uniform
 // on it when it subtends at most 0.01 sr, so no 1/d² blow-up near the receiver) and, when
 // frame.reference_mis is set, one from the receiver's BRDF, combined by the balance heuristic
-// (multiple importance sampling, Veach 1997). Without visibility the BRDF strategy finds every
-// reflector along its direction (none shadows another, as in the chain), testing each, so it
-// runs for at most REF_MIS_MAX_REFLECTORS of them; with visibility a reflector sample counts
-// only when no surface stands between, and the BRDF strategy takes the first surface its ray
-// meets.
+// (multiple importance sampling, Veach 1997). Without visibility the BRDF strategy takes every
+// reflector piece along its direction (none shadows another, as in the chain), found through
+// the scene's hierarchy; with visibility a reflector sample counts only when no surface stands
+// between, and the BRDF strategy takes the first surface its ray meets.
 //
 // `aniso` is the receiver's unit tangent and its roughness α_t along it (α_t = alpha:
 // isotropic); the BRDF strategy samples the isotropic VNDF of roughness √(α α_t), any density
@@ -453,9 +438,7 @@ fn ref_occluded(x: vec3f, y: vec3f) -> bool {
 fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
     let alpha = sqrt(alpha_b * aniso.w);
     let visibility = frame.reference_visibility != 0u;
-    // With visibility the BRDF strategy's ray finds its reflector through the hierarchy, so
-    // it needs no loop over the reflectors and no limit on their count.
-    let mis = frame.reference_mis != 0u && (visibility || frame.reflector_count <= REF_MIS_MAX_REFLECTORS);
+    let mis = frame.reference_mis != 0u;
     // Only the BRDF strategy needs these (none of it runs per sample without MIS).
     var o_local = vec3f(0.0, 0.0, 1.0);
     var p_spec = 0.0;
@@ -524,11 +507,19 @@ fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f
         }
         return sum;
     }
-    for (var k = 0u; k < frame.reflector_count; k++) {
-        let d = ref_hit(k, x, w);
-        if (d > 0.0) {
-            let f = ref_integrand(k, x + w * d, x, n, o, w, albedo, f0, alpha_b, aniso, seed);
-            sum += f / (pdf_brdf + ref_pdf_reflector(k, x, w));
+    // Every reflector piece along w facing x, whatever stands before it.
+    var walk = occlusion_walk(x, w, 0.0, 3.0e38);
+    loop {
+        let hit = occlusion_walk_next(&walk);
+        if (hit.t < 0.0) {
+            return sum;
+        }
+        if (hit.reflector >= 0) {
+            let k = u32(hit.reflector);
+            if (dot(reflectors[k].normal_area.xyz, w) < 0.0) {
+                let f = ref_integrand(k, x + w * hit.t, x, n, o, w, albedo, f0, alpha_b, aniso, seed);
+                sum += f / (pdf_brdf + ref_pdf_reflector(k, x, w));
+            }
         }
     }
     return sum;

@@ -99,8 +99,7 @@ enum Command {
         #[arg(long)]
         cull: Option<f32>,
         /// The reference also samples the receiver's BRDF (multiple importance sampling):
-        /// converges where glossy surfaces face each other, but each sample tests every
-        /// reflector triangle
+        /// converges where glossy surfaces face each other, at the cost of a ray per sample
         #[arg(long)]
         mis: bool,
         /// Seed of the reference's random numbers: two seeds give independent estimates, whose

@@ -88,7 +88,7 @@ impl FrameUniform {
             reflector_count: inputs.reflector_count,
             output: settings.output.index(),
             reference_seed: inputs.reference_frames.wrapping_add(settings.reference_seed.wrapping_mul(0x9E37_79B9)),
-            reference_samples: reference_samples_per_pass(settings, inputs.reflector_count),
+            reference_samples: reference_samples_per_pass(settings),
             shadow_bias: inputs.extent * 0.002,
             reflector_area: inputs.reflector_area,
             culling: settings.cull.is_some() as u32,
@@ -105,30 +105,21 @@ impl FrameUniform {
     }
 }
 
-/// Reflector triangles up to which the reference also samples the receiver's BRDF, testing
-/// every triangle per sample (`REF_MIS_MAX_REFLECTORS` in `wgsl/reference.wgsl`): enough for
-/// the default scene and the glossy Cornell box after contact refinement (1345 and 1680), which
-/// without it show the fireflies of sampling the reflectors alone.
-pub const REF_MIS_MAX_REFLECTORS: u32 = 2048;
+/// Reference samples one pass adds per pixel at most when it casts rays: with visibility
+/// (two rays per sample) or with multiple importance sampling (the BRDF strategy's ray walks
+/// the scene's hierarchy to every reflector piece along it).
+pub const REF_RAY_SAMPLES_PER_PASS: u32 = 8;
 
-/// Reference samples one pass adds per pixel at most when it casts rays (two per sample).
-pub const REF_VISIBILITY_SAMPLES_PER_PASS: u32 = 8;
-
-/// Reference samples one pass adds per pixel: as many as asked for, but with multiple importance
-/// sampling (at most [`REF_MIS_MAX_REFLECTORS`] reflectors) no more than keep one
-/// invocation's loop iterations (a loop over the reflectors per sample) near 6000: lavapipe
-/// silently ends long loops early, and on the default scene when it had 418 reflectors 32 samples a
-/// pass (about 14000 iterations) lost 40% of the light while 16 (about 7000) lost none
-/// (`tests/render_error_budget.rs` checks the mean). With visibility each sample casts two rays
-/// through the hierarchy instead (a few hundred nodes' tests), and the BRDF strategy needs no
-/// loop over the reflectors: [`REF_VISIBILITY_SAMPLES_PER_PASS`].
-pub fn reference_samples_per_pass(settings: &Settings, reflector_count: u32) -> u32 {
+/// Reference samples one pass adds per pixel: as many as asked for, but no more than
+/// [`REF_RAY_SAMPLES_PER_PASS`] when the samples cast rays, so that one invocation's loop
+/// iterations stay in the low thousands. lavapipe silently ends long loops early: when the BRDF
+/// strategy still tested every reflector triangle, 32 samples a pass on the default scene with
+/// 418 reflectors (about 14000 iterations) lost 40% of the light while 16 (about 7000) lost
+/// none (`tests/render_error_budget.rs` checks the mean).
+pub fn reference_samples_per_pass(settings: &Settings) -> u32 {
     let requested = settings.reference_samples_per_frame.max(1);
-    if settings.reference_visibility {
-        return requested.min(REF_VISIBILITY_SAMPLES_PER_PASS);
+    if settings.reference_visibility || settings.reference_mis {
+        return requested.min(REF_RAY_SAMPLES_PER_PASS);
     }
-    if !settings.reference_mis || reflector_count > REF_MIS_MAX_REFLECTORS {
-        return requested;
-    }
-    requested.min((6_000 / (reflector_count + 64)).max(1))
+    requested
 }

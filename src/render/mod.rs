@@ -348,7 +348,7 @@ impl Renderer {
             if reference {
                 res.reference.encode(&mut encoder, &sets, size, begin.take())?;
                 self.reference_frames += 1;
-                self.reference_samples += frame::reference_samples_per_pass(settings, res.gpu_scene.reflector_count);
+                self.reference_samples += frame::reference_samples_per_pass(settings);
             } else {
                 let total = if settings.cull.is_some() { res.tiles.capacity } else { res.gpu_scene.reflector_count };
                 let chunks = res.receiver.write_chunks(&res.queue, total);

@@ -120,7 +120,7 @@ pub struct Settings {
     pub reference_approximations: Approximations,
     /// The reference also samples the receiver's BRDF, combined with the reflector samples by
     /// multiple importance sampling: converges where glossy receivers see glossy reflectors,
-    /// but each sample tests every reflector triangle (slow on a software adapter).
+    /// at the cost of a ray walked through the scene's hierarchy per sample.
     pub reference_mis: bool,
     /// The reference casts a ray between each reflector point and the receiver, so that
     /// what stands between them casts its shadow (`wgsl/occlusion.wgsl`); off, reflectors

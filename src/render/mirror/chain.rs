@@ -2,7 +2,7 @@
 //! triangles as `wgsl/receiver.wgsl` sums it, in f64 for one receiver point: for tests of
 //! the shader and for looking into single pixels.
 
-use super::radiance::{diffuse_alpha as diffuse_alpha_of, Radiance};
+use super::radiance::{diffuse_alpha as diffuse_alpha_of, Lobe, Radiance};
 use crate::math::asg::Asg;
 use crate::math::asg_method;
 use crate::math::asg_table::AsgTable;
@@ -108,14 +108,76 @@ fn asg_integral(method: Method, lobe: &Asg, amplitude: f64, q: &[DVec3], table: 
     }
 }
 
+/// What the reflectors send, as the chain reads it: their radiance records, the lights they
+/// carry, and each light's visibility at a reflector point (`shadow_at(light, y)`; on the GPU
+/// the shadow maps'), which a lobe's footprint takes in place of the records' mean.
+pub struct Lighting<'a> {
+    /// One record per reflector triangle.
+    pub radiance: &'a [Radiance],
+    /// Lights (lobes per record) in use.
+    pub lights: usize,
+    /// Light `l`'s visibility at reflector point `y`, in [0, 1].
+    pub shadow_at: &'a dyn Fn(usize, DVec3) -> f64,
+}
+
+/// `ir_lobe_shadow` of `wgsl/interreflection.wgsl`: the factor on a lobe's amplitude that
+/// trades its triangle's mean shadow for the shadow over the lobe's footprint on it, as far as
+/// the lobe's core is small beside the triangle's solid angle `omega` seen from `x`.
+fn lobe_shadow(v: [DVec3; 3], nt: DVec3, x: DVec3, lobe: &Lobe, light: usize, omega: f64, lighting: &Lighting) -> f64 {
+    let lambda = lobe.sharpness.max(1e-4);
+    let w = (omega * lambda / (2.0 * PI)).clamp(0.0, 1.0);
+    if lobe.shadow <= 0.0 || w <= 0.0 {
+        return 1.0;
+    }
+    let d = -lobe.axis;
+    let sigma = lambda.sqrt().recip().min(1.0);
+    let (t, b) = frame::basis(d);
+    let meet = |dir: DVec3| {
+        let toward = nt.dot(dir);
+        (toward <= -1e-6).then(|| barycentric(x + dir * (nt.dot(v[0] - x) / toward), v))
+    };
+    let (mut sum, mut weight) = (0.0, 0.0);
+    for k in 0..5 {
+        let (dir, wk) = if k == 0 {
+            (d, 1.0)
+        } else {
+            let phi = k as f64 * 0.5 * PI;
+            let s = sigma.sin();
+            (t * (s * phi.cos()) + b * (s * phi.sin()) + d * sigma.cos(), (-0.5f64).exp())
+        };
+        let Some(c) = meet(dir) else { continue };
+        if c.min_element() < 0.0 {
+            continue;
+        }
+        sum += wk * (lighting.shadow_at)(light, v[0] * c.x + v[1] * c.y + v[2] * c.z);
+        weight += wk;
+    }
+    if weight <= 0.0 {
+        // The footprint beside T: T sends from its part nearest it.
+        let Some(c) = meet(d) else { return 1.0 };
+        let c = c.max(DVec3::ZERO);
+        sum = (lighting.shadow_at)(light, (v[0] * c.x + v[1] * c.y + v[2] * c.z) / (c.x + c.y + c.z));
+        weight = 1.0;
+    }
+    1.0 + w * (sum / (weight * lobe.shadow) - 1.0)
+}
+
+/// Barycentric weights of point `p` of triangle `v`'s plane (`ir_barycentric`).
+fn barycentric(p: DVec3, v: [DVec3; 3]) -> DVec3 {
+    let n = (v[1] - v[0]).cross(v[2] - v[0]);
+    let inv = 1.0 / n.length_squared().max(1e-30);
+    let a = (v[2] - v[1]).cross(p - v[1]).dot(n) * inv;
+    let b = (v[0] - v[2]).cross(p - v[2]).dot(n) * inv;
+    DVec3::new(a, b, 1.0 - a - b)
+}
+
 /// The indirect radiance, with the diffuse-reflector form factors exact and every SG
 /// integral by `method` (ASG integrals by the table, as the shader takes them); also returns
 /// the SG terms.
 pub fn indirect(
     r: &Receiver,
     reflectors: &Reflectors,
-    radiance: &[Radiance],
-    lights: usize,
+    lighting: &Lighting,
     method: Method,
     table: &SgTable,
     asg_table: &AsgTable,
@@ -133,7 +195,7 @@ pub fn indirect(
     let mut sum = DVec3::ZERO;
     let mut terms = Vec::new();
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
-    for (tri, rad) in reflectors.triangles.iter().zip(radiance) {
+    for (tri, rad) in reflectors.triangles.iter().zip(lighting.radiance) {
         let (v0, v1, v2) = (d3(tri.v0), d3(tri.v1), d3(tri.v2));
         if d3(tri.normal_area).dot(r.x - v0) <= 1e-4 {
             continue;
@@ -200,10 +262,13 @@ pub fn indirect(
             }
             c += (1.0 - weight) * diffuse * d;
         }
-        for lobe in rad.lobes.iter().take(lights) {
-            let amp = lobe.amplitude;
+        for (l, lobe) in rad.lobes.iter().enumerate().take(lighting.lights) {
+            let mut amp = lobe.amplitude;
             if amp.max_element() <= 0.0 {
                 continue;
+            }
+            if refined {
+                amp *= lobe_shadow([v0, v1, v2], nt, r.x, lobe, l, omega, lighting);
             }
             let axis = -frame::to_local(lobe.axis, r.n);
             let incoming = Sg::new(axis, lobe.sharpness, 1.0);
@@ -277,5 +342,7 @@ pub fn pixel(
     };
     let reflectors = crate::render::gpu_scene::reflectors(s);
     let lights = (s.lights.len() + s.area_lights().len()).min(crate::render::gpu_scene::MAX_LIGHTS);
-    Ok(Some(indirect(&rec, &reflectors, radiance, lights, method, table, asg_table)))
+    let shadow_at = super::radiance::ray_cast_shadow(s);
+    let lighting = Lighting { radiance, lights, shadow_at: &shadow_at };
+    Ok(Some(indirect(&rec, &reflectors, &lighting, method, table, asg_table)))
 }

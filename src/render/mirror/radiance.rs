@@ -28,11 +28,13 @@ pub struct Lobe {
     pub amplitude: DVec3,
     /// An ASG's tangent and its sharpness μ across it; `None` for an SG.
     pub tangent_mu: Option<(DVec3, f64)>,
+    /// Its light's shadow, the mean over the triangle the amplitude carries (`amplitude.w`).
+    pub shadow: f64,
 }
 
 impl Lobe {
     fn sg(axis: DVec3, sharpness: f64, amplitude: DVec3) -> Lobe {
-        Lobe { axis, sharpness, amplitude, tangent_mu: None }
+        Lobe { axis, sharpness, amplitude, tangent_mu: None, shadow: 0.0 }
     }
 }
 
@@ -56,6 +58,7 @@ impl Radiance {
                 sharpness: l.axis_sharpness[3] as f64,
                 amplitude: v(l.amplitude),
                 tangent_mu: (l.tangent_mu[3] > 0.0).then(|| (v(l.tangent_mu), l.tangent_mu[3] as f64)),
+                shadow: l.amplitude[3] as f64,
             }),
         }
     }
@@ -91,6 +94,7 @@ fn reflector_lobe(m: &Material, n: DVec3, l: DVec3, cos_l: f64, scale: DVec3, la
             sharpness: lobe.lambda,
             amplitude: amp * f * g1 * g1 / (4.0 * cos_l) * scale,
             tangent_mu: Some((lobe.x, lobe.mu)),
+            shadow: 0.0,
         };
     }
     let mut lobe = Sg::ggx_ndf(n, alpha).warp_ndf(l);
@@ -174,6 +178,7 @@ pub fn reflector(
         out.diffuse += diffuse_in(m, n, n_l) * e * n_l;
         // D F G / (4 n·l n·o) · E with E = I n·l / d², n·o = n·l at the mirror direction.
         out.lobes[i] = reflector_lobe(m, n, l, n_l.max(1e-3), e, 0.0);
+        out.lobes[i].shadow = visibility(i);
     }
     let extent = scene.extent();
     for (j, a) in scene.area_lights().iter().enumerate() {
@@ -192,6 +197,7 @@ pub fn reflector(
         }
         let cos_l = n_l.max(1e-3);
         out.lobes[i] = reflector_lobe(m, n, l, cos_l, irradiance / cos_l, 2.0 * PI / omega.max(1e-6));
+        out.lobes[i].shadow = visibility(i);
     }
     out
 }
@@ -222,10 +228,22 @@ pub const TRIANGLE_SHADOW_POINTS: [[f64; 3]; 7] = [
 /// Every reflector's radiance, each light's visibility the fraction of
 /// [`TRIANGLE_SHADOW_POINTS`] a ray cast finds unblocked.
 pub fn all(scene: &Scene) -> Vec<Radiance> {
+    let shadow = ray_cast_shadow(scene);
+    let tris = reflector_triangles(scene);
+    all_with(scene, |t, l| {
+        let tri = &tris[t];
+        let v = [tri.v0, tri.v1, tri.v2].map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64));
+        let lit: f64 = TRIANGLE_SHADOW_POINTS.iter().map(|w| shadow(l, v[0] * w[0] + v[1] * w[1] + v[2] * w[2])).sum();
+        lit / TRIANGLE_SHADOW_POINTS.len() as f64
+    })
+}
+
+/// Light visibility at any point of the scene by a ray cast (1 or 0): what the chain's
+/// `ir_lobe_shadow` reads from the shadow maps at a lobe's footprint.
+pub fn ray_cast_shadow(scene: &Scene) -> impl Fn(usize, DVec3) -> f64 {
     let blockers = triangles(scene);
     let (lo, hi) = scene.bounds();
     let eps = 1e-5 * (hi - lo).length().max(1e-3) as f64;
-    let tris = reflector_triangles(scene);
     let extent = scene.extent();
     let sources: Vec<DVec3> = scene
         .lights
@@ -233,15 +251,7 @@ pub fn all(scene: &Scene) -> Vec<Radiance> {
         .map(|l| l.position.as_dvec3())
         .chain(scene.area_lights().iter().map(|a| area_shadow_origin(a, extent).as_dvec3()))
         .collect();
-    all_with(scene, |t, l| {
-        let tri = &tris[t];
-        let v = [tri.v0, tri.v1, tri.v2].map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64));
-        let lit = TRIANGLE_SHADOW_POINTS
-            .iter()
-            .filter(|w| !occluded(&blockers, v[0] * w[0] + v[1] * w[1] + v[2] * w[2], sources[l], eps))
-            .count();
-        lit as f64 / TRIANGLE_SHADOW_POINTS.len() as f64
-    })
+    move |l, y| if occluded(&blockers, y, sources[l], eps) { 0.0 } else { 1.0 }
 }
 
 /// The light visibility the GPU's shadow maps gave over each reflector (its mean), recovered
