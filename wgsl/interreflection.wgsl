@@ -237,7 +237,10 @@ fn ir_cluster_lobe(l: Lobe, view: ClusterView) -> Lobe {
 // So the shadow is taken over the lobe's footprint on T: where the directions at the axis and
 // at one standard deviation 1/√λ about it meet T (weights 1 and e^(-1/2), as the SG has them;
 // those outside T send nothing), over the mean, as far as the lobe's core (solid angle 2π/λ)
-// is small beside the triangle's solid angle omega.
+// is small beside the triangle's solid angle omega. Point lights only: an area light's soft
+// shadow, which the map drawn from its centroid makes hard, stays the mean (on the glossy
+// Cornell box taking it at the footprint raised best's error against the reference 0.038 →
+// 0.060); its lobe has no mean (amplitude.w = 0).
 fn ir_lobe_shadow(tri: Reflector, x: vec3f, lobe: Lobe, l: u32, omega: f32) -> f32 {
     let mean = lobe.amplitude.w;
     let lambda = max(lobe.axis_sharpness.w, 1e-4);

@@ -10,8 +10,9 @@
 // centroid from each light (with its shadow's mean over the triangle), giving a diffuse part (as a Lambert surface of
 // the coupled diffuse term's exitance sends it; diffuse.w its peak) and, per light, the
 // GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis
-// (amplitude.w that shadow's mean, which the receiver trades for the shadow where the lobe
-// leaves the triangle toward it: interreflection.wgsl `ir_lobe_shadow`);
+// (amplitude.w a point light's shadow's mean, which the receiver trades for the shadow where
+// the lobe leaves the triangle toward it, interreflection.wgsl `ir_lobe_shadow`; 0 for an
+// area light, whose soft shadow a map drawn from its centroid does not give at a point);
 // an anisotropic reflector's lobe is the anisotropic GGX as an ASG (asg.wgsl) warped through
 // the Jacobian. Mirrored in f64 by src/render/mirror/radiance.rs.
 
@@ -122,6 +123,5 @@ fn area_light_radiance(acc: ReflectorRadiance, i: u32, m: Material, tri: Reflect
     let cos_l = max(n_l, 1e-3);
     let lambda_e = 2.0 * PI / max(a.w, 1e-6);
     out.lobes[i] = reflector_lobe(m, n, l, cos_l, irradiance / cos_l, lambda_e);
-    out.lobes[i].amplitude.w = vis;
     return out;
 }

@@ -28,7 +28,8 @@ pub struct Lobe {
     pub amplitude: DVec3,
     /// An ASG's tangent and its sharpness μ across it; `None` for an SG.
     pub tangent_mu: Option<(DVec3, f64)>,
-    /// Its light's shadow, the mean over the triangle the amplitude carries (`amplitude.w`).
+    /// A point light's shadow, the mean over the triangle the amplitude carries
+    /// (`amplitude.w`); 0 for an area light (its soft shadow stays the mean).
     pub shadow: f64,
 }
 
@@ -197,7 +198,6 @@ pub fn reflector(
         }
         let cos_l = n_l.max(1e-3);
         out.lobes[i] = reflector_lobe(m, n, l, cos_l, irradiance / cos_l, 2.0 * PI / omega.max(1e-6));
-        out.lobes[i].shadow = visibility(i);
     }
     out
 }
