@@ -124,7 +124,7 @@ fn a_box_on_the_floor_gets_its_light_with_and_without_contact_refinement() {
     // partly in the box's shadow or under it: with uniform subdivision the chain carried a
     // fifth of the light with the centroid's shadow (0.21), 0.41 with the triangle's mean
     // shadow, and 0.89 once contact refinement halved them near other surfaces. Taking each
-    // lobe's shadow over its footprint (`ir_lobe_shadow`) gives 0.90 without the refinement
+    // lobe's shadow over its footprint (`lobe_shadow` (`wgsl/lobe_shadow.wgsl`)) gives 0.90 without the refinement
     // and 0.89 with it.
     let mut scene = sgltc::scene::default_scene::load().unwrap();
     assert_eq!(scene.contact_levels, 1, "the default scene refines once");

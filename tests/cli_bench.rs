@@ -83,9 +83,11 @@ fn bench_writes_consistent_figures() {
         let per_pixel = culled["evaluations_per_pixel"].as_f64().unwrap();
         assert!((per_pixel - kept / (32.0 * 24.0)).abs() < 1e-9, "{culled}");
         // Against the uncut `exact` image: the cut's error plus the mode's own (`ltc` is the
-        // paper's chain, whose receiver differs from `exact`'s refined one: 0.18 here).
+        // paper's chain, whose receiver differs from `exact`'s refined one, and which keeps each
+        // lobe's mean shadow where `exact` takes it over the lobe's footprint: 0.34 on the
+        // scene without contact refinement, most of it under the sphere).
         let vs_exact = culled["relative_rmse_vs_unculled_exact"].as_f64().unwrap();
-        let most = if culled["mode"] == "ltc" { 0.3 } else { 0.1 };
+        let most = if culled["mode"] == "ltc" { 0.45 } else { 0.1 };
         assert!(vs_exact.is_finite() && vs_exact < most, "{culled}");
     }
     assert!(image::open(dir.join("bench.png")).is_ok(), "plot written beside the JSON");

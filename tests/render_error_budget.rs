@@ -29,10 +29,12 @@ fn mean(v: &[[f32; 3]]) -> f64 {
 
 fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
     let gpu = common::gpu();
-    // 24×18: the statistics are per pixel, so fewer pixels change no margin, only the time
-    // (10 min at 32×24 on the 2-core CI machine).
+    // 24×18: the statistics are per pixel, so fewer pixels change no margin, only the time.
+    // 2048 spp: with each lobe's shadow over its footprint the chain came closer to the true
+    // reference (at 512 spp 0.176 from it, against 1.5 × 0.127 of noise that the last check
+    // needs; at 1024 spp 0.152 against 1.5 × 0.099).
     let mut r = common::renderer(&gpu, scene, 24, 18);
-    let spp = 512;
+    let spp = 2048;
     let chain = indirect(&mut r, Mode::Exact, Approximations::NONE, 1, 0);
     let all = indirect(&mut r, Mode::Reference, Approximations::ALL, spp, 1);
     let again = indirect(&mut r, Mode::Reference, Approximations::ALL, spp, 2);
@@ -51,8 +53,7 @@ fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
 }
 
 // The scenes without contact refinement: the switches do not depend on how the reflectors are
-// cut, and the reference's BRDF samples test every reflector, so three times as many triangles
-// would take three times as long.
+// cut, and fewer triangles make the reference's `constant` switch cheaper.
 #[test]
 fn with_every_approximation_the_reference_converges_to_the_chain() {
     let scene = default_scene::load().unwrap();

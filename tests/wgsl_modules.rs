@@ -118,7 +118,7 @@ fn constants_agree_with_rust() {
         check(&reference, name, set.bits() as f64);
     }
     assert_eq!(A::EACH.iter().fold(A::NONE, |s, e| s.union(e.0)), A::ALL);
-    assert_eq!(checked, 24);
+    assert_eq!(checked, 23);
 }
 
 #[test]

@@ -13,7 +13,7 @@
 // #import asg_integrals
 // #import material
 // #import consts
-// #import shadow
+// #import lobe_shadow
 //
 // One-bounce interreflection at a receiver point from one reflector triangle: the SG chain
 // of docs/method.md §2 (the receiver pass, receiver.wgsl, sums it over the triangles).
@@ -229,76 +229,6 @@ fn ir_cluster_lobe(l: Lobe, view: ClusterView) -> Lobe {
     return Lobe(l.axis_sharpness, vec4f(l.amplitude.rgb * k, 0.0), vec4f(0.0));
 }
 
-// What a triangle's lobe for light l carries of its light's shadow, as a factor on its
-// amplitude. The radiance pass took the shadow's mean over the triangle (amplitude.w), but a
-// lobe narrower than the triangle seen from x comes from the part of it about where its axis
-// leaves toward x: a glossy floor half in a sphere's shadow otherwise sends the light's mirror
-// image from the shadowed half too (9 times the reference's light at the sphere's underside).
-// So the shadow is taken over the lobe's footprint on T: where the directions at the axis and
-// at one standard deviation 1/√λ about it meet T (weights 1 and e^(-1/2), as the SG has them;
-// those outside T send nothing), over the mean, as far as the lobe's core (solid angle 2π/λ)
-// is small beside the triangle's solid angle omega. Point lights only: an area light's soft
-// shadow, which the map drawn from its centroid makes hard, stays the mean (on the glossy
-// Cornell box taking it at the footprint raised best's error against the reference 0.038 →
-// 0.060); its lobe has no mean (amplitude.w = 0).
-fn ir_lobe_shadow(tri: Reflector, x: vec3f, lobe: Lobe, l: u32, omega: f32) -> f32 {
-    let mean = lobe.amplitude.w;
-    let lambda = max(lobe.axis_sharpness.w, 1e-4);
-    let w = clamp(omega * lambda / (2.0 * PI), 0.0, 1.0);
-    if (mean <= 0.0 || w <= 0.0) {
-        return 1.0;
-    }
-    let nt = tri.normal_area.xyz;
-    let lp = lights[l].position.xyz;
-    // From x against the lobe's axis, toward T.
-    let d = -lobe.axis_sharpness.xyz;
-    let sigma = min(inverseSqrt(lambda), 1.0);
-    let ring = vec2f(sin(sigma), cos(sigma));
-    var sum = 0.0;
-    var weight = 0.0;
-    for (var k = 0u; k < 5u; k++) {
-        var dir = d;
-        var wk = 1.0;
-        if (k > 0u) {
-            let phi = f32(k) * 0.5 * PI;
-            dir = frame_to_world(vec3f(ring.x * cos(phi), ring.x * sin(phi), ring.y), d);
-            wk = 0.60653066;
-        }
-        let toward = dot(nt, dir);
-        if (toward > -1e-6) {
-            continue;
-        }
-        let b = ir_barycentric(x + dir * (dot(nt, tri.v0.xyz - x) / toward), tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
-        if (min(b.x, min(b.y, b.z)) < 0.0) {
-            continue;
-        }
-        let y = b.x * tri.v0.xyz + b.y * tri.v1.xyz + b.z * tri.v2.xyz;
-        sum += wk * shadow_visibility(l, lp, y, nt, frame.shadow_bias);
-        weight += wk;
-    }
-    if (weight <= 0.0) {
-        // The footprint beside T: T sends from its part nearest it.
-        let toward = dot(nt, d);
-        if (toward > -1e-6) {
-            return 1.0;
-        }
-        let b = max(ir_barycentric(x + d * (dot(nt, tri.v0.xyz - x) / toward), tri.v0.xyz, tri.v1.xyz, tri.v2.xyz), vec3f(0.0));
-        let y = (b.x * tri.v0.xyz + b.y * tri.v1.xyz + b.z * tri.v2.xyz) / (b.x + b.y + b.z);
-        sum = shadow_visibility(l, lp, y, nt, frame.shadow_bias);
-        weight = 1.0;
-    }
-    return mix(1.0, sum / (weight * mean), w);
-}
-
-// Barycentric weights of point p of triangle (a, b, c)'s plane.
-fn ir_barycentric(p: vec3f, a: vec3f, b: vec3f, c: vec3f) -> vec3f {
-    let n = cross(b - a, c - a);
-    let inv = 1.0 / max(dot(n, n), 1e-30);
-    let u = dot(cross(c - b, p - b), n) * inv;
-    let v = dot(cross(a - c, p - c), n) * inv;
-    return vec3f(u, v, 1.0 - u - v);
-}
-
 // Radiance reflector triangle t sends to the receiver toward the viewer (t ≥
 // frame.reflector_count: a cluster of the hierarchy, as its representative triangle).
 fn ir_triangle(r: Receiver, t: u32) -> vec3f {
@@ -397,7 +327,7 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
             continue;
         }
         if (REFINED && !cluster) {
-            amp *= ir_lobe_shadow(tri, x, lobe, l, omega);
+            amp *= lobe_shadow(tri, x, lobe.axis_sharpness.xyz, lobe.axis_sharpness.w, lobe.amplitude.w, l, omega);
         }
         let incoming = ir_incoming(lobe, n);
         // The Lambert term through the cosine SG (the paper's); refined, the true cosine and the

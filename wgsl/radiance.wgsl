@@ -11,7 +11,7 @@
 // the coupled diffuse term's exitance sends it; diffuse.w its peak) and, per light, the
 // GGX lobe as an SG warped to outgoing directions, times F G / (4 cos) at the lobe's axis
 // (amplitude.w a point light's shadow's mean, which the receiver trades for the shadow where
-// the lobe leaves the triangle toward it, interreflection.wgsl `ir_lobe_shadow`; 0 for an
+// the lobe leaves the triangle toward it, `lobe_shadow` in lobe_shadow.wgsl; 0 for an
 // area light, whose soft shadow a map drawn from its centroid does not give at a point);
 // an anisotropic reflector's lobe is the anisotropic GGX as an ASG (asg.wgsl) warped through
 // the Jacobian. Mirrored in f64 by src/render/mirror/radiance.rs.

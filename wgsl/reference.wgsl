@@ -9,6 +9,7 @@
 // #import material
 // #import broad
 // #import occlusion
+// #import lobe_shadow
 //
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
 // points y on the reflector triangles, each lit directly (with its shadow) and reflecting
@@ -140,8 +141,10 @@ fn ref_diffuse(m: Material, nt: vec3f, cos_i: f32, v: vec3f) -> vec3f {
 // Radiance leaving reflector point y (normal nt, material m) toward direction -w:
 // its direct lighting through its true BRDF (or the chain's lobe, see ref_glossy).
 // With `whole` (REF_APPROX_CONSTANT: y is the centroid of reflector triangle t) each light's
-// shadow is the triangle's mean, as the radiance pass takes it.
-fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, t: u32, whole: bool, seed: ptr<function, u32>) -> RefReflected {
+// shadow is the triangle's mean, as the radiance pass takes it, and a point light's glossy
+// part takes it over the lobe's footprint seen from receiver point x as the refined chain
+// does (lobe_shadow.wgsl; omega the solid angle of t clipped to x's hemisphere).
+fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, t: u32, whole: bool, x: vec3f, omega: f32, seed: ptr<function, u32>) -> RefReflected {
     var out = RefReflected(vec3f(0.0), vec3f(0.0));
     for (var i = 0u; i < frame.light_count; i++) {
         let lp = lights[i].position.xyz;
@@ -161,7 +164,12 @@ fn ref_reflected(y: vec3f, nt: vec3f, w: vec3f, m: Material, t: u32, whole: bool
         let vis = ref_visibility(i, y, nt, t, whole);
         let e = vis * lights[i].intensity.rgb / dl2;
         out.diffuse += e * ref_diffuse(m, nt, n_l, -w) * (n_l / PI);
-        out.glossy += ref_glossy(nt, l, -w, m, e, 0.0);
+        var glossy = ref_glossy(nt, l, -w, m, e, 0.0);
+        if (whole) {
+            let lobe = sg_warp_ndf(sg_ggx_ndf(nt, m.albedo_roughness.w), l);
+            glossy *= lobe_shadow(reflectors[t], x, lobe.axis, lobe.sharpness, vis, i, omega);
+        }
+        out.glossy += glossy;
     }
     return out;
 }
@@ -354,7 +362,17 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     if (ref_approx(REF_APPROX_CONSTANT)) {
         at = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
     }
-    let r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), seed);
+    var omega = 0.0;
+    if (ref_approx(REF_APPROX_CONSTANT)) {
+        var unit = front_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, n);
+        for (var k = 0u; k < unit.n; k++) {
+            unit.v[k] = normalize(unit.v[k]);
+        }
+        if (unit.n >= 3u) {
+            omega = abs(broad_solid_angle(&unit));
+        }
+    }
+    let r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), x, omega, seed);
     if (frame.reference_approx == 0u) {
         return (r.diffuse + r.glossy) * brdf_eval_cos_aniso(brdf_tangent_frame(n, aniso.xyz), w, o, albedo, f0, aniso.w, alpha);
     }

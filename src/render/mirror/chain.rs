@@ -120,7 +120,7 @@ pub struct Lighting<'a> {
     pub shadow_at: &'a dyn Fn(usize, DVec3) -> f64,
 }
 
-/// `ir_lobe_shadow` of `wgsl/interreflection.wgsl`: the factor on a lobe's amplitude that
+/// `lobe_shadow` of `wgsl/lobe_shadow.wgsl`: the factor on a lobe's amplitude that
 /// trades its triangle's mean shadow for the shadow over the lobe's footprint on it, as far as
 /// the lobe's core is small beside the triangle's solid angle `omega` seen from `x`.
 fn lobe_shadow(v: [DVec3; 3], nt: DVec3, x: DVec3, lobe: &Lobe, light: usize, omega: f64, lighting: &Lighting) -> f64 {
@@ -162,7 +162,7 @@ fn lobe_shadow(v: [DVec3; 3], nt: DVec3, x: DVec3, lobe: &Lobe, light: usize, om
     1.0 + w * (sum / (weight * lobe.shadow) - 1.0)
 }
 
-/// Barycentric weights of point `p` of triangle `v`'s plane (`ir_barycentric`).
+/// Barycentric weights of point `p` of triangle `v`'s plane (`lobe_shadow_barycentric`).
 fn barycentric(p: DVec3, v: [DVec3; 3]) -> DVec3 {
     let n = (v[1] - v[0]).cross(v[2] - v[0]);
     let inv = 1.0 / n.length_squared().max(1e-30);

@@ -239,7 +239,7 @@ pub fn all(scene: &Scene) -> Vec<Radiance> {
 }
 
 /// Light visibility at any point of the scene by a ray cast (1 or 0): what the chain's
-/// `ir_lobe_shadow` reads from the shadow maps at a lobe's footprint.
+/// `lobe_shadow` (`wgsl/lobe_shadow.wgsl`) reads from the shadow maps at a lobe's footprint.
 pub fn ray_cast_shadow(scene: &Scene) -> impl Fn(usize, DVec3) -> f64 {
     let blockers = triangles(scene);
     let (lo, hi) = scene.bounds();
