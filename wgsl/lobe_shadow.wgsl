@@ -10,10 +10,10 @@
 
 // What a triangle's lobe (unit axis, sharpness) for point light l carries of its light's
 // shadow, as a factor on its amplitude. The radiance pass took the shadow's `mean` over the
-// triangle (the lobe's amplitude.w, radiance.wgsl), but a
-// lobe narrower than the triangle seen from x comes from the part of it about where its axis
-// leaves toward x: a glossy floor half in a sphere's shadow otherwise sends the light's mirror
-// image from the shadowed half too (9 times the reference's light at the sphere's underside).
+// triangle (the lobe's amplitude.w, radiance.wgsl), but a lobe narrower than the triangle seen
+// from x comes from the part of it about where its axis leaves toward x: a glossy floor half
+// in a sphere's shadow otherwise sends the light's mirror image from the shadowed half too (9
+// times the reference's light at the sphere's underside).
 // So the shadow is taken over the lobe's footprint on T: where the directions at the axis and
 // at one standard deviation 1/√λ about it meet T (weights 1 and e^(-1/2), as the SG has them;
 // those outside T send nothing), over the mean, as far as the lobe's core (solid angle 2π/λ)
