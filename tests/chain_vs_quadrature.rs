@@ -3,8 +3,8 @@
 //! (`render::mirror::chain`) against a quadrature of the true one-bounce integrand — every
 //! reflector triangle cut into k² pieces, each point lit by the point light through the true
 //! BRDF (ray-cast shadows), seen by the receiver through its true BRDF. What it shows is the
-//! receiver's share of the chain's error (docs/method.md §2.2): the reflector's own record
-//! (its SG lobes, constant per triangle) is common to every method.
+//! refined chain's error (docs/method.md §2.2): the receiver's lobes, and the reflector's SG
+//! lobes with their rest, each constant per triangle.
 //!
 //! Run with `-- --nocapture` for the table (README, *The refined receiver*).
 
@@ -95,7 +95,8 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
         // polygons is least so here.
         ("floor", DVec3::new(1.9, 0.0, 2.0), DVec3::Y, 0.45),
         ("floor", DVec3::new(-1.85, 0.0, 2.2), DVec3::Y, 0.45),
-        ("back_wall", DVec3::new(0.3, 1.0, lo.z as f64 + 1e-3), DVec3::Z, 0.02),
+        // 1.019 before the reflector's rest, 0.975 with it.
+        ("back_wall", DVec3::new(0.3, 1.0, lo.z as f64 + 1e-3), DVec3::Z, 0.03),
         ("ceiling", DVec3::new(0.3, hi.y as f64 - 1e-3, 0.5), -DVec3::Y, 0.03),
     ];
     let sum = |v: DVec3| v.x + v.y + v.z;
@@ -162,4 +163,43 @@ fn a_box_on_the_floor_gets_its_light_with_and_without_contact_refinement() {
     }
     assert!((ratios[0] - 1.0).abs() < 0.15, "uniform subdivision: {}", ratios[0]);
     assert!((ratios[1] - 1.0).abs() < 0.15, "contact refinement: {}", ratios[1]);
+}
+
+#[test]
+fn the_reflectors_rest_sends_the_walls_ggx_tails() {
+    // The walls' glossy part alone (their albedo 0): one SG per light under-sent across the
+    // floor (0.84 of the quadrature at (-0.9, 0, 1.2), docs/method.md §2.2), which the rest of
+    // the true GGX beyond it, uniform over each polygon, makes up.
+    let mut scene = sgltc::scene::default_scene::load().unwrap();
+    for m in scene.materials.iter_mut().filter(|m| m.name.ends_with("_wall") && m.name.starts_with("reflector")) {
+        m.albedo = glam::Vec3::ZERO;
+    }
+    let set = reflectors(&scene);
+    let (radiance, shadow_at) = (all(&scene), ray_cast_shadow(&scene));
+    let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
+    let floor = {
+        let mesh = scene.meshes.iter().find(|m| m.name == "floor").unwrap();
+        scene.materials[mesh.material].clone()
+    };
+    let eye = scene.camera.eye.as_dvec3();
+    let sum = |v: DVec3| v.x + v.y + v.z;
+    for x in
+        [DVec3::new(0.3, 0.0, 0.8), DVec3::new(-0.9, 0.0, 1.2), DVec3::new(1.0, 0.0, -0.5), DVec3::new(0.0, 0.0, 1.6)]
+    {
+        let r = Receiver {
+            x,
+            n: DVec3::Y,
+            o: (eye - x).normalize(),
+            albedo: floor.albedo.as_dvec3(),
+            f0: floor.f0.as_dvec3(),
+            alpha: floor.roughness as f64,
+            alpha_t: floor.roughness as f64,
+            tangent: DVec3::ZERO,
+        };
+        let truth = sum(quadrature(&scene, &r, 12));
+        let lighting = Lighting { radiance: &radiance, lights: scene.lights.len(), shadow_at: &shadow_at };
+        let ratio = sum(indirect(&r, &set, &lighting, Method::Exact, &table, &asg).0) / truth;
+        eprintln!("walls' glossy part alone, floor {x}: chain / quadrature {ratio:.3}");
+        assert!((ratio - 1.0).abs() < 0.05, "floor {x}: chain {ratio} of the quadrature");
+    }
 }

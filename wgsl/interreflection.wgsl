@@ -14,6 +14,7 @@
 // #import material
 // #import consts
 // #import lobe_shadow
+// #import reflector_rest
 //
 // One-bounce interreflection at a receiver point from one reflector triangle: the SG chain
 // of docs/method.md §2 (the receiver pass, receiver.wgsl, sums it over the triangles).
@@ -26,7 +27,9 @@
 // - T's glossy radiance, one SG per light, times the receiver's lobe: for the diffuse
 //   receiver the clamped-cosine SG, for the glossy one the warped GGX lobe, whose smooth
 //   factor F G / (4 n·o) is taken at the lobe's axis. Each product is one SG, integrated
-//   over T by the chosen method.
+//   over T by the chosen method. In `best` and `exact` (REFINED) what a point light's true GGX
+//   reflection sends beyond its SG joins the diffuse radiance as the reflector's rest
+//   (reflector_rest.wgsl), and the lobe takes its shadow over its footprint (lobe_shadow.wgsl).
 // Anisotropic lobes are ASGs (asg.wgsl; docs/method.md §5.7): an anisotropic receiver's GGX
 // lobe is the ASG of its NDF warped through the Jacobian (it also stands for the GGX LTC on
 // T's diffuse part), an anisotropic reflector's lobe arrives as an ASG, and a product with an
@@ -229,6 +232,26 @@ fn ir_cluster_lobe(l: Lobe, view: ClusterView) -> Lobe {
     return Lobe(l.axis_sharpness, vec4f(l.amplitude.rgb * k, 0.0), vec4f(0.0));
 }
 
+// The rest of reflector triangle tri's point-light lobes (reflector_rest.wgsl) over the
+// polygon `unit` it subtends at the receiver of normal n (its frame), whose mean direction is
+// `mean` and solid angle omega. An anisotropic lobe (an ASG) and an area light's widened one
+// (amplitude.w 0: its light arrives over the emitter, not from the axis's mirror image) have
+// none.
+fn ir_reflector_rest(tri: Reflector, rad: ReflectorRadiance, n: vec3f, unit: ptr<function, Polygon>, mean: vec3f, omega: f32) -> vec3f {
+    let m = materials[u32(tri.v0.w)];
+    let nt = frame_to_local(tri.normal_area.xyz, n);
+    var rest = vec3f(0.0);
+    for (var l = 0u; l < frame.light_count; l++) {
+        let lobe = rad.lobes[l];
+        if (lobe.amplitude.w <= 0.0 || lobe.tangent_mu.w > 0.0) {
+            continue;
+        }
+        let axis = frame_to_local(lobe.axis_sharpness.xyz, n);
+        rest += reflector_rest(lobe.amplitude.rgb, axis, lobe.axis_sharpness.w, nt, m.f0.rgb, m.albedo_roughness.w, unit, mean, omega);
+    }
+    return rest;
+}
+
 // Radiance reflector triangle t sends to the receiver toward the viewer (t ≥
 // frame.reflector_count: a cluster of the hierarchy, as its representative triangle).
 fn ir_triangle(r: Receiver, t: u32) -> vec3f {
@@ -290,9 +313,16 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     let albedo = brdf_coupled_albedo(r.albedo_out, r.f0, r.diffuse_alpha, cos_c);
     var refined = 0.0;
     var omega = 0.0;
-    if (REFINED && !(ANISOTROPIC && r.aniso)) {
+    if (REFINED) {
         omega = abs(broad_solid_angle(&unit));
-        refined = refined_weight(omega);
+        refined = select(refined_weight(omega), 0.0, ANISOTROPIC && r.aniso);
+    }
+    if (REFINED && !cluster) {
+        // What T's GGX sends beyond its SG lobes, as uniform radiance over q: as far as q is
+        // small enough for it to be constant there (beside a wall, the tails at q's vertices
+        // sent a floor point at the wall's foot 5.6 times its light).
+        let rest = ir_reflector_rest(tri, rad, n, &unit, mean, omega);
+        rad.diffuse = vec4f(rad.diffuse.rgb + refined_weight(omega) * rest, 0.0);
     }
     var rest = vec3f(0.0);
     if (refined > 0.0 && r.glossy) {

@@ -10,6 +10,7 @@
 // #import broad
 // #import occlusion
 // #import lobe_shadow
+// #import reflector_rest
 //
 // Monte Carlo reference of the one-bounce interreflection, with the true BRDFs and no SGs:
 // points y on the reflector triangles, each lit directly (with its shadow) and reflecting
@@ -24,7 +25,8 @@
 
 // The reflector's radiance and glossy lobe are its centroid's, over the whole triangle.
 const REF_APPROX_CONSTANT: u32 = 1u;
-// The reflector's glossy lobe as the chain's SG (warped NDF SG), smooth factor per direction.
+// The reflector's glossy lobe as the chain's SG (warped NDF SG), smooth factor per direction,
+// plus the chain's rest of it (`best`, `exact`: reflector_rest.wgsl, ref_reflector_rest).
 const REF_APPROX_REFLECTOR_SG: u32 = 2u;
 // With REF_APPROX_REFLECTOR_SG: the smooth factor F·G/(4 cos) at the lobe's axis.
 const REF_APPROX_REFLECTOR_AXIS: u32 = 4u;
@@ -372,7 +374,10 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
             omega = abs(broad_solid_angle(&unit));
         }
     }
-    let r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), x, omega, seed);
+    var r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), x, omega, seed);
+    if (ref_approx(REF_APPROX_REFLECTOR_SG)) {
+        r.diffuse += ref_reflector_rest(t, at, x, n, ref_approx(REF_APPROX_CONSTANT));
+    }
     if (frame.reference_approx == 0u) {
         return (r.diffuse + r.glossy) * brdf_eval_cos_aniso(brdf_tangent_frame(n, aniso.xyz), w, o, albedo, f0, aniso.w, alpha);
     }
@@ -383,6 +388,45 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     }
     return r.diffuse * ref_receiver(n, w, o, albedo, f0, alpha, false, refined)
         + r.glossy * ref_receiver(n, w, o, albedo, f0, alpha, true, refined);
+}
+
+// The rest the chain adds to reflector triangle t's point-light lobes, as it takes them at
+// reflector point `at` (ir_reflector_rest in interreflection.wgsl): the GGX beyond the SG
+// lobe with its smooth factor at the axis, uniform radiance over t seen from x (normal n), as
+// far as t's polygon is small there. `whole`: the light's shadow is t's mean.
+fn ref_reflector_rest(t: u32, at: vec3f, x: vec3f, n: vec3f, whole: bool) -> vec3f {
+    let tri = reflectors[t];
+    let m = materials[u32(tri.v0.w)];
+    let nt = tri.normal_area.xyz;
+    var unit = front_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, n);
+    if (unit.n < 3u || material_aniso(m, nt).on) {
+        return vec3f(0.0);
+    }
+    for (var k = 0u; k < unit.n; k++) {
+        unit.v[k] = normalize(unit.v[k]);
+    }
+    let mean = polygon_mean_direction(&unit);
+    let omega = abs(broad_solid_angle(&unit));
+    let alpha = m.albedo_roughness.w;
+    var rest = vec3f(0.0);
+    for (var i = 0u; i < frame.light_count; i++) {
+        if (lights[i].area.x != 0u) {
+            continue;
+        }
+        let dl = lights[i].position.xyz - at;
+        let dl2 = dot(dl, dl);
+        let l = dl * inverseSqrt(dl2);
+        let n_l = dot(nt, l);
+        if (n_l <= 0.0) {
+            continue;
+        }
+        let e = ref_visibility(i, at, nt, t, whole) * lights[i].intensity.rgb / dl2;
+        let lobe = sg_warp_ndf(sg_ggx_ndf(nt, alpha), l);
+        let cos_l = max(n_l, 1e-3);
+        let amplitude = e * lobe.amplitude * brdf_schlick(m.f0.rgb, cos_l) * (brdf_smith_g2(cos_l, cos_l, alpha) / (4.0 * cos_l));
+        rest += reflector_rest(amplitude, frame_to_local(lobe.axis, n), lobe.sharpness, frame_to_local(nt, n), m.f0.rgb, alpha, &unit, mean, omega);
+    }
+    return refined_weight(omega) * rest;
 }
 
 // The solid angle of the spherical triangle of unit vectors a, b, c (Van Oosterom & Strackee).

@@ -26,12 +26,13 @@ fn refined_rest_at(w: vec3f, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3
     return brdf_spec_eval_cos(vec3f(0.0, 0.0, 1.0), l, o_local, f0, alpha) - spec_h * sg_eval(lobe, l);
 }
 
-// How much of the rest's negative part a polygon of solid angle omega takes: that excess lies
+// How much of the rest's negative part a polygon of solid angle omega takes, for an SG of
+// `sharpness`: that excess lies
 // about the SG's core, of solid angle 2π/λ, and a few directions of a polygon much larger
 // than the core cannot stand for it (beside a wall they took 39% of the floor's light). All
 // of it up to half the core's solid angle, none from twice it, linear between.
-fn refined_negative_weight(omega: f32, lobe: Sg) -> f32 {
-    let core = 2.0 * PI / max(lobe.sharpness, 1e-4);
+fn refined_negative_weight(omega: f32, sharpness: f32) -> f32 {
+    let core = 2.0 * PI / max(sharpness, 1e-4);
     return clamp((2.0 * core - omega) / (1.5 * core), 0.0, 1.0);
 }
 
@@ -48,5 +49,5 @@ fn refined_rest(unit: ptr<function, Polygon>, mean: vec3f, omega: f32, o_local: 
     for (var k = 0u; k < (*unit).n; k++) {
         rest += max(refined_rest_at((*unit).v[k], o_local, f0, alpha, spec_h, lobe), vec3f(0.0));
     }
-    return rest / f32((*unit).n + 2u) + refined_negative_weight(omega, lobe) * min(at_mean, vec3f(0.0));
+    return rest / f32((*unit).n + 2u) + refined_negative_weight(omega, lobe.sharpness) * min(at_mean, vec3f(0.0));
 }

@@ -43,6 +43,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("polygon_light", include_str!("../../wgsl/polygon_light.wgsl")),
     ("refined", include_str!("../../wgsl/refined.wgsl")),
     ("lobe_shadow", include_str!("../../wgsl/lobe_shadow.wgsl")),
+    ("reflector_rest", include_str!("../../wgsl/reflector_rest.wgsl")),
     ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
     ("upsample", include_str!("../../wgsl/upsample.wgsl")),
     ("cluster", include_str!("../../wgsl/cluster.wgsl")),

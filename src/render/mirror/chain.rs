@@ -162,6 +162,45 @@ fn lobe_shadow(v: [DVec3; 3], nt: DVec3, x: DVec3, lobe: &Lobe, light: usize, om
     1.0 + w * (sum / (weight * lobe.shadow) - 1.0)
 }
 
+/// How the reflector's true GGX reflection of a point light exceeds its SG `lobe` toward
+/// `w` (unit, leaving the reflector; `nt` its normal; all in one frame): the lobe's light
+/// direction is its axis mirrored about `nt`, its irradiance what the amplitude carries at the
+/// axis (`reflector_rest_at` in `wgsl/reflector_rest.wgsl`). Signed: positive in the GGX's
+/// tails, negative at the SG's too-full shoulders.
+pub fn reflector_rest_at(lobe: &Lobe, nt: DVec3, axis: DVec3, f0: DVec3, alpha: f64, w: DVec3) -> DVec3 {
+    let l = 2.0 * nt.dot(axis) * nt - axis;
+    let cos_l = nt.dot(l).max(1e-3);
+    let at_axis = schlick(f0, cos_l) * (smith_g2(cos_l, cos_l, alpha) / (4.0 * cos_l * PI * alpha * alpha));
+    let e = lobe.amplitude / at_axis.max(DVec3::splat(1e-12));
+    spec_eval_cos(nt, l, w, f0, alpha) * e - lobe.amplitude * (lobe.sharpness * (axis.dot(w) - 1.0)).exp()
+}
+
+/// The reflector's rest taken constant over the clipped polygon `unit` (receiver frame, unit
+/// directions from the receiver, mean direction `mean`, solid angle `omega`) of a triangle of
+/// normal `nt_local`: as the receiver's (`refined_rest`), the positive part's mean over the
+/// mean direction (weight 2) and the vertices, the negative part at the mean direction as far
+/// as the polygon is small beside the lobe's core. Zero for an area light's widened lobe and
+/// an anisotropic one.
+#[allow(clippy::too_many_arguments)]
+fn reflector_rest(
+    lobe: &Lobe,
+    nt_local: DVec3,
+    axis_local: DVec3,
+    f0: DVec3,
+    alpha: f64,
+    unit: &[DVec3],
+    mean: DVec3,
+    omega: f64,
+) -> DVec3 {
+    if lobe.shadow <= 0.0 || lobe.tangent_mu.is_some() || lobe.amplitude.max_element() <= 0.0 {
+        return DVec3::ZERO;
+    }
+    let rest_at = |w: DVec3| reflector_rest_at(lobe, nt_local, axis_local, f0, alpha, -w);
+    let at_mean = rest_at(mean);
+    let positive = 2.0 * at_mean.max(DVec3::ZERO) + unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
+    positive / (unit.len() + 2) as f64 + negative_weight(omega, lobe.sharpness) * at_mean.min(DVec3::ZERO)
+}
+
 /// Barycentric weights of point `p` of triangle `v`'s plane (`lobe_shadow_barycentric`).
 fn barycentric(p: DVec3, v: [DVec3; 3]) -> DVec3 {
     let n = (v[1] - v[0]).cross(v[2] - v[0]);
@@ -231,6 +270,17 @@ pub fn indirect(
         } else {
             DVec3::ZERO
         };
+        // Refined, what the reflector's GGX is beyond its lobes, as uniform radiance over q.
+        let mut reflected_rest = DVec3::ZERO;
+        if method != Method::Ltc {
+            let (nt_local, f0, alpha) = (frame::to_local(nt, r.n), m.f0.as_dvec3(), m.roughness as f64);
+            for lobe in rad.lobes.iter().take(lighting.lights) {
+                let axis_local = frame::to_local(lobe.axis, r.n);
+                reflected_rest +=
+                    refined_weight(omega) * reflector_rest(lobe, nt_local, axis_local, f0, alpha, &unit, mean, omega);
+            }
+        }
+        let diffuse = diffuse + reflected_rest;
         let mut c = DVec3::ZERO;
         let mut add = |lobe: Sg, weight: DVec3| {
             if lobe.amplitude <= 0.0 {
@@ -267,7 +317,7 @@ pub fn indirect(
             if amp.max_element() <= 0.0 {
                 continue;
             }
-            if refined {
+            if method != Method::Ltc {
                 amp *= lobe_shadow([v0, v1, v2], nt, r.x, lobe, l, omega, lighting);
             }
             let axis = -frame::to_local(lobe.axis, r.n);
