@@ -27,10 +27,10 @@ fn refined_rest_at(w: vec3f, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3
 }
 
 // How much of the rest's negative part a polygon of solid angle omega takes, for an SG of
-// `sharpness`: that excess lies
-// about the SG's core, of solid angle 2π/λ, and a few directions of a polygon much larger
-// than the core cannot stand for it (beside a wall they took 39% of the floor's light). All
-// of it up to half the core's solid angle, none from twice it, linear between.
+// `sharpness`: that excess lies about the SG's core, of solid angle 2π/λ, and a few
+// directions of a polygon much larger than the core cannot stand for it (beside a wall they
+// took 39% of the floor's light). All of it up to half the core's solid angle, none from
+// twice it, linear between.
 fn refined_negative_weight(omega: f32, sharpness: f32) -> f32 {
     let core = 2.0 * PI / max(sharpness, 1e-4);
     return clamp((2.0 * core - omega) / (1.5 * core), 0.0, 1.0);
