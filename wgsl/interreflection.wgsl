@@ -317,12 +317,13 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         omega = abs(broad_solid_angle(&unit));
         refined = select(refined_weight(omega), 0.0, ANISOTROPIC && r.aniso);
     }
-    if (REFINED && !cluster) {
+    let rest_weight = refined_weight(omega);
+    if (REFINED && !cluster && rest_weight > 0.0) {
         // What T's GGX sends beyond its SG lobes, as uniform radiance over q: as far as q is
         // small enough for it to be constant there (beside a wall, the tails at q's vertices
         // sent a floor point at the wall's foot 5.6 times its light).
         let rest = ir_reflector_rest(tri, rad, n, &unit, mean, omega);
-        rad.diffuse = vec4f(rad.diffuse.rgb + refined_weight(omega) * rest, 0.0);
+        rad.diffuse = vec4f(rad.diffuse.rgb + rest_weight * rest, 0.0);
     }
     var rest = vec3f(0.0);
     if (refined > 0.0 && r.glossy) {

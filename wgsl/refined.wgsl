@@ -45,9 +45,20 @@ fn refined_negative_weight(omega: f32, sharpness: f32) -> f32 {
 // non-negative.
 fn refined_rest(unit: ptr<function, Polygon>, mean: vec3f, omega: f32, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
     let at_mean = refined_rest_at(mean, o_local, f0, alpha, spec_h, lobe);
-    var rest = 2.0 * max(at_mean, vec3f(0.0));
+    var positive = vec3f(0.0);
     for (var k = 0u; k < (*unit).n; k++) {
-        rest += max(refined_rest_at((*unit).v[k], o_local, f0, alpha, spec_h, lobe), vec3f(0.0));
+        positive += max(refined_rest_at((*unit).v[k], o_local, f0, alpha, spec_h, lobe), vec3f(0.0));
     }
-    return rest / f32((*unit).n + 2u) + refined_negative_weight(omega, lobe.sharpness) * min(at_mean, vec3f(0.0));
+    return refined_rest_over(at_mean, positive, (*unit).n, omega, lobe.sharpness);
+}
+
+// A signed rest taken constant over a polygon of `count` vertices and solid angle omega, from
+// its value at the mean direction and the sum of its positive parts at the vertices: the
+// positive part's mean over the mean direction (weight 2) and the vertices, the negative part
+// at the mean direction as far as the polygon is small beside the core of an SG of
+// `sharpness` (refined_negative_weight). The receiver's rest and the reflector's
+// (reflector_rest.wgsl) take it so.
+fn refined_rest_over(at_mean: vec3f, positive_at_vertices: vec3f, count: u32, omega: f32, sharpness: f32) -> vec3f {
+    let positive = 2.0 * max(at_mean, vec3f(0.0)) + positive_at_vertices;
+    return positive / f32(count + 2u) + refined_negative_weight(omega, sharpness) * min(at_mean, vec3f(0.0));
 }

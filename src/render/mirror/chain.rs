@@ -162,30 +162,28 @@ fn lobe_shadow(v: [DVec3; 3], nt: DVec3, x: DVec3, lobe: &Lobe, light: usize, om
     1.0 + w * (sum / (weight * lobe.shadow) - 1.0)
 }
 
-/// How the reflector's true GGX reflection of a point light exceeds its SG `lobe` toward
-/// `w` (unit, leaving the reflector; `nt` its normal; all in one frame): the lobe's light
-/// direction is its axis mirrored about `nt`, its irradiance what the amplitude carries at the
-/// axis (`reflector_rest_at` in `wgsl/reflector_rest.wgsl`). Signed: positive in the GGX's
-/// tails, negative at the SG's too-full shoulders.
-pub fn reflector_rest_at(lobe: &Lobe, nt: DVec3, axis: DVec3, f0: DVec3, alpha: f64, w: DVec3) -> DVec3 {
-    let l = 2.0 * nt.dot(axis) * nt - axis;
-    let cos_l = nt.dot(l).max(1e-3);
-    let at_axis = schlick(f0, cos_l) * (smith_g2(cos_l, cos_l, alpha) / (4.0 * cos_l * PI * alpha * alpha));
-    let e = lobe.amplitude / at_axis.max(DVec3::splat(1e-12));
-    spec_eval_cos(nt, l, w, f0, alpha) * e - lobe.amplitude * (lobe.sharpness * (axis.dot(w) - 1.0)).exp()
+/// A signed rest taken constant over a polygon of `count` vertices and solid angle `omega`
+/// (`refined_rest_over` in `wgsl/refined.wgsl`), from its value at the mean direction and the
+/// sum of its positive parts at the vertices: the positive part's mean over the mean direction
+/// (weight 2) and the vertices, the negative part at the mean direction as far as the polygon
+/// is small beside the core of an SG of sharpness `lambda`. The receiver's rest and the
+/// reflector's take it so.
+fn rest_over(at_mean: DVec3, positive_at_vertices: DVec3, count: usize, omega: f64, lambda: f64) -> DVec3 {
+    (2.0 * at_mean.max(DVec3::ZERO) + positive_at_vertices) / (count + 2) as f64
+        + negative_weight(omega, lambda) * at_mean.min(DVec3::ZERO)
 }
 
-/// The reflector's rest taken constant over the clipped polygon `unit` (receiver frame, unit
-/// directions from the receiver, mean direction `mean`, solid angle `omega`) of a triangle of
-/// normal `nt_local`: as the receiver's (`refined_rest`), the positive part's mean over the
-/// mean direction (weight 2) and the vertices, the negative part at the mean direction as far
-/// as the polygon is small beside the lobe's core. Zero for an area light's widened lobe and
-/// an anisotropic one.
+/// The reflector's rest (`reflector_rest` in `wgsl/reflector_rest.wgsl`): how its true GGX
+/// reflection of a point light exceeds its SG `lobe`, taken constant over the clipped polygon
+/// `unit` (receiver frame, unit directions from the receiver, mean direction `mean`, solid
+/// angle `omega`) of a triangle of normal `nt` (receiver frame; `axis` the lobe's there). The
+/// light arrives from the lobe's axis mirrored about `nt`, with the irradiance the amplitude
+/// carries at the axis. Zero for an area light's widened lobe and an anisotropic one.
 #[allow(clippy::too_many_arguments)]
 fn reflector_rest(
     lobe: &Lobe,
-    nt_local: DVec3,
-    axis_local: DVec3,
+    nt: DVec3,
+    axis: DVec3,
     f0: DVec3,
     alpha: f64,
     unit: &[DVec3],
@@ -195,10 +193,16 @@ fn reflector_rest(
     if lobe.shadow <= 0.0 || lobe.tangent_mu.is_some() || lobe.amplitude.max_element() <= 0.0 {
         return DVec3::ZERO;
     }
-    let rest_at = |w: DVec3| reflector_rest_at(lobe, nt_local, axis_local, f0, alpha, -w);
-    let at_mean = rest_at(mean);
-    let positive = 2.0 * at_mean.max(DVec3::ZERO) + unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
-    positive / (unit.len() + 2) as f64 + negative_weight(omega, lobe.sharpness) * at_mean.min(DVec3::ZERO)
+    let l = 2.0 * nt.dot(axis) * nt - axis;
+    let cos_l = nt.dot(l).max(1e-3);
+    let at_axis = schlick(f0, cos_l) * (smith_g2(cos_l, cos_l, alpha) / (4.0 * cos_l * PI * alpha * alpha));
+    let e = lobe.amplitude / at_axis.max(DVec3::splat(1e-12));
+    // Toward the receiver along -w.
+    let rest_at = |w: DVec3| {
+        spec_eval_cos(nt, l, -w, f0, alpha) * e - lobe.amplitude * (lobe.sharpness * (-axis.dot(w) - 1.0)).exp()
+    };
+    let positive = unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
+    rest_over(rest_at(mean), positive, unit.len(), omega, lobe.sharpness)
 }
 
 /// Barycentric weights of point `p` of triangle `v`'s plane (`lobe_shadow_barycentric`).
@@ -254,7 +258,7 @@ pub fn indirect(
         let m = &reflectors.materials[tri.v0[3] as usize];
         let to_x = (r.x - (v0 + v1 + v2) / 3.0).normalize();
         let diffuse = rad.diffuse * diffuse_exitance(m.f0.as_dvec3(), diffuse_alpha_of(m, nt), nt.dot(to_x));
-        let mean = q.iter().map(|v| v.normalize()).sum::<DVec3>();
+        let mean = unit.iter().sum::<DVec3>();
         let mean = mean / mean.length().max(1e-30);
         let cos_c = mean.z.max(0.0);
         let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
@@ -263,21 +267,19 @@ pub fn indirect(
         // far as the polygon is small beside the SG's core.
         let rest_at = |w: DVec3| spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w);
         let rest = if weight > 0.0 && glossy {
-            let at_mean = rest_at(mean);
-            let positive = 2.0 * at_mean.max(DVec3::ZERO)
-                + q.iter().map(|v| rest_at(v.normalize()).max(DVec3::ZERO)).sum::<DVec3>();
-            positive / (q.len() + 2) as f64 + negative_weight(omega, spec.sg.sharpness) * at_mean.min(DVec3::ZERO)
+            let positive = unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
+            rest_over(rest_at(mean), positive, unit.len(), omega, spec.sg.sharpness)
         } else {
             DVec3::ZERO
         };
         // Refined, what the reflector's GGX is beyond its lobes, as uniform radiance over q.
         let mut reflected_rest = DVec3::ZERO;
-        if method != Method::Ltc {
+        let rest_weight = refined_weight(omega);
+        if method != Method::Ltc && rest_weight > 0.0 {
             let (nt_local, f0, alpha) = (frame::to_local(nt, r.n), m.f0.as_dvec3(), m.roughness as f64);
             for lobe in rad.lobes.iter().take(lighting.lights) {
-                let axis_local = frame::to_local(lobe.axis, r.n);
-                reflected_rest +=
-                    refined_weight(omega) * reflector_rest(lobe, nt_local, axis_local, f0, alpha, &unit, mean, omega);
+                let axis = frame::to_local(lobe.axis, r.n);
+                reflected_rest += rest_weight * reflector_rest(lobe, nt_local, axis, f0, alpha, &unit, mean, omega);
             }
         }
         let diffuse = diffuse + reflected_rest;
