@@ -20,7 +20,8 @@ use sgltc::render::mirror::visibility::{occluded, triangles};
 use sgltc::scene::Scene;
 
 /// The true indirect light at `r` from every reflector of `scene`, by the midpoint rule on each
-/// triangle cut into `k²` similar pieces.
+/// triangle cut into `k²` similar pieces, or more for a triangle near `r`: four pieces per
+/// distance to it, up to 96² (1 cm from a wall, doubling that changes the sum by under 1%).
 fn quadrature(scene: &Scene, r: &Receiver, k: usize) -> DVec3 {
     let set = reflectors(scene);
     let blockers = triangles(scene);
@@ -33,6 +34,9 @@ fn quadrature(scene: &Scene, r: &Receiver, k: usize) -> DVec3 {
             continue;
         }
         let m = &set.materials[tri.v0[3] as usize];
+        let size = (b - a).length().max((c - a).length()).max((c - b).length());
+        let apart = ((a + b + c) / 3.0 - r.x).length() - size;
+        let k = ((4.0 * size / apart.max(1e-3)).ceil() as usize).clamp(k, 96);
         let piece = tri.normal_area[3] as f64 / (k * k) as f64;
         // The centroids of the k² pieces: (i + 1/3, j + 1/3) / k and, pointing the other
         // way, (i + 2/3, j + 2/3) / k.
@@ -89,12 +93,11 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
         ("floor", DVec3::new(-0.9, 0.0, 1.2), DVec3::Y, 0.12),
         ("floor", DVec3::new(1.0, 0.0, -0.5), DVec3::Y, 0.05),
         ("floor", DVec3::new(0.0, 0.0, 1.6), DVec3::Y, 0.05),
-        // Beside a wall the chain is furthest off (measured 1.15 and 1.05, the paper's 1.02 and
-        // 0.91; 1.20 and 1.20 before the rest was signed): the walls' glossy lobes as one SG
-        // each over-send, and what the refined receiver takes as constant over the wall's
-        // polygons is least so here.
-        ("floor", DVec3::new(1.9, 0.0, 2.0), DVec3::Y, 0.45),
-        ("floor", DVec3::new(-1.85, 0.0, 2.2), DVec3::Y, 0.45),
+        // Beside a wall: 1.224 and 1.067 with each wall piece taken whole, 1.037 and 0.993 now
+        // that the pieces large or across the floor's GGX core are split (the paper's 1.02 and
+        // 0.91).
+        ("floor", DVec3::new(1.9, 0.0, 2.0), DVec3::Y, 0.06),
+        ("floor", DVec3::new(-1.85, 0.0, 2.2), DVec3::Y, 0.06),
         // 1.019 before the reflector's rest, 0.975 with it.
         ("back_wall", DVec3::new(0.3, 1.0, lo.z as f64 + 1e-3), DVec3::Z, 0.03),
         ("ceiling", DVec3::new(0.3, hi.y as f64 - 1e-3, 0.5), -DVec3::Y, 0.03),
@@ -111,7 +114,7 @@ fn the_refined_receiver_carries_the_light_the_papers_loses() {
         let paper = sum(indirect(&r, &set, &lighting, Method::Ltc, &table, &asg).0) / truth;
         eprintln!("| {name} {x} | {truth:.4e} | {refined:.3} | {paper:.3} |");
         assert!((refined - 1.0).abs() <= tolerance, "{name} {x}: refined chain {refined} of the quadrature");
-        if name == "floor" && tolerance < 0.2 {
+        if name == "floor" && x.x.abs() < 1.5 {
             // The floor sees the coloured walls through its GGX lobe's tails: the paper's
             // receiver (an SG, and the LTC for diffuse walls) loses near half of it.
             assert!(paper < 0.7, "{name} {x}: the paper's chain {paper} of the quadrature");
@@ -126,7 +129,7 @@ fn a_box_on_the_floor_gets_its_light_with_and_without_contact_refinement() {
     // fifth of the light with the centroid's shadow (0.21), 0.41 with the triangle's mean
     // shadow, and 0.89 once contact refinement halved them near other surfaces. Taking each
     // lobe's shadow over its footprint (`lobe_shadow` (`wgsl/lobe_shadow.wgsl`)) gives 0.90 without the refinement
-    // and 0.89 with it.
+    // and 0.89 with it; the chain's split pieces (`refined_split`), 0.978 and 0.934.
     let mut scene = sgltc::scene::default_scene::load().unwrap();
     assert_eq!(scene.contact_levels, 1, "the default scene refines once");
     let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
@@ -202,4 +205,42 @@ fn the_reflectors_rest_sends_the_walls_ggx_tails() {
         eprintln!("walls' glossy part alone, floor {x}: chain / quadrature {ratio:.3}");
         assert!((ratio - 1.0).abs() < 0.05, "floor {x}: chain {ratio} of the quadrature");
     }
+}
+
+#[test]
+fn split_pieces_light_the_floor_at_the_walls_foot() {
+    // Floor points 3 and 10 cm from the red wall, where its pieces subtend large polygons or
+    // lie across the floor's sharp GGX core (α = 0.1): taken whole they carried 0.66–1.62 of the
+    // quadrature's light (the rest's negative part left out over polygons larger than the core,
+    // the paper's form over large ones); split (`refined_split`), 0.98–1.22. At 1 cm, 0.85–1.26.
+    let scene = sgltc::scene::default_scene::load().unwrap();
+    let set = reflectors(&scene);
+    let (radiance, shadow_at) = (all(&scene), ray_cast_shadow(&scene));
+    let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
+    let floor = {
+        let mesh = scene.meshes.iter().find(|m| m.name == "floor").unwrap();
+        scene.materials[mesh.material].clone()
+    };
+    let eye = scene.camera.eye.as_dvec3();
+    let sum = |v: DVec3| v.x + v.y + v.z;
+    let mut worst: f64 = 0.0;
+    for (d, z) in [(0.03, 0.6), (0.03, 1.7), (0.03, 2.6), (0.1, 0.6), (0.1, 1.7), (0.1, 2.6)] {
+        let x = DVec3::new(-2.0 + d, 0.0, z);
+        let r = Receiver {
+            x,
+            n: DVec3::Y,
+            o: (eye - x).normalize(),
+            albedo: floor.albedo.as_dvec3(),
+            f0: floor.f0.as_dvec3(),
+            alpha: floor.roughness as f64,
+            alpha_t: floor.roughness as f64,
+            tangent: DVec3::ZERO,
+        };
+        let truth = sum(quadrature(&scene, &r, 6));
+        let lighting = Lighting { radiance: &radiance, lights: scene.lights.len(), shadow_at: &shadow_at };
+        let ratio = sum(indirect(&r, &set, &lighting, Method::Exact, &table, &asg).0) / truth;
+        eprintln!("floor {d} m from the red wall, z = {z}: chain / quadrature {ratio:.3}");
+        worst = worst.max((ratio - 1.0).abs());
+    }
+    assert!(worst <= 0.25, "at the wall's foot the chain is {worst} off the quadrature");
 }

@@ -50,10 +50,13 @@ fn check(name: &str, scene: sgltc::scene::Scene, visibility: Visibility, pixels:
             };
             let shader = img[(y * w + x) as usize];
             checked += 1;
+            // 2e-3 before triangles were split: a piece whose solid angle, or distance from the
+            // receiver's lobe, lies at a split threshold can be cut in f64 and not in f32, and
+            // the split changes its light by what the approximations differ (measured 2.5e-3).
             for c in 0..3 {
                 let (a, b) = (shader[c] as f64, mirror[c]);
                 assert!(
-                    (a - b).abs() <= 2e-3 * b.abs() + 1e-6,
+                    (a - b).abs() <= 4e-3 * b.abs() + 1e-6,
                     "{name} {}: pixel ({x}, {y}) channel {c}: shader {a} vs mirror {b}",
                     mode.name()
                 );
@@ -82,7 +85,8 @@ fn shader_matches_mirror_on_the_default_scene() {
         "default",
         default_scene::load().unwrap(),
         Visibility::FromShadowMaps,
-        &[(6, 29), (35, 22), (24, 18), (40, 30), (10, 10)],
+        // (4, 28), (6, 28), (3, 27): the floor at the red wall's foot, whose pieces are split.
+        &[(6, 29), (35, 22), (24, 18), (40, 30), (10, 10), (4, 28), (6, 28), (3, 27)],
     );
 }
 

@@ -27,7 +27,9 @@ fn mean(v: &[[f32; 3]]) -> f64 {
     v.iter().map(|p| (p[0] + p[1] + p[2]) as f64).sum::<f64>() / v.len() as f64
 }
 
-fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
+/// With `apart` the chain must also lie well away from the true reference, so that the check
+/// tells the switches' chain from the truth.
+fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene, apart: bool) {
     let gpu = common::gpu();
     // 24×18: the statistics are per pixel, so fewer pixels change no margin, only the time.
     // 2048 spp: with each lobe's shadow over its footprint the chain came closer to the true
@@ -49,7 +51,9 @@ fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
     );
     assert!((ratio - 1.0).abs() <= 0.02, "{name}: mean {ratio} of the chain's");
     assert!(to_chain <= 1.5 * noise, "{name}: {to_chain} from the chain, noise {noise}");
-    assert!(truth_to_chain >= 1.5 * to_chain, "{name}: the true reference is as close ({truth_to_chain})");
+    if apart {
+        assert!(truth_to_chain >= 1.5 * to_chain, "{name}: the true reference is as close ({truth_to_chain})");
+    }
 }
 
 // The scenes without contact refinement: the switches do not depend on how the reflectors are
@@ -57,13 +61,16 @@ fn converges_to_the_chain(name: &str, scene: sgltc::scene::Scene) {
 #[test]
 fn with_every_approximation_the_reference_converges_to_the_chain() {
     let scene = default_scene::load().unwrap();
-    converges_to_the_chain("default", sgltc::scene::Scene { contact_levels: 0, ..scene });
+    // Since the chain splits large pieces (`refined_split`) it lies within this test's noise of
+    // the true reference here (0.077 from it against 0.072 for every approximation, noise
+    // 0.063), so only the Cornell box below can tell the two apart.
+    converges_to_the_chain("default", sgltc::scene::Scene { contact_levels: 0, ..scene }, false);
 }
 
 #[test]
 fn with_every_approximation_the_reference_converges_to_the_chain_under_an_emitter() {
     let scene = sgltc::scene::file::load(std::path::Path::new("assets/cornell/glossy.json")).unwrap();
-    converges_to_the_chain("cornell-glossy", sgltc::scene::Scene { contact_levels: 0, ..scene });
+    converges_to_the_chain("cornell-glossy", sgltc::scene::Scene { contact_levels: 0, ..scene }, true);
 }
 
 #[test]

@@ -92,6 +92,8 @@ fn constants_agree_with_rust() {
     check(&receiver, "GGX_TABLE_MAX_CELLS", sgltc::gpu::ggx_table::MAX_CELLS as f64);
     check(&receiver, "BRDF_F90_PER_F0", sgltc::math::brdf::F90_PER_F0);
     check(&receiver, "PI", std::f32::consts::PI as f64);
+    check(&receiver, "SPLIT_DEPTH", sgltc::render::mirror::chain::SPLIT_DEPTH as f64);
+    check(&receiver, "SPLIT_BUDGET", sgltc::render::mirror::chain::SPLIT_BUDGET as f64);
     for (name, mode) in
         [("SG_METHOD_LTC", Mode::Ltc), ("SG_METHOD_TAYLOR", Mode::Taylor), ("SG_METHOD_EXACT", Mode::Exact)]
     {
@@ -118,7 +120,7 @@ fn constants_agree_with_rust() {
         check(&reference, name, set.bits() as f64);
     }
     assert_eq!(A::EACH.iter().fold(A::NONE, |s, e| s.union(e.0)), A::ALL);
-    assert_eq!(checked, 23);
+    assert_eq!(checked, 25);
 }
 
 #[test]

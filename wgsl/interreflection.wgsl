@@ -252,8 +252,65 @@ fn ir_reflector_rest(tri: Reflector, rad: ReflectorRadiance, n: vec3f, unit: ptr
     return rest;
 }
 
+// A piece of a reflector triangle as the receiver sees it: its clipped polygon's unit
+// directions, their mean, and (REFINED) their solid angle.
+struct Seen {
+    unit: Polygon,
+    mean: vec3f,
+    omega: f32,
+}
+
+fn ir_seen(q: ptr<function, Polygon>) -> Seen {
+    var unit = *q;
+    for (var k = 0u; k < unit.n; k++) {
+        unit.v[k] = normalize(unit.v[k]);
+    }
+    let mean = polygon_mean_direction(&unit);
+    var omega = 0.0;
+    if (REFINED) {
+        omega = abs(broad_solid_angle(&unit));
+    }
+    return Seen(unit, mean, omega);
+}
+
+// Splits an invocation may make over all its triangles: lavapipe ends an invocation's loops at
+// 65535 iterations (receiver.wgsl), and each split adds up to three pieces. Past it, a piece is
+// taken whole, as before there were splits.
+const SPLIT_BUDGET: u32 = 48u;
+var<private> ir_split_budget: u32 = SPLIT_BUDGET;
+
+// Child k of the triangle `piece` (in place): its corners' three, then the middle one.
+fn ir_child(piece: ptr<function, Polygon>, k: u32) {
+    let a = (*piece).v[0];
+    let b = (*piece).v[1];
+    let c = (*piece).v[2];
+    let ab = 0.5 * (a + b);
+    let bc = 0.5 * (b + c);
+    let ca = 0.5 * (c + a);
+    switch (k) {
+        case 0u: { (*piece).v[1] = ab; (*piece).v[2] = ca; }
+        case 1u: { (*piece).v[0] = ab; (*piece).v[2] = bc; }
+        case 2u: { (*piece).v[0] = ca; (*piece).v[1] = bc; }
+        default: { (*piece).v[0] = ab; (*piece).v[1] = bc; (*piece).v[2] = ca; }
+    }
+}
+
+// Whether the receiver cuts a piece in four (refined_split) and has splits left for it.
+// (No call within a short-circuit && or ||: naga 30's SPIR-V writer fails on those.)
+fn ir_split(r: Receiver, seen: ptr<function, Seen>, depth: u32) -> bool {
+    if (depth >= SPLIT_DEPTH || ir_split_budget == 0u) {
+        return false;
+    }
+    // An anisotropic receiver takes no rest of its own, so its SG core asks for no cut.
+    var unit = (*seen).unit;
+    return refined_split(&unit, (*seen).mean, (*seen).omega, r.glossy && !(ANISOTROPIC && r.aniso), r.spec_lobe);
+}
+
 // Radiance reflector triangle t sends to the receiver toward the viewer (t ≥
-// frame.reflector_count: a cluster of the hierarchy, as its representative triangle).
+// frame.reflector_count: a cluster of the hierarchy, as its representative triangle). Refined,
+// a triangle whose polygon is large, or small and across the receiver's GGX core, is taken
+// piece by piece (refined_split): its radiance record stays the triangle's, and so do its
+// lobes' shadows.
 fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     let tri = reflectors[t];
     let x = r.x;
@@ -301,20 +358,75 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         let to_x = normalize(x - (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0);
         rad.diffuse = vec4f(rad.diffuse.rgb * brdf_diffuse_exitance(m.f0.rgb, material_diffuse_alpha(m, nt), dot(nt, to_x)), 0.0);
     }
-    // What varies slowly over T is taken at the mean direction of q: the receiver's coupled
-    // diffuse term, and (REFINED) what its GGX is beyond its SG lobe.
-    // q's unit directions, normalised once for its mean, its solid angle and the rest.
-    var unit = q;
-    for (var k = 0u; k < unit.n; k++) {
-        unit.v[k] = normalize(unit.v[k]);
+    var whole = ir_seen(&q);
+    // Each lobe's shadow over its footprint on the whole of T.
+    var shadow: array<f32, MAX_LIGHTS>;
+    for (var l = 0u; l < lobes; l++) {
+        shadow[l] = 1.0;
+        let lobe = rad.lobes[l];
+        if (REFINED && !cluster && max(lobe.amplitude.r, max(lobe.amplitude.g, lobe.amplitude.b)) > 0.0) {
+            shadow[l] = lobe_shadow(tri, x, lobe.axis_sharpness.xyz, lobe.axis_sharpness.w, lobe.amplitude.w, l, whole.omega);
+        }
     }
-    let mean = polygon_mean_direction(&unit);
+    var split = false;
+    if (REFINED && !cluster) {
+        split = ir_split(r, &whole, 0u);
+    }
+    if (!split) {
+        return max(ir_piece(r, tri, &rad, lobes, &shadow, &q, &whole, cluster), vec3f(0.0));
+    }
+    // T's pieces depth first, without a stack: `path` holds a child index (2 bits) per level.
+    ir_split_budget -= 1u;
+    var c = vec3f(0.0);
+    var path = 0u;
+    var depth = 1u;
+    loop {
+        var piece = p;
+        for (var d = 0u; d < depth; d++) {
+            ir_child(&piece, (path >> (2u * (depth - 1u - d))) & 3u);
+        }
+        var pq = polygon_clip(&piece, true);
+        if (pq.n >= 3u) {
+            var seen = ir_seen(&pq);
+            if (ir_split(r, &seen, depth)) {
+                ir_split_budget -= 1u;
+                path = path << 2u;
+                depth += 1u;
+                continue;
+            }
+            c += ir_piece(r, tri, &rad, lobes, &shadow, &pq, &seen, false);
+        }
+        // The next piece: up past last children, then the next sibling.
+        while (depth > 0u && (path & 3u) == 3u) {
+            path = path >> 2u;
+            depth -= 1u;
+        }
+        if (depth == 0u) {
+            break;
+        }
+        path += 1u;
+    }
+    // The rest is signed (refined.wgsl): taken constant over a piece, it may take more than
+    // the SG core gave; the triangle's sum is kept non-negative.
+    return max(c, vec3f(0.0));
+}
+
+// What one piece of reflector triangle tri (its clipped polygon q, seen as `seen` says) sends
+// to the receiver, from tri's radiance record `rad` with its first `lobes` lobes and their
+// shadows over their footprints.
+fn ir_piece(r: Receiver, tri: Reflector, rad_in: ptr<function, ReflectorRadiance>, lobes: u32, shadow: ptr<function, array<f32, MAX_LIGHTS>>, q: ptr<function, Polygon>, seen: ptr<function, Seen>, cluster: bool) -> vec3f {
+    var rad = *rad_in;
+    let n = r.n;
+    // (A pointer into *seen as an argument fails naga 30's SPIR-V writer: a copy.)
+    var unit = (*seen).unit;
+    let mean = (*seen).mean;
+    let omega = (*seen).omega;
+    // What varies slowly over the piece is taken at the mean direction of q: the receiver's
+    // coupled diffuse term, and (REFINED) what its GGX is beyond its SG lobe.
     let cos_c = max(mean.z, 0.0);
     let albedo = brdf_coupled_albedo(r.albedo_out, r.f0, r.diffuse_alpha, cos_c);
     var refined = 0.0;
-    var omega = 0.0;
     if (REFINED) {
-        omega = abs(broad_solid_angle(&unit));
         refined = select(refined_weight(omega), 0.0, ANISOTROPIC && r.aniso);
     }
     let rest_weight = refined_weight(omega);
@@ -333,10 +445,10 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     if (refined > 0.0) {
         // Diffuse part of T: Lambert exactly (the form factor), GGX as its SG lobe plus the
         // rest, constant over q per unit cosine.
-        let ff = ltc_integral(&q, 1.0);
+        let ff = ltc_integral(q, 1.0);
         var d = albedo * ff;
         if (r.glossy) {
-            d += r.spec_h * ir_sg_integral(r.spec_lobe, &q) + rest * (PI * ff / max(cos_c, 1e-4));
+            d += r.spec_h * ir_sg_integral(r.spec_lobe, q) + rest * (PI * ff / max(cos_c, 1e-4));
         }
         c = refined * rad.diffuse.rgb * d;
     }
@@ -344,21 +456,18 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         // The paper's chain: the diffuse part of T a uniform polygonal light through the
         // receiver's Lambert lobe and its GGX LTC (polygon_light.wgsl); for an anisotropic
         // receiver, its GGX part through the receiver's ASG lobe.
-        var d = polygon_light(rad.diffuse.rgb, &q, r.o_local, albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
+        var d = polygon_light(rad.diffuse.rgb, q, r.o_local, albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
         if (ANISOTROPIC && r.glossy && r.aniso) {
-            d += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, &q);
+            d += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, q);
         }
         c += (1.0 - refined) * d;
     }
     // Glossy part of T: light arriving along ω left T along -ω.
     for (var l = 0u; l < lobes; l++) {
         let lobe = rad.lobes[l];
-        var amp = lobe.amplitude.rgb;
+        let amp = lobe.amplitude.rgb * (*shadow)[l];
         if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
             continue;
-        }
-        if (REFINED && !cluster) {
-            amp *= lobe_shadow(tri, x, lobe.axis_sharpness.xyz, lobe.axis_sharpness.w, lobe.amplitude.w, l, omega);
         }
         let incoming = ir_incoming(lobe, n);
         // The Lambert term through the cosine SG (the paper's); refined, the true cosine and the
@@ -366,14 +475,12 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         // (the product's integral is better conditioned than the lobe's own, whose axis may lie
         // below the horizon, where q is clipped).
         let w = select(refined, 0.0, ANISOTROPIC && incoming.is_asg);
-        let shown = ir_cosine_term(incoming, r, &q);
+        let shown = ir_cosine_term(incoming, r, q);
         let per_cosine_sg = (albedo * (cos_c / PI) + rest) / sg_eval(r.cos_lobe, mean);
         c += amp * shown * (w * per_cosine_sg + (1.0 - w) * albedo / PI);
         if (r.glossy) {
-            c += amp * r.spec_h * ir_spec_term(incoming, r, &q);
+            c += amp * r.spec_h * ir_spec_term(incoming, r, q);
         }
     }
-    // The refined receiver's rest is signed (refined.wgsl): taken constant over q, it may
-    // take more than the SG core gave.
-    return max(c, vec3f(0.0));
+    return c;
 }

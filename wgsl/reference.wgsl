@@ -238,8 +238,54 @@ fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, vis: f32, 
     return out;
 }
 
-// What the refined receiver (interreflection.wgsl, `best` and `exact`) takes constant over a
-// reflector triangle seen from x: its coupled diffuse albedo and its GGX's rest beyond the SG
+// The piece of reflector triangle t that holds its point y, as the chain cuts the triangle for
+// the receiver at x (normal n, view o, F0 f0, roughness alpha; refined_split), clipped in n's
+// frame: the chain's splits taken as if they never ran out (ir_triangle's SPLIT_BUDGET).
+fn ref_piece(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, f0: vec3f, alpha: f32) -> Polygon {
+    let tri = reflectors[t];
+    var a = tri.v0.xyz;
+    var b = tri.v1.xyz;
+    var c = tri.v2.xyz;
+    var q = front_triangle(a, b, c, x, n);
+    let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    let lobe = sg_warp_ndf(sg_ggx_ndf(vec3f(0.0, 0.0, 1.0), alpha), frame_to_local(o, n));
+    for (var depth = 0u; depth < SPLIT_DEPTH; depth++) {
+        if (q.n < 3u) {
+            break;
+        }
+        var unit = q;
+        for (var k = 0u; k < unit.n; k++) {
+            unit.v[k] = normalize(unit.v[k]);
+        }
+        if (!refined_split(&unit, polygon_mean_direction(&unit), abs(broad_solid_angle(&unit)), glossy, lobe)) {
+            break;
+        }
+        // The child holding y: a corner's, where its barycentric weight is over one half.
+        let bary = lobe_shadow_barycentric(y, a, b, c);
+        let ab = 0.5 * (a + b);
+        let bc = 0.5 * (b + c);
+        let ca = 0.5 * (c + a);
+        if (bary.x >= 0.5) {
+            b = ab;
+            c = ca;
+        } else if (bary.y >= 0.5) {
+            a = ab;
+            c = bc;
+        } else if (bary.z >= 0.5) {
+            a = ca;
+            b = bc;
+        } else {
+            a = ab;
+            b = bc;
+            c = ca;
+        }
+        q = front_triangle(a, b, c, x, n);
+    }
+    return q;
+}
+
+// What the refined receiver (interreflection.wgsl, `best` and `exact`) takes constant over the
+// piece of a reflector triangle that holds y (ref_piece) seen from x: its coupled diffuse albedo and its GGX's rest beyond the SG
 // lobe, at the clipped polygon's mean direction (`rest` averaged as ir_triangle does); `weight`
 // the refined form's share, as the chain blends it with the paper's by the polygon's solid angle.
 struct RefRefined {
@@ -250,10 +296,9 @@ struct RefRefined {
 }
 
 
-fn ref_refined(t: u32, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> RefRefined {
+fn ref_refined(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> RefRefined {
     var out = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
-    let tri = reflectors[t];
-    var q = front_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, n);
+    var q = ref_piece(t, y, x, n, o, f0, alpha);
     if (q.n < 3u) {
         return out;
     }
@@ -376,7 +421,8 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     }
     var r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), x, omega, seed);
     if (ref_approx(REF_APPROX_REFLECTOR_SG)) {
-        r.diffuse += ref_reflector_rest(t, at, x, n, ref_approx(REF_APPROX_CONSTANT));
+        var piece = ref_piece(t, y, x, n, o, f0, alpha);
+        r.diffuse += ref_reflector_rest(t, &piece, at, x, n, ref_approx(REF_APPROX_CONSTANT));
     }
     if (frame.reference_approx == 0u) {
         return (r.diffuse + r.glossy) * brdf_eval_cos_aniso(brdf_tangent_frame(n, aniso.xyz), w, o, albedo, f0, aniso.w, alpha);
@@ -384,7 +430,7 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     // The chain's refined receiver (`best`, `exact`), for the receiver approximations.
     var refined = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
     if (ref_approx(REF_APPROX_RECEIVER_SG | REF_APPROX_RECEIVER_LTC)) {
-        refined = ref_refined(t, x, n, o, albedo, f0, alpha);
+        refined = ref_refined(t, y, x, n, o, albedo, f0, alpha);
     }
     return r.diffuse * ref_receiver(n, w, o, albedo, f0, alpha, false, refined)
         + r.glossy * ref_receiver(n, w, o, albedo, f0, alpha, true, refined);
@@ -392,13 +438,14 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
 
 // The rest the chain adds to reflector triangle t's point-light lobes, as it takes them at
 // reflector point `at` (ir_reflector_rest in interreflection.wgsl): the GGX beyond the SG
-// lobe with its smooth factor at the axis, uniform radiance over t seen from x (normal n), as
-// far as t's polygon is small there. `whole`: the light's shadow is t's mean.
-fn ref_reflector_rest(t: u32, at: vec3f, x: vec3f, n: vec3f, whole: bool) -> vec3f {
+// lobe with its smooth factor at the axis, uniform radiance over t's piece `piece` (ref_piece)
+// seen from x (normal n), as far as the piece's polygon is small there. `whole`: the light's
+// shadow is t's mean.
+fn ref_reflector_rest(t: u32, piece: ptr<function, Polygon>, at: vec3f, x: vec3f, n: vec3f, whole: bool) -> vec3f {
     let tri = reflectors[t];
     let m = materials[u32(tri.v0.w)];
     let nt = tri.normal_area.xyz;
-    var unit = front_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, n);
+    var unit = *piece;
     if (unit.n < 3u || material_aniso(m, nt).on) {
         return vec3f(0.0);
     }

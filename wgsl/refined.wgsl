@@ -62,3 +62,30 @@ fn refined_rest_over(at_mean: vec3f, positive_at_vertices: vec3f, count: u32, om
     let positive = 2.0 * max(at_mean, vec3f(0.0)) + positive_at_vertices;
     return positive / f32(count + 2u) + refined_negative_weight(omega, sharpness) * min(at_mean, vec3f(0.0));
 }
+
+// How many times the chain halves a reflector triangle's pieces at most (refined_split): to
+// 1/32 of its edges, a few millimetres for the default scene's contact-refined pieces.
+const SPLIT_DEPTH: u32 = 5u;
+
+// Whether the chain cuts a piece of a reflector triangle in four (interreflection.wgsl), from
+// its clipped polygon of unit directions `unit` (mean direction `mean`, solid angle omega):
+// when it is over REFINED_FULL_SOLID_ANGLE, where the refined form gives way to the paper's
+// and the rests to nothing; or, for a glossy receiver, when it is larger than half the core
+// (solid angle 2π/λ) of the receiver's SG `lobe` and reaches within three standard deviations
+// 1/√λ of its axis, where the rest's negative part lies and refined_negative_weight leaves it
+// out. Beside a wall both held the floor's light 0.66–1.62 of a quadrature's; cut to a few
+// millimetres, 0.99–1.21 (docs/method.md §2.2).
+fn refined_split(unit: ptr<function, Polygon>, mean: vec3f, omega: f32, glossy: bool, lobe: Sg) -> bool {
+    if (omega > REFINED_FULL_SOLID_ANGLE) {
+        return true;
+    }
+    let lambda = max(lobe.sharpness, 1e-4);
+    if (!glossy || omega <= PI / lambda) {
+        return false;
+    }
+    var radius = 0.0;
+    for (var k = 0u; k < (*unit).n; k++) {
+        radius = max(radius, acos(clamp(dot((*unit).v[k], mean), -1.0, 1.0)));
+    }
+    return acos(clamp(dot(lobe.axis, mean), -1.0, 1.0)) - radius < 3.0 * inverseSqrt(lambda);
+}

@@ -214,6 +214,81 @@ fn barycentric(p: DVec3, v: [DVec3; 3]) -> DVec3 {
     DVec3::new(a, b, 1.0 - a - b)
 }
 
+/// How many times a reflector triangle's pieces are at most halved (`SPLIT_DEPTH` in
+/// `wgsl/interreflection.wgsl`).
+pub const SPLIT_DEPTH: u32 = 5;
+/// Splits one receiver invocation may make over a dispatch's triangles (`SPLIT_BUDGET`).
+pub const SPLIT_BUDGET: u32 = 48;
+
+/// A reflector triangle, or a piece of one, as the receiver sees it (`Seen`): its clipped
+/// polygon `q` (receiver frame, from x), q's unit directions, their mean and their solid angle.
+struct Seen {
+    q: Vec<DVec3>,
+    unit: Vec<DVec3>,
+    omega: f64,
+    mean: DVec3,
+}
+
+impl Seen {
+    /// The triangle `p` (receiver frame, from x, counter-clockwise seen from x) clipped to the
+    /// receiver's hemisphere, or `None` below it.
+    fn from(p: [DVec3; 3]) -> Option<Seen> {
+        let q = clip_upper(&p);
+        if q.len() < 3 {
+            return None;
+        }
+        let unit: Vec<DVec3> = q.iter().map(|v| v.normalize()).collect();
+        let omega = crate::math::broad::solid_angle(&unit).abs();
+        let mean = unit.iter().sum::<DVec3>();
+        let mean = mean / mean.length().max(1e-30);
+        Some(Seen { q, unit, omega, mean })
+    }
+}
+
+/// `refined_split` of `wgsl/refined.wgsl`: whether a piece is cut in four, being over
+/// the refined form's full solid angle, or for a glossy receiver over half its SG `lobe`'s core
+/// and within three standard deviations of its axis.
+pub fn refined_split(unit: &[DVec3], mean: DVec3, omega: f64, glossy: bool, lobe: &Sg) -> bool {
+    if omega > REFINED_SOLID_ANGLES[0] {
+        return true;
+    }
+    let lambda = lobe.sharpness.max(1e-4);
+    if !glossy || omega <= PI / lambda {
+        return false;
+    }
+    let radius = unit.iter().map(|u| u.dot(mean).clamp(-1.0, 1.0).acos()).fold(0.0, f64::max);
+    lobe.axis.dot(mean).clamp(-1.0, 1.0).acos() - radius < 3.0 / lambda.sqrt()
+}
+
+/// The four children of triangle `t` (`ir_child`): its corners' three, then the middle one.
+fn children([a, b, c]: [DVec3; 3]) -> [[DVec3; 3]; 4] {
+    let (ab, bc, ca) = ((a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5);
+    [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]
+}
+
+/// The pieces of triangle `p` (seen as `whole`) the chain takes one by one, depth first as
+/// `ir_triangle` walks them: a piece that `split` says is cut in four is, up to [`SPLIT_DEPTH`]
+/// times, while `budget` has splits left.
+fn pieces(p: [DVec3; 3], whole: Seen, split: impl Fn(&Seen) -> bool, budget: &mut u32) -> Vec<Seen> {
+    let can = |s: &Seen, depth: u32, budget: u32| depth < SPLIT_DEPTH && budget > 0 && split(s);
+    if !can(&whole, 0, *budget) {
+        return vec![whole];
+    }
+    *budget -= 1;
+    let mut out = Vec::new();
+    let mut stack: Vec<([DVec3; 3], u32)> = children(p).into_iter().rev().map(|c| (c, 1)).collect();
+    while let Some((t, depth)) = stack.pop() {
+        let Some(s) = Seen::from(t) else { continue };
+        if can(&s, depth, *budget) {
+            *budget -= 1;
+            stack.extend(children(t).into_iter().rev().map(|c| (c, depth + 1)));
+        } else {
+            out.push(s);
+        }
+    }
+    out
+}
+
 /// The indirect radiance, with the diffuse-reflector form factors exact and every SG
 /// integral by `method` (ASG integrals by the table, as the shader takes them); also returns
 /// the SG terms.
@@ -238,121 +313,137 @@ pub fn indirect(
     let mut sum = DVec3::ZERO;
     let mut terms = Vec::new();
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
-    for (tri, rad) in reflectors.triangles.iter().zip(lighting.radiance) {
-        let (v0, v1, v2) = (d3(tri.v0), d3(tri.v1), d3(tri.v2));
-        if d3(tri.normal_area).dot(r.x - v0) <= 1e-4 {
-            continue;
+    let mut budget = SPLIT_BUDGET;
+    for (i, (tri, rad)) in reflectors.triangles.iter().zip(lighting.radiance).enumerate() {
+        // Each dispatch of the receiver pass (`CHUNK` triangles) starts with its splits.
+        if i % crate::render::passes::receiver::CHUNK as usize == 0 {
+            budget = SPLIT_BUDGET;
         }
-        let local: Vec<DVec3> = [v0, v2, v1].iter().map(|v| frame::to_local(*v - r.x, r.n)).collect();
-        let q = clip_upper(&local);
-        if q.len() < 3 {
-            continue;
-        }
-        let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, &q), 1.0);
-        let unit: Vec<DVec3> = q.iter().map(|v| v.normalize()).collect();
-        let omega = crate::math::broad::solid_angle(&unit).abs();
-        let weight = if refined { refined_weight(omega) } else { 0.0 };
-        // T's coupled diffuse term toward x; at the mean direction of q, the receiver's coupled
-        // diffuse term and (refined) the rest of its GGX beyond the SG lobe.
+        let v = [d3(tri.v0), d3(tri.v1), d3(tri.v2)];
         let nt = d3(tri.normal_area);
+        if nt.dot(r.x - v[0]) <= 1e-4 {
+            continue;
+        }
+        // Listed in reverse: counter-clockwise seen from x (`ir_triangle`).
+        let p = [v[0], v[2], v[1]].map(|v| frame::to_local(v - r.x, r.n));
+        let Some(whole) = Seen::from(p) else { continue };
+        // T's coupled diffuse term toward x, and each lobe's shadow over its footprint, found
+        // on the whole of T.
         let m = &reflectors.materials[tri.v0[3] as usize];
-        let to_x = (r.x - (v0 + v1 + v2) / 3.0).normalize();
+        let to_x = (r.x - (v[0] + v[1] + v[2]) / 3.0).normalize();
         let diffuse = rad.diffuse * diffuse_exitance(m.f0.as_dvec3(), diffuse_alpha_of(m, nt), nt.dot(to_x));
-        let mean = unit.iter().sum::<DVec3>();
-        let mean = mean / mean.length().max(1e-30);
-        let cos_c = mean.z.max(0.0);
-        let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
-        // `refined_rest` (`wgsl/refined.wgsl`): the rest's positive part averaged over the mean
-        // direction (weight 2) and q's vertices, its negative part at the mean direction, as
-        // far as the polygon is small beside the SG's core.
-        let rest_at = |w: DVec3| spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w);
-        let rest = if weight > 0.0 && glossy {
-            let positive = unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
-            rest_over(rest_at(mean), positive, unit.len(), omega, spec.sg.sharpness)
-        } else {
-            DVec3::ZERO
-        };
-        // Refined, what the reflector's GGX is beyond its lobes, as uniform radiance over q.
-        let mut reflected_rest = DVec3::ZERO;
-        let rest_weight = refined_weight(omega);
-        if method != Method::Ltc && rest_weight > 0.0 {
-            let (nt_local, f0, alpha) = (frame::to_local(nt, r.n), m.f0.as_dvec3(), m.roughness as f64);
-            for lobe in rad.lobes.iter().take(lighting.lights) {
-                let axis = frame::to_local(lobe.axis, r.n);
-                reflected_rest += rest_weight * reflector_rest(lobe, nt_local, axis, f0, alpha, &unit, mean, omega);
-            }
-        }
-        let diffuse = diffuse + reflected_rest;
+        let shadows: Vec<f64> = (rad.lobes.iter().enumerate().take(lighting.lights))
+            .map(
+                |(l, lobe)| {
+                    if method != Method::Ltc {
+                        lobe_shadow(v, nt, r.x, lobe, l, whole.omega, lighting)
+                    } else {
+                        1.0
+                    }
+                },
+            )
+            .collect();
         let mut c = DVec3::ZERO;
-        let mut add = |lobe: Sg, weight: DVec3| {
-            if lobe.amplitude <= 0.0 {
-                return DVec3::ZERO;
-            }
-            let Ok(case) = Case::new(lobe.sharpness, lobe.axis, q.clone()) else { return DVec3::ZERO };
-            let v = lobe.amplitude * integrate(method, &case, table);
-            terms.push(Term { case, amplitude: lobe.amplitude, weight });
-            weight * v
-        };
-        let product = |p: Option<(Asg, f64)>, amplitude: f64| {
-            p.map_or(0.0, |(lobe, a)| asg_integral(method, &lobe, amplitude * a, &q, asg_table))
-        };
-        if weight > 0.0 {
-            let mut d = albedo * ff;
-            if glossy {
-                d += add(spec.sg, spec.h) + rest * (PI * ff / cos_c.max(1e-4));
-            }
-            c += weight * diffuse * d;
-        }
-        if weight < 1.0 {
-            let mut d = albedo * ff;
-            if glossy {
-                match spec.asg {
-                    None if !aniso => d += crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
-                    None => {}
-                    Some((lobe, amp)) => d += spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
+        // Refined, T piece by piece where it is large or across the receiver's GGX core.
+        // (An anisotropic receiver takes no rest of its own, so its SG core asks for no cut.)
+        let split =
+            |s: &Seen| method != Method::Ltc && refined_split(&s.unit, s.mean, s.omega, glossy && !aniso, &spec.sg);
+        for s in pieces(p, whole, split, &mut budget) {
+            let Seen { q, unit, omega, mean } = s;
+            let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, &q), 1.0);
+            let weight = if refined { refined_weight(omega) } else { 0.0 };
+            // At the mean direction of q, the receiver's coupled diffuse term and (refined) the
+            // rest of its GGX beyond the SG lobe.
+            let cos_c = mean.z.max(0.0);
+            let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
+            // `refined_rest` (`wgsl/refined.wgsl`): the rest's positive part averaged over the
+            // mean direction (weight 2) and q's vertices, its negative part at the mean
+            // direction, as far as the polygon is small beside the SG's core.
+            let rest_at = |w: DVec3| spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w);
+            let rest = if weight > 0.0 && glossy {
+                let positive = unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
+                rest_over(rest_at(mean), positive, unit.len(), omega, spec.sg.sharpness)
+            } else {
+                DVec3::ZERO
+            };
+            // Refined, what the reflector's GGX is beyond its lobes, as uniform radiance over q.
+            let mut reflected_rest = DVec3::ZERO;
+            let rest_weight = refined_weight(omega);
+            if method != Method::Ltc && rest_weight > 0.0 {
+                let (nt_local, f0, alpha) = (frame::to_local(nt, r.n), m.f0.as_dvec3(), m.roughness as f64);
+                for lobe in rad.lobes.iter().take(lighting.lights) {
+                    let axis = frame::to_local(lobe.axis, r.n);
+                    reflected_rest += rest_weight * reflector_rest(lobe, nt_local, axis, f0, alpha, &unit, mean, omega);
                 }
             }
-            c += (1.0 - weight) * diffuse * d;
-        }
-        for (l, lobe) in rad.lobes.iter().enumerate().take(lighting.lights) {
-            let mut amp = lobe.amplitude;
-            if amp.max_element() <= 0.0 {
-                continue;
-            }
-            if method != Method::Ltc {
-                amp *= lobe_shadow([v0, v1, v2], nt, r.x, lobe, l, omega, lighting);
-            }
-            let axis = -frame::to_local(lobe.axis, r.n);
-            let incoming = Sg::new(axis, lobe.sharpness, 1.0);
-            let incoming_asg =
-                lobe.tangent_mu.and_then(|(t, mu)| Asg::new(axis, frame::to_local(t, r.n), lobe.sharpness, mu).ok());
-            // The Lambert term through the cosine SG; refined, the true cosine and the GGX's rest
-            // at the mean direction, over that SG's value there.
-            match incoming_asg {
-                Some(a) => {
-                    let p = a.product_with_sg(cos_lobe.axis, cos_lobe.sharpness);
-                    c += amp * albedo / PI * product(p, cos_lobe.amplitude);
+            let diffuse = diffuse + reflected_rest;
+            let mut add = |lobe: Sg, weight: DVec3| {
+                if lobe.amplitude <= 0.0 {
+                    return DVec3::ZERO;
                 }
-                None => {
-                    let per_cosine_sg = (albedo * (cos_c / PI) + rest) / cos_lobe.eval(mean);
-                    c +=
-                        add(incoming.product(&cos_lobe), amp * (weight * per_cosine_sg + (1.0 - weight) * albedo / PI));
+                let Ok(case) = Case::new(lobe.sharpness, lobe.axis, q.clone()) else { return DVec3::ZERO };
+                let v = lobe.amplitude * integrate(method, &case, table);
+                terms.push(Term { case, amplitude: lobe.amplitude, weight });
+                weight * v
+            };
+            let product = |p: Option<(Asg, f64)>, amplitude: f64| {
+                p.map_or(0.0, |(lobe, a)| asg_integral(method, &lobe, amplitude * a, &q, asg_table))
+            };
+            if weight > 0.0 {
+                let mut d = albedo * ff;
+                if glossy {
+                    d += add(spec.sg, spec.h) + rest * (PI * ff / cos_c.max(1e-4));
                 }
+                c += weight * diffuse * d;
             }
-            if !glossy {
-                continue;
+            if weight < 1.0 {
+                let mut d = albedo * ff;
+                if glossy {
+                    match spec.asg {
+                        None if !aniso => d += crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
+                        None => {}
+                        Some((lobe, amp)) => d += spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
+                    }
+                }
+                c += (1.0 - weight) * diffuse * d;
             }
-            match (spec.asg, incoming_asg) {
-                (Some((s, s_amp)), Some(a)) => c += amp * spec.h * product(s.product(&a), s_amp),
-                (Some((s, s_amp)), None) => {
-                    c += amp * spec.h * product(s.product_with_sg(incoming.axis, incoming.sharpness), s_amp)
+            for (lobe, shadow) in rad.lobes.iter().zip(&shadows) {
+                let amp = lobe.amplitude * *shadow;
+                if amp.max_element() <= 0.0 {
+                    continue;
                 }
-                (None, _) if aniso => {}
-                (None, Some(a)) => {
-                    let p = a.product_with_sg(spec.sg.axis, spec.sg.sharpness);
-                    c += amp * spec.h * product(p, spec.sg.amplitude);
+                let axis = -frame::to_local(lobe.axis, r.n);
+                let incoming = Sg::new(axis, lobe.sharpness, 1.0);
+                let incoming_asg = (lobe.tangent_mu)
+                    .and_then(|(t, mu)| Asg::new(axis, frame::to_local(t, r.n), lobe.sharpness, mu).ok());
+                // The Lambert term through the cosine SG; refined, the true cosine and the GGX's
+                // rest at the mean direction, over that SG's value there.
+                match incoming_asg {
+                    Some(a) => {
+                        let p = a.product_with_sg(cos_lobe.axis, cos_lobe.sharpness);
+                        c += amp * albedo / PI * product(p, cos_lobe.amplitude);
+                    }
+                    None => {
+                        let per_cosine_sg = (albedo * (cos_c / PI) + rest) / cos_lobe.eval(mean);
+                        let w = weight * per_cosine_sg + (1.0 - weight) * albedo / PI;
+                        c += add(incoming.product(&cos_lobe), amp * w);
+                    }
                 }
-                (None, None) => c += add(incoming.product(&spec.sg), amp * spec.h),
+                if !glossy {
+                    continue;
+                }
+                match (spec.asg, incoming_asg) {
+                    (Some((s, s_amp)), Some(a)) => c += amp * spec.h * product(s.product(&a), s_amp),
+                    (Some((s, s_amp)), None) => {
+                        c += amp * spec.h * product(s.product_with_sg(incoming.axis, incoming.sharpness), s_amp)
+                    }
+                    (None, _) if aniso => {}
+                    (None, Some(a)) => {
+                        let p = a.product_with_sg(spec.sg.axis, spec.sg.sharpness);
+                        c += amp * spec.h * product(p, spec.sg.amplitude);
+                    }
+                    (None, None) => c += add(incoming.product(&spec.sg), amp * spec.h),
+                }
             }
         }
         // The rest is signed: each triangle's sum is kept non-negative (`ir_triangle`).
