@@ -168,6 +168,52 @@ fn a_box_on_the_floor_gets_its_light_with_and_without_contact_refinement() {
     assert!((ratios[1] - 1.0).abs() < 0.15, "contact refinement: {}", ratios[1]);
 }
 
+/// Floor points of a scene against the quadrature: the chain (`exact`) over the true light.
+struct FloorProbe {
+    scene: Scene,
+    set: sgltc::render::gpu_scene::Reflectors,
+    radiance: Vec<sgltc::render::mirror::radiance::Radiance>,
+    shadow_at: Box<dyn Fn(usize, DVec3) -> f64>,
+    tables: (SgTable, AsgTable),
+    floor: sgltc::scene::Material,
+}
+
+impl FloorProbe {
+    fn new(scene: Scene) -> FloorProbe {
+        let floor = {
+            let mesh = scene.meshes.iter().find(|m| m.name == "floor").unwrap();
+            scene.materials[mesh.material].clone()
+        };
+        FloorProbe {
+            set: reflectors(&scene),
+            radiance: all(&scene),
+            shadow_at: Box::new(ray_cast_shadow(&scene)),
+            tables: (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap()),
+            floor,
+            scene,
+        }
+    }
+
+    /// The chain's light at floor point `x` over the quadrature's (`k²` pieces a triangle).
+    fn ratio(&self, x: DVec3, k: usize) -> f64 {
+        let r = Receiver {
+            x,
+            n: DVec3::Y,
+            o: (self.scene.camera.eye.as_dvec3() - x).normalize(),
+            albedo: self.floor.albedo.as_dvec3(),
+            f0: self.floor.f0.as_dvec3(),
+            alpha: self.floor.roughness as f64,
+            alpha_t: self.floor.roughness as f64,
+            tangent: DVec3::ZERO,
+        };
+        let sum = |v: DVec3| v.x + v.y + v.z;
+        let lighting =
+            Lighting { radiance: &self.radiance, lights: self.scene.lights.len(), shadow_at: &*self.shadow_at };
+        let (table, asg) = &self.tables;
+        sum(indirect(&r, &self.set, &lighting, Method::Exact, table, asg).0) / sum(quadrature(&self.scene, &r, k))
+    }
+}
+
 #[test]
 fn the_reflectors_rest_sends_the_walls_ggx_tails() {
     // The walls' glossy part alone (their albedo 0): one SG per light under-sent across the
@@ -177,31 +223,11 @@ fn the_reflectors_rest_sends_the_walls_ggx_tails() {
     for m in scene.materials.iter_mut().filter(|m| m.name.ends_with("_wall") && m.name.starts_with("reflector")) {
         m.albedo = glam::Vec3::ZERO;
     }
-    let set = reflectors(&scene);
-    let (radiance, shadow_at) = (all(&scene), ray_cast_shadow(&scene));
-    let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
-    let floor = {
-        let mesh = scene.meshes.iter().find(|m| m.name == "floor").unwrap();
-        scene.materials[mesh.material].clone()
-    };
-    let eye = scene.camera.eye.as_dvec3();
-    let sum = |v: DVec3| v.x + v.y + v.z;
+    let probe = FloorProbe::new(scene);
     for x in
         [DVec3::new(0.3, 0.0, 0.8), DVec3::new(-0.9, 0.0, 1.2), DVec3::new(1.0, 0.0, -0.5), DVec3::new(0.0, 0.0, 1.6)]
     {
-        let r = Receiver {
-            x,
-            n: DVec3::Y,
-            o: (eye - x).normalize(),
-            albedo: floor.albedo.as_dvec3(),
-            f0: floor.f0.as_dvec3(),
-            alpha: floor.roughness as f64,
-            alpha_t: floor.roughness as f64,
-            tangent: DVec3::ZERO,
-        };
-        let truth = sum(quadrature(&scene, &r, 12));
-        let lighting = Lighting { radiance: &radiance, lights: scene.lights.len(), shadow_at: &shadow_at };
-        let ratio = sum(indirect(&r, &set, &lighting, Method::Exact, &table, &asg).0) / truth;
+        let ratio = probe.ratio(x, 12);
         eprintln!("walls' glossy part alone, floor {x}: chain / quadrature {ratio:.3}");
         assert!((ratio - 1.0).abs() < 0.05, "floor {x}: chain {ratio} of the quadrature");
     }
@@ -213,32 +239,10 @@ fn split_pieces_light_the_floor_at_the_walls_foot() {
     // lie across the floor's sharp GGX core (α = 0.1): taken whole they carried 0.66–1.62 of the
     // quadrature's light (the rest's negative part left out over polygons larger than the core,
     // the paper's form over large ones); split (`refined_split`), 0.98–1.22. At 1 cm, 0.85–1.26.
-    let scene = sgltc::scene::default_scene::load().unwrap();
-    let set = reflectors(&scene);
-    let (radiance, shadow_at) = (all(&scene), ray_cast_shadow(&scene));
-    let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
-    let floor = {
-        let mesh = scene.meshes.iter().find(|m| m.name == "floor").unwrap();
-        scene.materials[mesh.material].clone()
-    };
-    let eye = scene.camera.eye.as_dvec3();
-    let sum = |v: DVec3| v.x + v.y + v.z;
+    let probe = FloorProbe::new(sgltc::scene::default_scene::load().unwrap());
     let mut worst: f64 = 0.0;
     for (d, z) in [(0.03, 0.6), (0.03, 1.7), (0.03, 2.6), (0.1, 0.6), (0.1, 1.7), (0.1, 2.6)] {
-        let x = DVec3::new(-2.0 + d, 0.0, z);
-        let r = Receiver {
-            x,
-            n: DVec3::Y,
-            o: (eye - x).normalize(),
-            albedo: floor.albedo.as_dvec3(),
-            f0: floor.f0.as_dvec3(),
-            alpha: floor.roughness as f64,
-            alpha_t: floor.roughness as f64,
-            tangent: DVec3::ZERO,
-        };
-        let truth = sum(quadrature(&scene, &r, 6));
-        let lighting = Lighting { radiance: &radiance, lights: scene.lights.len(), shadow_at: &shadow_at };
-        let ratio = sum(indirect(&r, &set, &lighting, Method::Exact, &table, &asg).0) / truth;
+        let ratio = probe.ratio(DVec3::new(-2.0 + d, 0.0, z), 6);
         eprintln!("floor {d} m from the red wall, z = {z}: chain / quadrature {ratio:.3}");
         worst = worst.max((ratio - 1.0).abs());
     }
