@@ -1,5 +1,5 @@
-//! The WGSL tree: every shader the code builds validates for WebGPU, every module says what
-//! it needs, and constants that Rust also knows agree on both sides.
+//! The WGSL tree: every shader the code builds validates for WebGPU and compiles to SPIR-V,
+//! every module says what it needs, and constants that Rust also knows agree on both sides.
 
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 use sgltc::gpu::reflect::Reflection;
@@ -14,9 +14,20 @@ fn webgpu() -> Capabilities {
 fn validate(label: &str, code: &str) {
     let module = naga::front::wgsl::parse_str(code)
         .unwrap_or_else(|e| panic!("{label} does not parse:\n{}", e.emit_to_string(code)));
-    Validator::new(ValidationFlags::all(), webgpu())
+    let info = Validator::new(ValidationFlags::all(), webgpu())
         .validate(&module)
         .unwrap_or_else(|e| panic!("{label} does not validate for WebGPU:\n{}", e.emit_to_string(code)));
+    // Vulkan (lavapipe, and most native GPUs) takes it as SPIR-V, whose writer has failed on
+    // WGSL that validates ("Expression [n] is not cached": comments in the WGSL): it panics
+    // here as it would at pipeline creation.
+    let spirv = std::panic::catch_unwind(|| {
+        naga::back::spv::write_vec(&module, &info, &naga::back::spv::Options::default(), None)
+    });
+    match spirv {
+        Ok(Ok(_)) => {}
+        Ok(Err(e)) => panic!("{label} does not compile to SPIR-V: {e}"),
+        Err(_) => panic!("naga's SPIR-V writer panicked on {label} (its message is above)"),
+    }
 }
 
 /// Every specialisation the code builds: the renderer's passes, the batch kernels, the

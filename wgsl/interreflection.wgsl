@@ -100,6 +100,9 @@ struct Receiver {
     f0: vec3f,
     alpha: f32,
     glossy: bool,
+    // Glossy and isotropic: its GGX is the warped SG spec_lobe, with a rest of its own (an
+    // anisotropic one's is spec_asg, without).
+    sg_glossy: bool,
     spec_lobe: Sg,
     spec_h: vec3f,
     cos_lobe: Sg,
@@ -121,7 +124,7 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
     let spec_lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
     let diffuse_alpha = sqrt(alpha * alpha_t);
     let albedo_out = albedo * brdf_diffuse_exitance(f0, diffuse_alpha, o_local.z);
-    var r = Receiver(x, n, o_local, albedo, f0, alpha, glossy, spec_lobe, vec3f(0.0), sg_clamped_cosine(up), false,
+    var r = Receiver(x, n, o_local, albedo, f0, alpha, glossy, glossy, spec_lobe, vec3f(0.0), sg_clamped_cosine(up), false,
         asg_new(up, vec3f(1.0, 0.0, 0.0), 1.0, 1.0), 0.0, diffuse_alpha, albedo_out);
     var axis = spec_lobe.axis;
     var g2 = 0.0;
@@ -129,6 +132,7 @@ fn ir_receiver(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f3
         let t_local = frame_to_local(t, n);
         let w = asg_warp_ndf(asg_ggx_ndf(up, t_local, alpha_t, alpha), o_local);
         r.aniso = true;
+        r.sg_glossy = false;
         r.spec_asg = w.lobe;
         r.spec_asg_amplitude = select(0.0, asg_ggx_amplitude(alpha_t, alpha), w.ok);
         axis = w.lobe.z;
@@ -232,45 +236,24 @@ fn ir_cluster_lobe(l: Lobe, view: ClusterView) -> Lobe {
     return Lobe(l.axis_sharpness, vec4f(l.amplitude.rgb * k, 0.0), vec4f(0.0));
 }
 
-// The rest of reflector triangle tri's point-light lobes (reflector_rest.wgsl) over the
-// polygon `unit` it subtends at the receiver of normal n (its frame), whose mean direction is
-// `mean` and solid angle omega. An anisotropic lobe (an ASG) and an area light's widened one
+// The rest of reflector triangle tri's point-light lobes (its radiance record `rad`;
+// reflector_rest.wgsl) over the polygon it subtends at the receiver of normal n (its frame),
+// seen as `seen`. An anisotropic lobe (an ASG) and an area light's widened one
 // (amplitude.w 0: its light arrives over the emitter, not from the axis's mirror image) have
 // none.
-fn ir_reflector_rest(tri: Reflector, rad: ReflectorRadiance, n: vec3f, unit: ptr<function, Polygon>, mean: vec3f, omega: f32) -> vec3f {
+fn ir_reflector_rest(tri: Reflector, rad: ptr<function, ReflectorRadiance>, n: vec3f, seen: ptr<function, Seen>) -> vec3f {
     let m = materials[u32(tri.v0.w)];
     let nt = frame_to_local(tri.normal_area.xyz, n);
     var rest = vec3f(0.0);
     for (var l = 0u; l < frame.light_count; l++) {
-        let lobe = rad.lobes[l];
+        let lobe = (*rad).lobes[l];
         if (lobe.amplitude.w <= 0.0 || lobe.tangent_mu.w > 0.0) {
             continue;
         }
         let axis = frame_to_local(lobe.axis_sharpness.xyz, n);
-        rest += reflector_rest(lobe.amplitude.rgb, axis, lobe.axis_sharpness.w, nt, m.f0.rgb, m.albedo_roughness.w, unit, mean, omega);
+        rest += reflector_rest(lobe.amplitude.rgb, axis, lobe.axis_sharpness.w, nt, m.f0.rgb, m.albedo_roughness.w, seen);
     }
     return rest;
-}
-
-// A piece of a reflector triangle as the receiver sees it: its clipped polygon's unit
-// directions, their mean, and (REFINED) their solid angle.
-struct Seen {
-    unit: Polygon,
-    mean: vec3f,
-    omega: f32,
-}
-
-fn ir_seen(q: ptr<function, Polygon>) -> Seen {
-    var unit = *q;
-    for (var k = 0u; k < unit.n; k++) {
-        unit.v[k] = normalize(unit.v[k]);
-    }
-    let mean = polygon_mean_direction(&unit);
-    var omega = 0.0;
-    if (REFINED) {
-        omega = abs(broad_solid_angle(&unit));
-    }
-    return Seen(unit, mean, omega);
 }
 
 // Splits an invocation may make over all its triangles: lavapipe ends an invocation's loops at
@@ -279,31 +262,13 @@ fn ir_seen(q: ptr<function, Polygon>) -> Seen {
 const SPLIT_BUDGET: u32 = 48u;
 var<private> ir_split_budget: u32 = SPLIT_BUDGET;
 
-// Child k of the triangle `piece` (in place): its corners' three, then the middle one.
-fn ir_child(piece: ptr<function, Polygon>, k: u32) {
-    let a = (*piece).v[0];
-    let b = (*piece).v[1];
-    let c = (*piece).v[2];
-    let ab = 0.5 * (a + b);
-    let bc = 0.5 * (b + c);
-    let ca = 0.5 * (c + a);
-    switch (k) {
-        case 0u: { (*piece).v[1] = ab; (*piece).v[2] = ca; }
-        case 1u: { (*piece).v[0] = ab; (*piece).v[2] = bc; }
-        case 2u: { (*piece).v[0] = ca; (*piece).v[1] = bc; }
-        default: { (*piece).v[0] = ab; (*piece).v[1] = bc; (*piece).v[2] = ca; }
-    }
-}
-
 // Whether the receiver cuts a piece in four (refined_split) and has splits left for it.
 // (No call within a short-circuit && or ||: naga 30's SPIR-V writer fails on those.)
 fn ir_split(r: Receiver, seen: ptr<function, Seen>, depth: u32) -> bool {
     if (depth >= SPLIT_DEPTH || ir_split_budget == 0u) {
         return false;
     }
-    // An anisotropic receiver takes no rest of its own, so its SG core asks for no cut.
-    var unit = (*seen).unit;
-    return refined_split(&unit, (*seen).mean, (*seen).omega, r.glossy && !(ANISOTROPIC && r.aniso), r.spec_lobe);
+    return refined_split(seen, r.sg_glossy, r.spec_lobe);
 }
 
 // Radiance reflector triangle t sends to the receiver toward the viewer (t ≥
@@ -358,7 +323,7 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         let to_x = normalize(x - (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0);
         rad.diffuse = vec4f(rad.diffuse.rgb * brdf_diffuse_exitance(m.f0.rgb, material_diffuse_alpha(m, nt), dot(nt, to_x)), 0.0);
     }
-    var whole = ir_seen(&q);
+    var whole = refined_seen(&q, REFINED);
     // Each lobe's shadow over its footprint on the whole of T.
     var shadow: array<f32, MAX_LIGHTS>;
     for (var l = 0u; l < lobes; l++) {
@@ -383,11 +348,11 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     loop {
         var piece = p;
         for (var d = 0u; d < depth; d++) {
-            ir_child(&piece, (path >> (2u * (depth - 1u - d))) & 3u);
+            refined_child(&piece, (path >> (2u * (depth - 1u - d))) & 3u);
         }
         var pq = polygon_clip(&piece, true);
         if (pq.n >= 3u) {
-            var seen = ir_seen(&pq);
+            var seen = refined_seen(&pq, REFINED);
             if (ir_split(r, &seen, depth)) {
                 ir_split_budget -= 1u;
                 path = path << 2u;
@@ -414,11 +379,8 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
 // What one piece of reflector triangle tri (its clipped polygon q, seen as `seen` says) sends
 // to the receiver, from tri's radiance record `rad` with its first `lobes` lobes and their
 // shadows over their footprints.
-fn ir_piece(r: Receiver, tri: Reflector, rad_in: ptr<function, ReflectorRadiance>, lobes: u32, shadow: ptr<function, array<f32, MAX_LIGHTS>>, q: ptr<function, Polygon>, seen: ptr<function, Seen>, cluster: bool) -> vec3f {
-    var rad = *rad_in;
+fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, lobes: u32, shadow: ptr<function, array<f32, MAX_LIGHTS>>, q: ptr<function, Polygon>, seen: ptr<function, Seen>, cluster: bool) -> vec3f {
     let n = r.n;
-    // (A pointer into *seen as an argument fails naga 30's SPIR-V writer: a copy.)
-    var unit = (*seen).unit;
     let mean = (*seen).mean;
     let omega = (*seen).omega;
     // What varies slowly over the piece is taken at the mean direction of q: the receiver's
@@ -430,16 +392,16 @@ fn ir_piece(r: Receiver, tri: Reflector, rad_in: ptr<function, ReflectorRadiance
         refined = select(refined_weight(omega), 0.0, ANISOTROPIC && r.aniso);
     }
     let rest_weight = refined_weight(omega);
+    var diffuse = (*rad).diffuse.rgb;
     if (REFINED && !cluster && rest_weight > 0.0) {
         // What T's GGX sends beyond its SG lobes, as uniform radiance over q: as far as q is
         // small enough for it to be constant there (beside a wall, the tails at q's vertices
         // sent a floor point at the wall's foot 5.6 times its light).
-        let rest = ir_reflector_rest(tri, rad, n, &unit, mean, omega);
-        rad.diffuse = vec4f(rad.diffuse.rgb + rest_weight * rest, 0.0);
+        diffuse += rest_weight * ir_reflector_rest(tri, rad, n, seen);
     }
     var rest = vec3f(0.0);
     if (refined > 0.0 && r.glossy) {
-        rest = refined_rest(&unit, mean, omega, r.o_local, r.f0, r.alpha, r.spec_h, r.spec_lobe);
+        rest = refined_rest(seen, r.o_local, r.f0, r.alpha, r.spec_h, r.spec_lobe);
     }
     var c = vec3f(0.0);
     if (refined > 0.0) {
@@ -450,21 +412,21 @@ fn ir_piece(r: Receiver, tri: Reflector, rad_in: ptr<function, ReflectorRadiance
         if (r.glossy) {
             d += r.spec_h * ir_sg_integral(r.spec_lobe, q) + rest * (PI * ff / max(cos_c, 1e-4));
         }
-        c = refined * rad.diffuse.rgb * d;
+        c = refined * diffuse * d;
     }
     if (refined < 1.0) {
         // The paper's chain: the diffuse part of T a uniform polygonal light through the
         // receiver's Lambert lobe and its GGX LTC (polygon_light.wgsl); for an anisotropic
         // receiver, its GGX part through the receiver's ASG lobe.
-        var d = polygon_light(rad.diffuse.rgb, q, r.o_local, albedo, r.f0, r.alpha, r.glossy && !(ANISOTROPIC && r.aniso));
+        var d = polygon_light(diffuse, q, r.o_local, albedo, r.f0, r.alpha, r.sg_glossy);
         if (ANISOTROPIC && r.glossy && r.aniso) {
-            d += rad.diffuse.rgb * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, q);
+            d += diffuse * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, q);
         }
         c += (1.0 - refined) * d;
     }
     // Glossy part of T: light arriving along ω left T along -ω.
     for (var l = 0u; l < lobes; l++) {
-        let lobe = rad.lobes[l];
+        let lobe = (*rad).lobes[l];
         let amp = lobe.amplitude.rgb * (*shadow)[l];
         if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
             continue;

@@ -239,54 +239,38 @@ fn ref_area_light(i: u32, y: vec3f, nt: vec3f, w: vec3f, m: Material, vis: f32, 
 }
 
 // The piece of reflector triangle t that holds its point y, as the chain cuts the triangle for
-// the receiver at x (normal n, view o, F0 f0, roughness alpha; refined_split), clipped in n's
-// frame: the chain's splits taken as if they never ran out (ir_triangle's SPLIT_BUDGET).
-fn ref_piece(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, f0: vec3f, alpha: f32) -> Polygon {
+// the receiver at x (normal n, view o, F0 f0, roughness alpha; refined_split), seen from x in
+// n's frame: the chain's splits taken as if they never ran out (ir_triangle's SPLIT_BUDGET).
+// Empty (unit.n = 0) when x does not see it.
+fn ref_piece(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, f0: vec3f, alpha: f32) -> Seen {
     let tri = reflectors[t];
-    var a = tri.v0.xyz;
-    var b = tri.v1.xyz;
-    var c = tri.v2.xyz;
-    var q = front_triangle(a, b, c, x, n);
-    let glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
+    var corners: Polygon;
+    corners.n = 3u;
+    corners.v[0] = tri.v0.xyz;
+    corners.v[1] = tri.v1.xyz;
+    corners.v[2] = tri.v2.xyz;
+    var seen: Seen;
+    let sg_glossy = max(f0.r, max(f0.g, f0.b)) > 0.0;
     let lobe = sg_warp_ndf(sg_ggx_ndf(vec3f(0.0, 0.0, 1.0), alpha), frame_to_local(o, n));
-    for (var depth = 0u; depth < SPLIT_DEPTH; depth++) {
+    for (var depth = 0u; depth <= SPLIT_DEPTH; depth++) {
+        var q = front_triangle(corners.v[0], corners.v[1], corners.v[2], x, n);
         if (q.n < 3u) {
+            seen.unit.n = 0u;
             break;
         }
-        var unit = q;
-        for (var k = 0u; k < unit.n; k++) {
-            unit.v[k] = normalize(unit.v[k]);
-        }
-        if (!refined_split(&unit, polygon_mean_direction(&unit), abs(broad_solid_angle(&unit)), glossy, lobe)) {
+        seen = refined_seen(&q, true);
+        if (depth == SPLIT_DEPTH || !refined_split(&seen, sg_glossy, lobe)) {
             break;
         }
-        // The child holding y: a corner's, where its barycentric weight is over one half.
-        let bary = lobe_shadow_barycentric(y, a, b, c);
-        let ab = 0.5 * (a + b);
-        let bc = 0.5 * (b + c);
-        let ca = 0.5 * (c + a);
-        if (bary.x >= 0.5) {
-            b = ab;
-            c = ca;
-        } else if (bary.y >= 0.5) {
-            a = ab;
-            c = bc;
-        } else if (bary.z >= 0.5) {
-            a = ca;
-            b = bc;
-        } else {
-            a = ab;
-            b = bc;
-            c = ca;
-        }
-        q = front_triangle(a, b, c, x, n);
+        let bary = lobe_shadow_barycentric(y, corners.v[0], corners.v[1], corners.v[2]);
+        refined_child(&corners, refined_child_holding(bary));
     }
-    return q;
+    return seen;
 }
 
 // What the refined receiver (interreflection.wgsl, `best` and `exact`) takes constant over the
-// piece of a reflector triangle that holds y (ref_piece) seen from x: its coupled diffuse albedo and its GGX's rest beyond the SG
-// lobe, at the clipped polygon's mean direction (`rest` averaged as ir_triangle does); `weight`
+// piece of a reflector triangle that holds the sample (ref_piece): its coupled diffuse albedo
+// and its GGX's rest beyond the SG lobe, at the clipped polygon's mean direction (`rest` averaged as ir_triangle does); `weight`
 // the refined form's share, as the chain blends it with the paper's by the polygon's solid angle.
 struct RefRefined {
     weight: f32,
@@ -295,21 +279,13 @@ struct RefRefined {
     rest: vec3f,
 }
 
-
-fn ref_refined(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> RefRefined {
+fn ref_refined(piece: ptr<function, Seen>, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha: f32) -> RefRefined {
     var out = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
-    var q = ref_piece(t, y, x, n, o, f0, alpha);
-    if (q.n < 3u) {
+    if ((*piece).unit.n < 3u) {
         return out;
     }
-    var unit = q;
-    for (var k = 0u; k < unit.n; k++) {
-        unit.v[k] = normalize(unit.v[k]);
-    }
-    let mean = polygon_mean_direction(&unit);
-    let omega = abs(broad_solid_angle(&unit));
-    out.weight = refined_weight(omega);
-    out.cos_c = max(mean.z, 0.0);
+    out.weight = refined_weight((*piece).omega);
+    out.cos_c = max((*piece).mean.z, 0.0);
     let o_local = frame_to_local(o, n);
     let n_o = max(o_local.z, 1e-4);
     out.albedo = brdf_coupled_albedo(albedo * brdf_diffuse_exitance(f0, alpha, o_local.z), f0, alpha, out.cos_c);
@@ -318,7 +294,7 @@ fn ref_refined(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0
         let lobe = sg_warp_ndf(sg_ggx_ndf(up, alpha), o_local);
         let h = normalize(lobe.axis + o_local);
         let spec_h = brdf_schlick(f0, dot(h, o_local)) * (brdf_smith_g2(max(lobe.axis.z, 1e-4), n_o, alpha) / (4.0 * n_o));
-        out.rest = refined_rest(&unit, mean, omega, o_local, f0, alpha, spec_h, lobe);
+        out.rest = refined_rest(piece, o_local, f0, alpha, spec_h, lobe);
     }
     return out;
 }
@@ -420,9 +396,13 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
         }
     }
     var r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), x, omega, seed);
+    // The piece of t holding y, as the chain cuts t, for the rests and the refined receiver.
+    var piece: Seen;
+    if (ref_approx(REF_APPROX_REFLECTOR_SG | REF_APPROX_RECEIVER_SG | REF_APPROX_RECEIVER_LTC)) {
+        piece = ref_piece(t, y, x, n, o, f0, alpha);
+    }
     if (ref_approx(REF_APPROX_REFLECTOR_SG)) {
-        var piece = ref_piece(t, y, x, n, o, f0, alpha);
-        r.diffuse += ref_reflector_rest(t, &piece, at, x, n, ref_approx(REF_APPROX_CONSTANT));
+        r.diffuse += ref_reflector_rest(t, &piece, at, n, ref_approx(REF_APPROX_CONSTANT));
     }
     if (frame.reference_approx == 0u) {
         return (r.diffuse + r.glossy) * brdf_eval_cos_aniso(brdf_tangent_frame(n, aniso.xyz), w, o, albedo, f0, aniso.w, alpha);
@@ -430,7 +410,7 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
     // The chain's refined receiver (`best`, `exact`), for the receiver approximations.
     var refined = RefRefined(0.0, 0.0, vec3f(0.0), vec3f(0.0));
     if (ref_approx(REF_APPROX_RECEIVER_SG | REF_APPROX_RECEIVER_LTC)) {
-        refined = ref_refined(t, y, x, n, o, albedo, f0, alpha);
+        refined = ref_refined(&piece, n, o, albedo, f0, alpha);
     }
     return r.diffuse * ref_receiver(n, w, o, albedo, f0, alpha, false, refined)
         + r.glossy * ref_receiver(n, w, o, albedo, f0, alpha, true, refined);
@@ -439,21 +419,15 @@ fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albed
 // The rest the chain adds to reflector triangle t's point-light lobes, as it takes them at
 // reflector point `at` (ir_reflector_rest in interreflection.wgsl): the GGX beyond the SG
 // lobe with its smooth factor at the axis, uniform radiance over t's piece `piece` (ref_piece)
-// seen from x (normal n), as far as the piece's polygon is small there. `whole`: the light's
-// shadow is t's mean.
-fn ref_reflector_rest(t: u32, piece: ptr<function, Polygon>, at: vec3f, x: vec3f, n: vec3f, whole: bool) -> vec3f {
+// as the receiver (normal n) sees it, as far as the piece's polygon is small there. `whole`:
+// the light's shadow is t's mean.
+fn ref_reflector_rest(t: u32, piece: ptr<function, Seen>, at: vec3f, n: vec3f, whole: bool) -> vec3f {
     let tri = reflectors[t];
     let m = materials[u32(tri.v0.w)];
     let nt = tri.normal_area.xyz;
-    var unit = *piece;
-    if (unit.n < 3u || material_aniso(m, nt).on) {
+    if ((*piece).unit.n < 3u || material_aniso(m, nt).on) {
         return vec3f(0.0);
     }
-    for (var k = 0u; k < unit.n; k++) {
-        unit.v[k] = normalize(unit.v[k]);
-    }
-    let mean = polygon_mean_direction(&unit);
-    let omega = abs(broad_solid_angle(&unit));
     let alpha = m.albedo_roughness.w;
     var rest = vec3f(0.0);
     for (var i = 0u; i < frame.light_count; i++) {
@@ -471,9 +445,9 @@ fn ref_reflector_rest(t: u32, piece: ptr<function, Polygon>, at: vec3f, x: vec3f
         let lobe = sg_warp_ndf(sg_ggx_ndf(nt, alpha), l);
         let cos_l = max(n_l, 1e-3);
         let amplitude = e * lobe.amplitude * brdf_schlick(m.f0.rgb, cos_l) * (brdf_smith_g2(cos_l, cos_l, alpha) / (4.0 * cos_l));
-        rest += reflector_rest(amplitude, frame_to_local(lobe.axis, n), lobe.sharpness, frame_to_local(nt, n), m.f0.rgb, alpha, &unit, mean, omega);
+        rest += reflector_rest(amplitude, frame_to_local(lobe.axis, n), lobe.sharpness, frame_to_local(nt, n), m.f0.rgb, alpha, piece);
     }
-    return refined_weight(omega) * rest;
+    return refined_weight((*piece).omega) * rest;
 }
 
 // The solid angle of the spherical triangle of unit vectors a, b, c (Van Oosterom & Strackee).

@@ -1,12 +1,39 @@
 // #import polygon
 // #import polygon_light
+// #import broad
 // #import sg
 // #import brdf
 //
 // The refined receiver's two constants over a reflector polygon (docs/method.md §2.2), shared
 // by the chain (interreflection.wgsl) and the reference's switches that make its
 // approximations (reference.wgsl): the share of the refined form, and the receiver's GGX
-// beyond its SG lobe. Mirrored in f64 by src/render/mirror/chain.rs.
+// beyond its SG lobe; and the pieces a reflector triangle is cut into for them to hold.
+// Mirrored in f64 by src/render/mirror/chain.rs.
+
+// A reflector triangle, or a piece of one, as the receiver sees it: its clipped polygon's unit
+// directions, their mean, and their solid angle (what the refined form and the rests are
+// weighed by).
+struct Seen {
+    unit: Polygon,
+    mean: vec3f,
+    omega: f32,
+}
+
+// The clipped polygon q (receiver frame, from the receiver) as Seen; its solid angle only
+// when `solid_angle` (the paper's chain weighs nothing by it), else 0.
+fn refined_seen(q: ptr<function, Polygon>, solid_angle: bool) -> Seen {
+    // (A pointer into a struct, as a call's argument, fails naga 30's SPIR-V writer: the
+    // polygon is its own variable until the end.)
+    var unit = *q;
+    for (var k = 0u; k < unit.n; k++) {
+        unit.v[k] = normalize(unit.v[k]);
+    }
+    var omega = 0.0;
+    if (solid_angle) {
+        omega = abs(broad_solid_angle(&unit));
+    }
+    return Seen(unit, polygon_mean_direction(&unit), omega);
+}
 
 // The refined form's weight for a polygon of solid angle omega: 1 up to
 // REFINED_FULL_SOLID_ANGLE, 0 from REFINED_MAX_SOLID_ANGLE, linear between (a switch would
@@ -36,20 +63,19 @@ fn refined_negative_weight(omega: f32, sharpness: f32) -> f32 {
     return clamp((2.0 * core - omega) / (1.5 * core), 0.0, 1.0);
 }
 
-// That rest taken constant over the polygon of unit directions `unit` with mean direction
-// `mean` and solid angle `omega`: its positive part's mean over the mean direction (weight 2)
+// That rest taken constant over the polygon `seen`: its positive part's mean over the mean direction (weight 2)
 // and the vertices (one each; the polygon can be large beside the receiver), its negative part
 // at the mean direction alone, as far as the polygon is small (refined_negative_weight; at the
 // vertices, which clipping lays on the horizon where the SG is largest beside the GGX, it
 // followed the f32 rounding of their positions). The chain keeps each triangle's sum
 // non-negative.
-fn refined_rest(unit: ptr<function, Polygon>, mean: vec3f, omega: f32, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
-    let at_mean = refined_rest_at(mean, o_local, f0, alpha, spec_h, lobe);
+fn refined_rest(seen: ptr<function, Seen>, o_local: vec3f, f0: vec3f, alpha: f32, spec_h: vec3f, lobe: Sg) -> vec3f {
+    let at_mean = refined_rest_at((*seen).mean, o_local, f0, alpha, spec_h, lobe);
     var positive = vec3f(0.0);
-    for (var k = 0u; k < (*unit).n; k++) {
-        positive += max(refined_rest_at((*unit).v[k], o_local, f0, alpha, spec_h, lobe), vec3f(0.0));
+    for (var k = 0u; k < (*seen).unit.n; k++) {
+        positive += max(refined_rest_at((*seen).unit.v[k], o_local, f0, alpha, spec_h, lobe), vec3f(0.0));
     }
-    return refined_rest_over(at_mean, positive, (*unit).n, omega, lobe.sharpness);
+    return refined_rest_over(at_mean, positive, (*seen).unit.n, (*seen).omega, lobe.sharpness);
 }
 
 // A signed rest taken constant over a polygon of `count` vertices and solid angle omega, from
@@ -67,25 +93,58 @@ fn refined_rest_over(at_mean: vec3f, positive_at_vertices: vec3f, count: u32, om
 // 1/32 of its edges, a few millimetres for the default scene's contact-refined pieces.
 const SPLIT_DEPTH: u32 = 5u;
 
-// Whether the chain cuts a piece of a reflector triangle in four (interreflection.wgsl), from
-// its clipped polygon of unit directions `unit` (mean direction `mean`, solid angle omega):
-// when it is over REFINED_FULL_SOLID_ANGLE, where the refined form gives way to the paper's
-// and the rests to nothing; or, for a glossy receiver, when it is larger than half the core
-// (solid angle 2π/λ) of the receiver's SG `lobe` and reaches within three standard deviations
-// 1/√λ of its axis, where the rest's negative part lies and refined_negative_weight leaves it
-// out. Beside a wall both held the floor's light 0.66–1.62 of a quadrature's; cut to a few
-// millimetres, 0.99–1.21 (docs/method.md §2.2).
-fn refined_split(unit: ptr<function, Polygon>, mean: vec3f, omega: f32, glossy: bool, lobe: Sg) -> bool {
+// Whether the chain cuts a piece of a reflector triangle in four (interreflection.wgsl), seen
+// as `seen`: when it is over REFINED_FULL_SOLID_ANGLE, where the refined form gives way to the
+// paper's and the rests to nothing; or, for a receiver whose GGX is the SG `lobe` (`sg_glossy`:
+// glossy and isotropic), when it is larger than half the lobe's core (solid angle 2π/λ) and
+// reaches within three standard deviations 1/√λ of its axis, where the rest's negative part
+// lies and refined_negative_weight leaves it out. Beside a wall both held the floor's light
+// 0.66–1.62 of a quadrature's; cut to a few millimetres, 0.99–1.21 (docs/method.md §2.2).
+fn refined_split(seen: ptr<function, Seen>, sg_glossy: bool, lobe: Sg) -> bool {
+    let omega = (*seen).omega;
     if (omega > REFINED_FULL_SOLID_ANGLE) {
         return true;
     }
     let lambda = max(lobe.sharpness, 1e-4);
-    if (!glossy || omega <= PI / lambda) {
+    if (!sg_glossy || omega <= PI / lambda) {
         return false;
     }
+    let mean = (*seen).mean;
     var radius = 0.0;
-    for (var k = 0u; k < (*unit).n; k++) {
-        radius = max(radius, acos(clamp(dot((*unit).v[k], mean), -1.0, 1.0)));
+    for (var k = 0u; k < (*seen).unit.n; k++) {
+        radius = max(radius, acos(clamp(dot((*seen).unit.v[k], mean), -1.0, 1.0)));
     }
     return acos(clamp(dot(lobe.axis, mean), -1.0, 1.0)) - radius < 3.0 * inverseSqrt(lambda);
+}
+
+// Child k of the triangle `piece` (in place), cut at its edges' midpoints: the corners' three
+// (the child holding corner k), then the middle one.
+fn refined_child(piece: ptr<function, Polygon>, k: u32) {
+    let a = (*piece).v[0];
+    let b = (*piece).v[1];
+    let c = (*piece).v[2];
+    let ab = 0.5 * (a + b);
+    let bc = 0.5 * (b + c);
+    let ca = 0.5 * (c + a);
+    switch (k) {
+        case 0u: { (*piece).v[1] = ab; (*piece).v[2] = ca; }
+        case 1u: { (*piece).v[0] = ab; (*piece).v[2] = bc; }
+        case 2u: { (*piece).v[0] = ca; (*piece).v[1] = bc; }
+        default: { (*piece).v[0] = ab; (*piece).v[1] = bc; (*piece).v[2] = ca; }
+    }
+}
+
+// Which child (refined_child) holds the point of barycentric weights `bary`: a corner's, where
+// its weight is over one half, else the middle one.
+fn refined_child_holding(bary: vec3f) -> u32 {
+    if (bary.x >= 0.5) {
+        return 0u;
+    }
+    if (bary.y >= 0.5) {
+        return 1u;
+    }
+    if (bary.z >= 0.5) {
+        return 2u;
+    }
+    return 3u;
 }

@@ -32,14 +32,14 @@ fn reflector_rest_at(light: ReflectorLight, amplitude: vec3f, axis: vec3f, sharp
     return brdf_spec_eval_cos(nt, light.l, w, f0, alpha) * light.e - amplitude * exp(sharpness * (dot(axis, w) - 1.0));
 }
 
-// That rest taken constant over the polygon of unit directions `unit` from the receiver (mean
-// direction `mean`, solid angle omega) as the receiver's own rest is (refined_rest_over).
-fn reflector_rest(amplitude: vec3f, axis: vec3f, sharpness: f32, nt: vec3f, f0: vec3f, alpha: f32, unit: ptr<function, Polygon>, mean: vec3f, omega: f32) -> vec3f {
+// That rest taken constant over the polygon the receiver sees as `seen` (refined.wgsl), as the
+// receiver's own rest is (refined_rest_over).
+fn reflector_rest(amplitude: vec3f, axis: vec3f, sharpness: f32, nt: vec3f, f0: vec3f, alpha: f32, seen: ptr<function, Seen>) -> vec3f {
     let light = reflector_light(amplitude, axis, nt, f0, alpha);
-    let at_mean = reflector_rest_at(light, amplitude, axis, sharpness, nt, f0, alpha, -mean);
+    let at_mean = reflector_rest_at(light, amplitude, axis, sharpness, nt, f0, alpha, -(*seen).mean);
     var positive = vec3f(0.0);
-    for (var k = 0u; k < (*unit).n; k++) {
-        positive += max(reflector_rest_at(light, amplitude, axis, sharpness, nt, f0, alpha, -(*unit).v[k]), vec3f(0.0));
+    for (var k = 0u; k < (*seen).unit.n; k++) {
+        positive += max(reflector_rest_at(light, amplitude, axis, sharpness, nt, f0, alpha, -(*seen).unit.v[k]), vec3f(0.0));
     }
-    return refined_rest_over(at_mean, positive, (*unit).n, omega, sharpness);
+    return refined_rest_over(at_mean, positive, (*seen).unit.n, (*seen).omega, sharpness);
 }

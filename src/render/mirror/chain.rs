@@ -245,22 +245,23 @@ impl Seen {
     }
 }
 
-/// `refined_split` of `wgsl/refined.wgsl`: whether a piece is cut in four, being over
-/// the refined form's full solid angle, or for a glossy receiver over half its SG `lobe`'s core
-/// and within three standard deviations of its axis.
-pub fn refined_split(unit: &[DVec3], mean: DVec3, omega: f64, glossy: bool, lobe: &Sg) -> bool {
-    if omega > REFINED_SOLID_ANGLES[0] {
+/// `refined_split` of `wgsl/refined.wgsl`: whether the piece seen as `s` is cut in four, being
+/// over the refined form's full solid angle, or for a receiver whose GGX is the SG `lobe`
+/// (`sg_glossy`: glossy and isotropic) over half that lobe's core and within three standard
+/// deviations of its axis.
+fn refined_split(s: &Seen, sg_glossy: bool, lobe: &Sg) -> bool {
+    if s.omega > REFINED_SOLID_ANGLES[0] {
         return true;
     }
     let lambda = lobe.sharpness.max(1e-4);
-    if !glossy || omega <= PI / lambda {
+    if !sg_glossy || s.omega <= PI / lambda {
         return false;
     }
-    let radius = unit.iter().map(|u| u.dot(mean).clamp(-1.0, 1.0).acos()).fold(0.0, f64::max);
-    lobe.axis.dot(mean).clamp(-1.0, 1.0).acos() - radius < 3.0 / lambda.sqrt()
+    let radius = s.unit.iter().map(|u| u.dot(s.mean).clamp(-1.0, 1.0).acos()).fold(0.0, f64::max);
+    lobe.axis.dot(s.mean).clamp(-1.0, 1.0).acos() - radius < 3.0 / lambda.sqrt()
 }
 
-/// The four children of triangle `t` (`ir_child`): its corners' three, then the middle one.
+/// The four children of triangle `t` (`refined_child`): its corners' three, then the middle one.
 fn children([a, b, c]: [DVec3; 3]) -> [[DVec3; 3]; 4] {
     let (ab, bc, ca) = ((a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5);
     [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]
@@ -289,6 +290,35 @@ fn pieces(p: [DVec3; 3], whole: Seen, split: impl Fn(&Seen) -> bool, budget: &mu
     out
 }
 
+/// The receiver point as every reflector triangle's pieces see it (`Receiver` of
+/// `wgsl/interreflection.wgsl`), with the method and tables its SG integrals take.
+struct Point<'a> {
+    r: &'a Receiver,
+    o_local: DVec3,
+    spec: SpecLobe,
+    glossy: bool,
+    aniso: bool,
+    /// `REFINED` of the shader: every method but the paper's, for an isotropic receiver.
+    refined: bool,
+    /// The coupled diffuse term: its roughness, and albedo × its factor for the view.
+    diffuse_alpha: f64,
+    albedo_out: DVec3,
+    method: Method,
+    table: &'a SgTable,
+    asg_table: &'a AsgTable,
+}
+
+/// A reflector triangle as each of its pieces takes it: its coupled diffuse radiance toward
+/// the receiver, its lobes with their footprint shadows, its normal (receiver frame) and GGX.
+struct Source<'a> {
+    diffuse: DVec3,
+    lobes: &'a [Lobe],
+    shadows: Vec<f64>,
+    nt_local: DVec3,
+    f0: DVec3,
+    alpha: f64,
+}
+
 /// The indirect radiance, with the diffuse-reflector form factors exact and every SG
 /// integral by `method` (ASG integrals by the table, as the shader takes them); also returns
 /// the SG terms.
@@ -300,16 +330,22 @@ pub fn indirect(
     table: &SgTable,
     asg_table: &AsgTable,
 ) -> (DVec3, Vec<Term>) {
-    let glossy = r.f0.max_element() > 0.0;
     let o_local = frame::to_local(r.o, r.n);
-    let spec = spec_lobe(r, o_local);
     let aniso = r.alpha_t != r.alpha;
-    // `REFINED` of the shader: every method but the paper's, for an isotropic receiver.
-    let refined = method != Method::Ltc && !aniso;
-    let cos_lobe = Sg::clamped_cosine(DVec3::Z);
-    // The coupled diffuse term: its roughness and the view's factor (`ir_receiver`).
     let diffuse_alpha = (r.alpha * r.alpha_t).sqrt();
-    let albedo_out = r.albedo * diffuse_exitance(r.f0, diffuse_alpha, o_local.z);
+    let point = Point {
+        r,
+        o_local,
+        spec: spec_lobe(r, o_local),
+        glossy: r.f0.max_element() > 0.0,
+        aniso,
+        refined: method != Method::Ltc && !aniso,
+        diffuse_alpha,
+        albedo_out: r.albedo * diffuse_exitance(r.f0, diffuse_alpha, o_local.z),
+        method,
+        table,
+        asg_table,
+    };
     let mut sum = DVec3::ZERO;
     let mut terms = Vec::new();
     let d3 = |v: [f32; 4]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
@@ -331,8 +367,8 @@ pub fn indirect(
         // on the whole of T.
         let m = &reflectors.materials[tri.v0[3] as usize];
         let to_x = (r.x - (v[0] + v[1] + v[2]) / 3.0).normalize();
-        let diffuse = rad.diffuse * diffuse_exitance(m.f0.as_dvec3(), diffuse_alpha_of(m, nt), nt.dot(to_x));
-        let shadows: Vec<f64> = (rad.lobes.iter().enumerate().take(lighting.lights))
+        let lobes = &rad.lobes[..lighting.lights.min(rad.lobes.len())];
+        let shadows = (lobes.iter().enumerate())
             .map(
                 |(l, lobe)| {
                     if method != Method::Ltc {
@@ -343,113 +379,129 @@ pub fn indirect(
                 },
             )
             .collect();
-        let mut c = DVec3::ZERO;
-        // Refined, T piece by piece where it is large or across the receiver's GGX core.
-        // (An anisotropic receiver takes no rest of its own, so its SG core asks for no cut.)
-        let split =
-            |s: &Seen| method != Method::Ltc && refined_split(&s.unit, s.mean, s.omega, glossy && !aniso, &spec.sg);
-        for s in pieces(p, whole, split, &mut budget) {
-            let Seen { q, unit, omega, mean } = s;
-            let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, &q), 1.0);
-            let weight = if refined { refined_weight(omega) } else { 0.0 };
-            // At the mean direction of q, the receiver's coupled diffuse term and (refined) the
-            // rest of its GGX beyond the SG lobe.
-            let cos_c = mean.z.max(0.0);
-            let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
-            // `refined_rest` (`wgsl/refined.wgsl`): the rest's positive part averaged over the
-            // mean direction (weight 2) and q's vertices, its negative part at the mean
-            // direction, as far as the polygon is small beside the SG's core.
-            let rest_at = |w: DVec3| spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w);
-            let rest = if weight > 0.0 && glossy {
-                let positive = unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
-                rest_over(rest_at(mean), positive, unit.len(), omega, spec.sg.sharpness)
-            } else {
-                DVec3::ZERO
-            };
-            // Refined, what the reflector's GGX is beyond its lobes, as uniform radiance over q.
-            let mut reflected_rest = DVec3::ZERO;
-            let rest_weight = refined_weight(omega);
-            if method != Method::Ltc && rest_weight > 0.0 {
-                let (nt_local, f0, alpha) = (frame::to_local(nt, r.n), m.f0.as_dvec3(), m.roughness as f64);
-                for lobe in rad.lobes.iter().take(lighting.lights) {
-                    let axis = frame::to_local(lobe.axis, r.n);
-                    reflected_rest += rest_weight * reflector_rest(lobe, nt_local, axis, f0, alpha, &unit, mean, omega);
-                }
-            }
-            let diffuse = diffuse + reflected_rest;
-            let mut add = |lobe: Sg, weight: DVec3| {
-                if lobe.amplitude <= 0.0 {
-                    return DVec3::ZERO;
-                }
-                let Ok(case) = Case::new(lobe.sharpness, lobe.axis, q.clone()) else { return DVec3::ZERO };
-                let v = lobe.amplitude * integrate(method, &case, table);
-                terms.push(Term { case, amplitude: lobe.amplitude, weight });
-                weight * v
-            };
-            let product = |p: Option<(Asg, f64)>, amplitude: f64| {
-                p.map_or(0.0, |(lobe, a)| asg_integral(method, &lobe, amplitude * a, &q, asg_table))
-            };
-            if weight > 0.0 {
-                let mut d = albedo * ff;
-                if glossy {
-                    d += add(spec.sg, spec.h) + rest * (PI * ff / cos_c.max(1e-4));
-                }
-                c += weight * diffuse * d;
-            }
-            if weight < 1.0 {
-                let mut d = albedo * ff;
-                if glossy {
-                    match spec.asg {
-                        None if !aniso => d += crate::math::ggx_ltc::polygon_integral(&q, o_local, r.alpha, r.f0),
-                        None => {}
-                        Some((lobe, amp)) => d += spec.h * asg_integral(method, &lobe, amp, &q, asg_table),
-                    }
-                }
-                c += (1.0 - weight) * diffuse * d;
-            }
-            for (lobe, shadow) in rad.lobes.iter().zip(&shadows) {
-                let amp = lobe.amplitude * *shadow;
-                if amp.max_element() <= 0.0 {
-                    continue;
-                }
-                let axis = -frame::to_local(lobe.axis, r.n);
-                let incoming = Sg::new(axis, lobe.sharpness, 1.0);
-                let incoming_asg = (lobe.tangent_mu)
-                    .and_then(|(t, mu)| Asg::new(axis, frame::to_local(t, r.n), lobe.sharpness, mu).ok());
-                // The Lambert term through the cosine SG; refined, the true cosine and the GGX's
-                // rest at the mean direction, over that SG's value there.
-                match incoming_asg {
-                    Some(a) => {
-                        let p = a.product_with_sg(cos_lobe.axis, cos_lobe.sharpness);
-                        c += amp * albedo / PI * product(p, cos_lobe.amplitude);
-                    }
-                    None => {
-                        let per_cosine_sg = (albedo * (cos_c / PI) + rest) / cos_lobe.eval(mean);
-                        let w = weight * per_cosine_sg + (1.0 - weight) * albedo / PI;
-                        c += add(incoming.product(&cos_lobe), amp * w);
-                    }
-                }
-                if !glossy {
-                    continue;
-                }
-                match (spec.asg, incoming_asg) {
-                    (Some((s, s_amp)), Some(a)) => c += amp * spec.h * product(s.product(&a), s_amp),
-                    (Some((s, s_amp)), None) => {
-                        c += amp * spec.h * product(s.product_with_sg(incoming.axis, incoming.sharpness), s_amp)
-                    }
-                    (None, _) if aniso => {}
-                    (None, Some(a)) => {
-                        let p = a.product_with_sg(spec.sg.axis, spec.sg.sharpness);
-                        c += amp * spec.h * product(p, spec.sg.amplitude);
-                    }
-                    (None, None) => c += add(incoming.product(&spec.sg), amp * spec.h),
-                }
-            }
-        }
+        let source = Source {
+            diffuse: rad.diffuse * diffuse_exitance(m.f0.as_dvec3(), diffuse_alpha_of(m, nt), nt.dot(to_x)),
+            lobes,
+            shadows,
+            nt_local: frame::to_local(nt, r.n),
+            f0: m.f0.as_dvec3(),
+            alpha: m.roughness as f64,
+        };
+        // Refined, T piece by piece where it is large or across the receiver's GGX core (an
+        // anisotropic receiver takes no rest of its own, so its SG core asks for no cut).
+        let split = |s: &Seen| method != Method::Ltc && refined_split(s, point.glossy && !aniso, &point.spec.sg);
+        let c: DVec3 =
+            (pieces(p, whole, split, &mut budget).iter()).map(|s| piece_light(&point, &source, s, &mut terms)).sum();
         // The rest is signed: each triangle's sum is kept non-negative (`ir_triangle`).
         sum += c.max(DVec3::ZERO);
     }
     (sum, terms)
+}
+
+/// What one piece of a reflector triangle (`source`), seen as `s`, sends to the receiver
+/// (`ir_piece`); its SG integrals are pushed to `terms`.
+fn piece_light(point: &Point, source: &Source, s: &Seen, terms: &mut Vec<Term>) -> DVec3 {
+    let Point { r, o_local, ref spec, glossy, aniso, refined, diffuse_alpha, albedo_out, method, table, asg_table } =
+        *point;
+    let Seen { q, unit, omega, mean } = s;
+    let (omega, mean) = (*omega, *mean);
+    let cos_lobe = Sg::clamped_cosine(DVec3::Z);
+    let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, q), 1.0);
+    let weight = if refined { refined_weight(omega) } else { 0.0 };
+    // At the mean direction of q, the receiver's coupled diffuse term and (refined) the
+    // rest of its GGX beyond the SG lobe.
+    let cos_c = mean.z.max(0.0);
+    let albedo = albedo_out * (DVec3::ONE - spec_albedo(r.f0, diffuse_alpha, cos_c));
+    // `refined_rest` (`wgsl/refined.wgsl`): the rest's positive part averaged over the
+    // mean direction (weight 2) and q's vertices, its negative part at the mean
+    // direction, as far as the polygon is small beside the SG's core.
+    let rest_at = |w: DVec3| spec_eval_cos(DVec3::Z, w, o_local, r.f0, r.alpha) - spec.h * spec.sg.eval(w);
+    let rest = if weight > 0.0 && glossy {
+        let positive = unit.iter().map(|v| rest_at(*v).max(DVec3::ZERO)).sum::<DVec3>();
+        rest_over(rest_at(mean), positive, unit.len(), omega, spec.sg.sharpness)
+    } else {
+        DVec3::ZERO
+    };
+    // Refined, what the reflector's GGX is beyond its lobes, as uniform radiance over q.
+    let mut diffuse = source.diffuse;
+    let rest_weight = refined_weight(omega);
+    if method != Method::Ltc && rest_weight > 0.0 {
+        for lobe in source.lobes {
+            let axis = frame::to_local(lobe.axis, r.n);
+            diffuse +=
+                rest_weight * reflector_rest(lobe, source.nt_local, axis, source.f0, source.alpha, unit, mean, omega);
+        }
+    }
+    let mut add = |lobe: Sg, weight: DVec3| {
+        if lobe.amplitude <= 0.0 {
+            return DVec3::ZERO;
+        }
+        let Ok(case) = Case::new(lobe.sharpness, lobe.axis, q.clone()) else { return DVec3::ZERO };
+        let v = lobe.amplitude * integrate(method, &case, table);
+        terms.push(Term { case, amplitude: lobe.amplitude, weight });
+        weight * v
+    };
+    let product = |p: Option<(Asg, f64)>, amplitude: f64| {
+        p.map_or(0.0, |(lobe, a)| asg_integral(method, &lobe, amplitude * a, q, asg_table))
+    };
+    let mut c = DVec3::ZERO;
+    if weight > 0.0 {
+        let mut d = albedo * ff;
+        if glossy {
+            d += add(spec.sg, spec.h) + rest * (PI * ff / cos_c.max(1e-4));
+        }
+        c += weight * diffuse * d;
+    }
+    if weight < 1.0 {
+        let mut d = albedo * ff;
+        if glossy {
+            match spec.asg {
+                None if !aniso => d += crate::math::ggx_ltc::polygon_integral(q, o_local, r.alpha, r.f0),
+                None => {}
+                Some((lobe, amp)) => d += spec.h * asg_integral(method, &lobe, amp, q, asg_table),
+            }
+        }
+        c += (1.0 - weight) * diffuse * d;
+    }
+    for (lobe, shadow) in source.lobes.iter().zip(&source.shadows) {
+        let amp = lobe.amplitude * *shadow;
+        if amp.max_element() <= 0.0 {
+            continue;
+        }
+        let axis = -frame::to_local(lobe.axis, r.n);
+        let incoming = Sg::new(axis, lobe.sharpness, 1.0);
+        let incoming_asg =
+            (lobe.tangent_mu).and_then(|(t, mu)| Asg::new(axis, frame::to_local(t, r.n), lobe.sharpness, mu).ok());
+        // The Lambert term through the cosine SG; refined, the true cosine and the GGX's
+        // rest at the mean direction, over that SG's value there.
+        match incoming_asg {
+            Some(a) => {
+                let p = a.product_with_sg(cos_lobe.axis, cos_lobe.sharpness);
+                c += amp * albedo / PI * product(p, cos_lobe.amplitude);
+            }
+            None => {
+                let per_cosine_sg = (albedo * (cos_c / PI) + rest) / cos_lobe.eval(mean);
+                let w = weight * per_cosine_sg + (1.0 - weight) * albedo / PI;
+                c += add(incoming.product(&cos_lobe), amp * w);
+            }
+        }
+        if !glossy {
+            continue;
+        }
+        match (spec.asg, incoming_asg) {
+            (Some((s, s_amp)), Some(a)) => c += amp * spec.h * product(s.product(&a), s_amp),
+            (Some((s, s_amp)), None) => {
+                c += amp * spec.h * product(s.product_with_sg(incoming.axis, incoming.sharpness), s_amp)
+            }
+            (None, _) if aniso => {}
+            (None, Some(a)) => {
+                let p = a.product_with_sg(spec.sg.axis, spec.sg.sharpness);
+                c += amp * spec.h * product(p, spec.sg.amplitude);
+            }
+            (None, None) => c += add(incoming.product(&spec.sg), amp * spec.h),
+        }
+    }
+    c
 }
 
 /// `Vec3` to `DVec3`.
