@@ -8,8 +8,9 @@ Renders the `indirect` output of `sgltc render --mode reference` at each sample 
   compare` computes it) over √2;
 - `falls_by`: the previous count's noise over this one's, and `expected` the √ of the samples'
   ratio that an estimator of finite variance falls by (2 for 4× the samples);
-- `peak`: the largest difference of the two seeds in one pixel and channel, over the image's
-  mean value: a firefly keeps it high while the noise falls;
+- `peak`: the largest difference of the two seeds in one pixel and channel, over that pixel's
+  value plus the image's mean (so that dark pixels do not count for more): a firefly keeps it
+  high while the noise falls;
 - `vs_last`: this count's two-seed mean against the last count's (relative RMSE). A seed is
   one stream of samples, so a smaller count's image holds the first samples of the last's: this
   is how far the running estimate is from where it ends, which falls steadily unless a rare
@@ -23,7 +24,8 @@ sample of the receiver's BRDF (README, *The reference*). Standard library only.
     python3 scripts/reference_noise.py --scene every.json --size 40x30 --spp 256,1024,4096 \\
         -- --mis --visibility on
 
-Arguments after `--` go to every `sgltc render`. It prints progress on stderr.
+Arguments after `--` go to every `sgltc render`. It prints progress on stderr. With `--keep
+DIR --reuse` it reads the images a run with `--keep DIR` left there instead of rendering.
 """
 
 import argparse
@@ -81,6 +83,7 @@ def main():
     p.add_argument("--seeds", default="1,2", help="two seeds")
     p.add_argument("--sgltc", default="sgltc", help="the sgltc binary")
     p.add_argument("--keep", help="folder to keep the PFMs in (default: a temporary one)")
+    p.add_argument("--reuse", action="store_true", help="read the PFMs in --keep instead of rendering")
     args = p.parse_args(argv)
     try:
         counts = [int(s) for s in args.spp.split(",")]
@@ -89,12 +92,19 @@ def main():
         sys.exit("reference_noise: --spp and --seeds take comma-separated integers")
     if len(seeds) != 2 or not counts or any(c <= 0 for c in counts) or counts != sorted(set(counts)):
         sys.exit("reference_noise: give two seeds and rising positive sample counts")
+    if args.reuse and not args.keep:
+        sys.exit("reference_noise: --reuse reads the images of --keep DIR")
     folder = args.keep or tempfile.mkdtemp(prefix="reference_noise_")
     os.makedirs(folder, exist_ok=True)
     images = {}
     for n in counts:
         for s in seeds:
             hdr = os.path.join(folder, f"ref_{n}_{s}.pfm")
+            if args.reuse:
+                if not os.path.exists(hdr):
+                    sys.exit(f"reference_noise: --reuse: {hdr} is missing")
+                images[(n, s)] = read_pfm(hdr)[2]
+                continue
             cmd = [args.sgltc, "render", "--size", args.size, "--mode", "reference", "--spp", str(n),
                    "--seed", str(s), "--output", "indirect", "--hdr", hdr,
                    "--out", os.path.join(folder, f"ref_{n}_{s}.png")]
@@ -115,7 +125,7 @@ def main():
         a, b = images[(n, seeds[0])], images[(n, seeds[1])]
         noise = relative_rmse(a, b) / math.sqrt(2)
         mean_value = sum(mean_of[n]) / len(mean_of[n])
-        peak = max(abs(x - y) for x, y in zip(a, b)) / mean_value if mean_value > 0 else math.inf
+        peak = max(abs(x - y) / (m + mean_value) for x, y, m in zip(a, b, mean_of[n])) if mean_value > 0 else math.inf
         line = {"spp": n, "noise": round(noise, 5), "peak": round(peak, 3)}
         if previous is not None:
             line["falls_by"] = round(previous[1] / noise, 3) if noise > 0 else None
