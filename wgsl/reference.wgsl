@@ -270,8 +270,9 @@ fn ref_piece(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, f0: vec3f, alpha: f
 
 // What the refined receiver (interreflection.wgsl, `best` and `exact`) takes constant over the
 // piece of a reflector triangle that holds the sample (ref_piece): its coupled diffuse albedo
-// and its GGX's rest beyond the SG lobe, at the clipped polygon's mean direction (`rest` averaged as ir_triangle does); `weight`
-// the refined form's share, as the chain blends it with the paper's by the polygon's solid angle.
+// and its GGX's rest beyond the SG lobe, at the clipped polygon's mean direction (`rest`
+// averaged as ir_triangle does); `weight` the refined form's share, as the chain blends it with
+// the paper's by the polygon's solid angle.
 struct RefRefined {
     weight: f32,
     cos_c: f32,
@@ -382,17 +383,12 @@ fn ref_receiver_paper(n: vec3f, w: vec3f, o: vec3f, kd: vec3f, f0: vec3f, alpha:
 fn ref_integrand(t: u32, y: vec3f, x: vec3f, n: vec3f, o: vec3f, w: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
     let tri = reflectors[t];
     var at = y;
-    if (ref_approx(REF_APPROX_CONSTANT)) {
-        at = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
-    }
     var omega = 0.0;
     if (ref_approx(REF_APPROX_CONSTANT)) {
-        var unit = front_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, n);
-        for (var k = 0u; k < unit.n; k++) {
-            unit.v[k] = normalize(unit.v[k]);
-        }
-        if (unit.n >= 3u) {
-            omega = abs(broad_solid_angle(&unit));
+        at = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
+        var q = front_triangle(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, x, n);
+        if (q.n >= 3u) {
+            omega = refined_seen(&q, true).omega;
         }
     }
     var r = ref_reflected(at, tri.normal_area.xyz, w, materials[u32(tri.v0.w)], t, ref_approx(REF_APPROX_CONSTANT), x, omega, seed);

@@ -298,6 +298,10 @@ struct Point<'a> {
     spec: SpecLobe,
     glossy: bool,
     aniso: bool,
+    /// Glossy and isotropic: the GGX is `spec.sg`, with a rest of its own (`sg_glossy`).
+    sg_glossy: bool,
+    /// The clamped cosine as an SG.
+    cos_lobe: Sg,
     /// `REFINED` of the shader: every method but the paper's, for an isotropic receiver.
     refined: bool,
     /// The coupled diffuse term: its roughness, and albedo × its factor for the view.
@@ -339,6 +343,8 @@ pub fn indirect(
         spec: spec_lobe(r, o_local),
         glossy: r.f0.max_element() > 0.0,
         aniso,
+        sg_glossy: r.f0.max_element() > 0.0 && !aniso,
+        cos_lobe: Sg::clamped_cosine(DVec3::Z),
         refined: method != Method::Ltc && !aniso,
         diffuse_alpha,
         albedo_out: r.albedo * diffuse_exitance(r.f0, diffuse_alpha, o_local.z),
@@ -387,9 +393,8 @@ pub fn indirect(
             f0: m.f0.as_dvec3(),
             alpha: m.roughness as f64,
         };
-        // Refined, T piece by piece where it is large or across the receiver's GGX core (an
-        // anisotropic receiver takes no rest of its own, so its SG core asks for no cut).
-        let split = |s: &Seen| method != Method::Ltc && refined_split(s, point.glossy && !aniso, &point.spec.sg);
+        // Refined, T piece by piece where it is large or across the receiver's GGX core.
+        let split = |s: &Seen| method != Method::Ltc && refined_split(s, point.sg_glossy, &point.spec.sg);
         let c: DVec3 =
             (pieces(p, whole, split, &mut budget).iter()).map(|s| piece_light(&point, &source, s, &mut terms)).sum();
         // The rest is signed: each triangle's sum is kept non-negative (`ir_triangle`).
@@ -401,11 +406,23 @@ pub fn indirect(
 /// What one piece of a reflector triangle (`source`), seen as `s`, sends to the receiver
 /// (`ir_piece`); its SG integrals are pushed to `terms`.
 fn piece_light(point: &Point, source: &Source, s: &Seen, terms: &mut Vec<Term>) -> DVec3 {
-    let Point { r, o_local, ref spec, glossy, aniso, refined, diffuse_alpha, albedo_out, method, table, asg_table } =
-        *point;
+    let Point {
+        r,
+        o_local,
+        ref spec,
+        glossy,
+        aniso,
+        cos_lobe,
+        refined,
+        diffuse_alpha,
+        albedo_out,
+        method,
+        table,
+        asg_table,
+        ..
+    } = *point;
     let Seen { q, unit, omega, mean } = s;
     let (omega, mean) = (*omega, *mean);
-    let cos_lobe = Sg::clamped_cosine(DVec3::Z);
     let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, q), 1.0);
     let weight = if refined { refined_weight(omega) } else { 0.0 };
     // At the mean direction of q, the receiver's coupled diffuse term and (refined) the
