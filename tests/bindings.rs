@@ -49,8 +49,8 @@ fn a_binding_whose_type_differs_from_rust_is_an_error_naming_it() {
     let (name, problem) = binding_error(build_with(
         &gpu,
         "scene_types",
-        "    reference_visibility: u32,\n}",
-        "    reference_visibility: u32,\n    extra: vec4f,\n}",
+        "    chain_visibility: u32,\n}",
+        "    chain_visibility: u32,\n    extra: vec4f,\n}",
     ));
     assert_eq!(name, "frame");
     assert!(problem.contains("needs 176 bytes") && problem.contains("160"), "{problem}");

@@ -60,7 +60,8 @@ fn host_structs_match_wgsl_layouts() {
             reference_approx,
             reference_mis,
             indirect_step,
-            reference_visibility
+            reference_visibility,
+            chain_visibility
         }),
     );
     check(

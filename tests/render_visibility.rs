@@ -1,8 +1,10 @@
-//! The reference's visibility between reflector and receiver (`--visibility on`,
+//! Visibility between reflector and receiver (`--visibility on`,
 //! `wgsl/occlusion.wgsl`): a low screen standing between a diffuse wall (the reflector) and a
 //! diffuse floor tile hides the wall's lower part from the tile, and the reference with
 //! visibility must carry what a quadrature with exact visibility says, without it what the same
-//! quadrature says when nothing hides; with nothing in between, both agree.
+//! quadrature says when nothing hides; the SG chain with visibility (its light times the
+//! traced share of it that nothing hides, `wgsl/visibility_ratio.wgsl`) must keep the share
+//! the quadrature keeps; with nothing in between, visibility changes nothing.
 
 mod common;
 use glam::{DVec3, Vec3};
@@ -31,7 +33,7 @@ fn scene(screen: bool) -> Scene {
 fn reference(r: &mut Renderer, visibility: bool, mis: bool, spp: u32) -> Vec<[f32; 3]> {
     // The same samples per pass either way, so that both draw the same random numbers.
     let settings = Settings {
-        reference_visibility: visibility,
+        visibility,
         reference_mis: mis,
         reference_samples_per_frame: sgltc::render::frame::REF_RAY_SAMPLES_PER_PASS,
         ..common::settings(Mode::Reference, Output::Indirect)
@@ -130,4 +132,45 @@ fn with_nothing_in_between_visibility_changes_nothing() {
         assert!(e < 1e-4, "mis {mis}: visibility on and off differ by {e} where nothing stands between");
         assert!(on.iter().any(|p| p[0] > 0.0), "the tile receives light");
     }
+}
+
+/// The SG chain (`exact`) with its visibility ratio at `spp` samples a pixel, or without.
+fn chain(r: &mut Renderer, visibility: bool, spp: u32) -> Vec<[f32; 3]> {
+    let settings = Settings {
+        visibility,
+        reference_samples_per_frame: sgltc::render::frame::REF_RAY_SAMPLES_PER_PASS,
+        ..common::settings(Mode::Exact, Output::Indirect)
+    };
+    r.render_converged(&settings, spp).unwrap();
+    r.read_hdr().unwrap().rgb
+}
+
+#[test]
+fn the_chain_with_visibility_loses_the_share_of_light_the_screen_hides() {
+    let gpu = common::gpu();
+    let s = scene(true);
+    let mut r = common::renderer(&gpu, s.clone(), W, H);
+    let on = chain(&mut r, true, 512);
+    let off = chain(&mut r, false, 1);
+    for py in [H / 2 - 4, H / 2, H / 2 + 4] {
+        let px = W / 2;
+        let x = floor_point(&s, px, py);
+        let want = quadrature(&s, x, true).x / quadrature(&s, x, false).x;
+        let i = (py * W + px) as usize;
+        let got = on[i][0] as f64 / off[i][0] as f64;
+        eprintln!("pixel {py}: the chain keeps {got:.4} of its light, the quadrature {want:.4}");
+        assert!(want < 0.9, "the screen should hide a good part of the wall");
+        assert!((got - want).abs() < 0.02, "pixel row {py}: the chain keeps {got} of its light, the quadrature {want}");
+    }
+}
+
+#[test]
+fn with_nothing_in_between_the_chain_keeps_its_light() {
+    let gpu = common::gpu();
+    let mut r = common::renderer(&gpu, scene(false), W, H);
+    let on = chain(&mut r, true, 64);
+    let off = chain(&mut r, false, 1);
+    let e = common::relative_rmse(&on, &off);
+    assert!(e < 1e-3, "the chain with and without visibility differ by {e} where nothing stands between");
+    assert!(off.iter().any(|p| p[0] > 0.0), "the tile receives light");
 }

@@ -2,14 +2,18 @@
 // #import surface
 // #import direct
 // #import upsample
+// #import visibility_ratio
 //
 // The compose pass: emission and direct lighting plus the interreflection — the receiver passes' sum, or
 // in reference mode the Monte Carlo running mean of reference_accumulate.wgsl — as linear
 // HDR radiance, by `frame.output`. At half resolution (frame.indirect_step = 2) the sum holds
-// one pixel in four and `indirect_at` upsamples it (upsample.wgsl).
+// one pixel in four and `indirect_at` upsamples it (upsample.wgsl). With the chain's
+// visibility (frame.chain_visibility) the sum is scaled by the share of its light no surface
+// hides (visibility_ratio.wgsl).
 
 @group(3) @binding(0) var<storage, read> indirect_sum: array<vec4f>;
-// rgb: summed samples, w: their count.
+// rgb: summed samples, w: their count; per pixel, then per pixel again the unshadowed sums of
+// the chain's visibility (reference_accumulate.wgsl).
 @group(3) @binding(1) var<storage, read> reference_sum: array<vec4f>;
 
 // The receiver passes' interreflection at pixel `px` (surface `s`).
@@ -48,6 +52,36 @@ fn indirect_at(s: Surface, px: vec2i) -> vec3f {
     return fallback;
 }
 
+// The share of the chain's light no surface hides at pixel px (visibility_ratio.wgsl): the
+// reference pass's shadowed and unshadowed means, filtered over the alike pixels around.
+fn visibility_at(px: vec2i) -> vec3f {
+    let here = upsample_texel(px);
+    let size = vec2i(frame.size);
+    let pixels = u32(size.x * size.y);
+    let radius = visibility_radius(reference_sum[pixels + u32(px.y * size.x + px.x)].w);
+    var shadowed = vec3f(0.0);
+    var unshadowed = vec3f(0.0);
+    for (var dy = -radius; dy <= radius; dy++) {
+        for (var dx = -radius; dx <= radius; dx++) {
+            let q = px + vec2i(dx, dy);
+            if (any(q < vec2i(0)) || any(q >= size)) {
+                continue;
+            }
+            let w = upsample_compare(here, upsample_texel(q)).x;
+            if (w <= 0.0) {
+                continue;
+            }
+            let index = u32(q.y * size.x + q.x);
+            let s = reference_sum[index];
+            let u = reference_sum[pixels + index];
+            // Each pixel's mean, so that pixels with more samples weigh no more.
+            shadowed += w * s.rgb / max(s.w, 1.0);
+            unshadowed += w * u.rgb / max(u.w, 1.0);
+        }
+    }
+    return visibility_share(shadowed, unshadowed);
+}
+
 @fragment
 fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
     let s = surface_at(vec2i(pixel.xy));
@@ -65,6 +99,9 @@ fn fs(@builtin(position) pixel: vec4f) -> @location(0) vec4f {
             indirect = r.rgb / max(r.w, 1.0);
         } else {
             indirect = indirect_at(s, vec2i(pixel.xy));
+            if (frame.chain_visibility != 0u) {
+                indirect *= visibility_at(vec2i(pixel.xy));
+            }
         }
     }
     return vec4f(direct + indirect, 1.0);

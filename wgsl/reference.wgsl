@@ -502,104 +502,193 @@ fn ref_occluded(x: vec3f, y: vec3f) -> bool {
     return occlusion_blocked(x, d / dist, eps, dist - eps);
 }
 
-// One sample of the indirect radiance toward o at x: one direction from the reflectors (a
-// triangle chosen by area; in it a direction uniform in its solid angle, or a point uniform
-// on it when it subtends at most 0.01 sr, so no 1/d² blow-up near the receiver) and, when
-// frame.reference_mis is set, one from the receiver's BRDF, combined by the balance heuristic
-// (multiple importance sampling, Veach 1997). Without visibility the BRDF strategy takes every
-// reflector piece along its direction (none shadows another, as in the chain), found through
-// the scene's hierarchy; with visibility a reflector sample counts only when no surface stands
-// between, and the BRDF strategy takes the first surface its ray meets.
-//
-// `aniso` is the receiver's unit tangent and its roughness α_t along it (α_t = alpha:
-// isotropic); the BRDF strategy samples the isotropic VNDF of roughness √(α α_t), any density
-// being unbiased under the balance heuristic.
-fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
-    let alpha = sqrt(alpha_b * aniso.w);
-    let visibility = frame.reference_visibility != 0u;
-    let mis = frame.reference_mis != 0u;
-    // Only the BRDF strategy needs these (none of it runs per sample without MIS).
-    var o_local = vec3f(0.0, 0.0, 1.0);
-    var p_spec = 0.0;
-    if (mis) {
-        o_local = frame_to_local(o, n);
-        p_spec = ref_spec_probability(albedo, f0);
-    }
-    var sum = vec3f(0.0);
+// One sample of the reflector strategy toward x: a triangle chosen by area; in it a direction
+// uniform in its solid angle, or a point uniform on it when it subtends at most 0.01 sr, so no
+// 1/d² blow-up near the receiver. `value` is the integrand over the density (with `mis`, the
+// balance heuristic's sum of both strategies' densities), 0 when the point lights nothing;
+// with `visible`, also when a surface stands between x and `y` (tested before the integrand,
+// which draws random numbers only for a point that counts).
+struct RefLightSample {
+    value: vec3f,
+    y: vec3f,
+}
+
+fn ref_light_strategy(r: RefReceiver, visible: bool, seed: ptr<function, u32>) -> RefLightSample {
+    var out = RefLightSample(vec3f(0.0), r.x);
+    let x = r.x;
     let t = ref_pick_triangle(ref_uniform(seed));
     let tri = reflectors[t];
     let nt = tri.normal_area.xyz;
-    if (dot(nt, x - tri.v0.xyz) > 0.0) {
-        let u1 = ref_uniform(seed);
-        let u2 = ref_uniform(seed);
-        let a = normalize(tri.v0.xyz - x);
-        let b = normalize(tri.v1.xyz - x);
-        let c = normalize(tri.v2.xyz - x);
-        let omega = ref_solid_angle(a, b, c);
-        var w: vec3f;
-        var y: vec3f;
-        if (omega > 0.01) {
-            w = ref_sample_spherical_triangle(a, b, c, omega, u1, u2);
-            y = x + w * (dot(nt, tri.v0.xyz - x) / dot(nt, w));
-        } else {
-            let r1 = sqrt(u1);
-            y = tri.v0.xyz * (1.0 - r1) + tri.v1.xyz * (r1 * (1.0 - u2)) + tri.v2.xyz * (r1 * u2);
-            w = normalize(y - x);
-        }
-        if (dot(n, w) > 0.0 && dot(nt, w) < 0.0 && !(visibility && ref_occluded(x, y))) {
-            var pdf = ref_pdf_reflector(t, x, w);
-            if (mis) {
-                pdf += ref_pdf_brdf(frame_to_local(w, n), o_local, alpha, p_spec);
-            }
-            sum += ref_integrand(t, y, x, n, o, w, albedo, f0, alpha_b, aniso, seed) / pdf;
-        }
+    if (dot(nt, x - tri.v0.xyz) <= 0.0) {
+        return out;
     }
-    if (!mis) {
-        return sum;
+    let u1 = ref_uniform(seed);
+    let u2 = ref_uniform(seed);
+    let a = normalize(tri.v0.xyz - x);
+    let b = normalize(tri.v1.xyz - x);
+    let c = normalize(tri.v2.xyz - x);
+    let omega = ref_solid_angle(a, b, c);
+    var w: vec3f;
+    var y: vec3f;
+    if (omega > 0.01) {
+        w = ref_sample_spherical_triangle(a, b, c, omega, u1, u2);
+        y = x + w * (dot(nt, tri.v0.xyz - x) / dot(nt, w));
+    } else {
+        let r1 = sqrt(u1);
+        y = tri.v0.xyz * (1.0 - r1) + tri.v1.xyz * (r1 * (1.0 - u2)) + tri.v2.xyz * (r1 * u2);
+        w = normalize(y - x);
     }
+    out.y = y;
+    if (dot(r.n, w) > 0.0 && dot(nt, w) < 0.0 && !(visible && ref_occluded(x, y))) {
+        var pdf = ref_pdf_reflector(t, x, w);
+        if (r.mis) {
+            pdf += ref_pdf_brdf(frame_to_local(w, r.n), r.o_local, r.alpha, r.p_spec);
+        }
+        out.value = ref_integrand(t, y, x, r.n, r.o, w, r.albedo, r.f0, r.alpha_b, r.aniso, seed) / pdf;
+    }
+    return out;
+}
+
+// The receiver as both strategies see it. `aniso` is its unit tangent and its roughness α_t
+// along it (α_t = alpha_b: isotropic); the BRDF strategy samples the isotropic VNDF of
+// roughness `alpha` = √(alpha_b α_t), any density being unbiased under the balance heuristic.
+struct RefReceiver {
+    x: vec3f,
+    n: vec3f,
+    o: vec3f,
+    albedo: vec3f,
+    f0: vec3f,
+    alpha_b: f32,
+    aniso: vec4f,
+    alpha: f32,
+    mis: bool,
+    // Only the BRDF strategy needs these (none of it runs per sample without MIS).
+    o_local: vec3f,
+    p_spec: f32,
+}
+
+fn ref_receiver_at(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f32, aniso: vec4f, mis: bool) -> RefReceiver {
+    var r = RefReceiver(x, n, o, albedo, f0, alpha_b, aniso, sqrt(alpha_b * aniso.w), mis, vec3f(0.0, 0.0, 1.0), 0.0);
+    if (mis) {
+        r.o_local = frame_to_local(o, n);
+        r.p_spec = ref_spec_probability(albedo, f0);
+    }
+    return r;
+}
+
+// The BRDF strategy's direction (world) and its density; density 0: none this sample.
+struct RefBrdfSample {
+    w: vec3f,
+    pdf: f32,
+}
+
+fn ref_brdf_strategy(r: RefReceiver, seed: ptr<function, u32>) -> RefBrdfSample {
     let u0 = ref_uniform(seed);
     let u3 = ref_uniform(seed);
     let u4 = ref_uniform(seed);
     var wl: vec3f;
-    if (u0 < p_spec) {
-        let h = brdf_sample_vndf(o_local, alpha, u3, u4);
-        wl = 2.0 * dot(o_local, h) * h - o_local;
+    if (u0 < r.p_spec) {
+        let h = brdf_sample_vndf(r.o_local, r.alpha, u3, u4);
+        wl = 2.0 * dot(r.o_local, h) * h - r.o_local;
     } else {
-        let r = sqrt(u3);
+        let u = sqrt(u3);
         let phi = 2.0 * PI * u4;
-        wl = vec3f(r * cos(phi), r * sin(phi), sqrt(max(1.0 - u3, 0.0)));
+        wl = vec3f(u * cos(phi), u * sin(phi), sqrt(max(1.0 - u3, 0.0)));
     }
-    let pdf_brdf = ref_pdf_brdf(wl, o_local, alpha, p_spec);
-    if (wl.z <= 0.0 || pdf_brdf <= 0.0) {
+    let pdf = ref_pdf_brdf(wl, r.o_local, r.alpha, r.p_spec);
+    if (wl.z <= 0.0 || pdf <= 0.0) {
+        return RefBrdfSample(vec3f(0.0, 0.0, 1.0), 0.0);
+    }
+    return RefBrdfSample(normalize(frame_to_world(wl, r.n)), pdf);
+}
+
+// What the BRDF strategy's direction s gets from a hit of the occluders' walk: reflector piece
+// hit.reflector's light along s, weighted by the balance heuristic; 0 for a surface that only
+// blocks, or a piece facing away from x.
+fn ref_brdf_hit(r: RefReceiver, s: RefBrdfSample, hit: OcclusionHit, seed: ptr<function, u32>) -> vec3f {
+    if (hit.reflector < 0) {
+        return vec3f(0.0);
+    }
+    let k = u32(hit.reflector);
+    if (dot(reflectors[k].normal_area.xyz, s.w) >= 0.0) {
+        return vec3f(0.0);
+    }
+    let f = ref_integrand(k, r.x + s.w * hit.t, r.x, r.n, r.o, s.w, r.albedo, r.f0, r.alpha_b, r.aniso, seed);
+    return f / (s.pdf + ref_pdf_reflector(k, r.x, s.w));
+}
+
+// One sample of the indirect radiance toward o at x: one direction from the reflectors
+// (ref_light_strategy) and, when frame.reference_mis is set, one from the receiver's BRDF,
+// combined by the balance heuristic (multiple importance sampling, Veach 1997). Without
+// visibility the BRDF strategy takes every reflector piece along its direction (none shadows
+// another, as in the chain), found through the scene's hierarchy; with visibility a reflector
+// sample counts only when no surface stands between, and the BRDF strategy takes the first
+// surface its ray meets.
+fn ref_sample(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f32, aniso: vec4f, seed: ptr<function, u32>) -> vec3f {
+    let visibility = frame.reference_visibility != 0u;
+    let r = ref_receiver_at(x, n, o, albedo, f0, alpha_b, aniso, frame.reference_mis != 0u);
+    var sum = ref_light_strategy(r, visibility, seed).value;
+    if (!r.mis) {
         return sum;
     }
-    let w = normalize(frame_to_world(wl, n));
+    let s = ref_brdf_strategy(r, seed);
+    if (s.pdf <= 0.0) {
+        return sum;
+    }
     if (visibility) {
         // The first surface along w, if it is a reflector piece facing x.
-        let hit = occlusion_closest(x, w, ref_ray_epsilon(), 3.0e38);
-        if (hit.reflector >= 0) {
-            let k = u32(hit.reflector);
-            if (dot(reflectors[k].normal_area.xyz, w) < 0.0) {
-                let f = ref_integrand(k, x + w * hit.t, x, n, o, w, albedo, f0, alpha_b, aniso, seed);
-                sum += f / (pdf_brdf + ref_pdf_reflector(k, x, w));
-            }
-        }
-        return sum;
+        return sum + ref_brdf_hit(r, s, occlusion_closest(x, s.w, ref_ray_epsilon(), 3.0e38), seed);
     }
     // Every reflector piece along w facing x, whatever stands before it.
-    var walk = occlusion_walk(x, w, 0.0, 3.0e38);
+    var walk = occlusion_walk(x, s.w, 0.0, 3.0e38);
     loop {
         let hit = occlusion_walk_next(&walk);
         if (hit.t < 0.0) {
             return sum;
         }
-        if (hit.reflector >= 0) {
-            let k = u32(hit.reflector);
-            if (dot(reflectors[k].normal_area.xyz, w) < 0.0) {
-                let f = ref_integrand(k, x + w * hit.t, x, n, o, w, albedo, f0, alpha_b, aniso, seed);
-                sum += f / (pdf_brdf + ref_pdf_reflector(k, x, w));
-            }
-        }
+        sum += ref_brdf_hit(r, s, hit, seed);
     }
     return sum;
+}
+
+// One sample of the light with and without what stands between reflector and receiver, from
+// the same random numbers (both strategies, balance heuristic): the chain's visibility is the
+// ratio of their sums (compose.wgsl, visibility_ratio.wgsl; Heitz, Hill & McGuire 2018). Its
+// BRDF strategy walks every surface along its direction once: every reflector piece met counts
+// toward the unshadowed sum, and the nearest surface, if a reflector piece facing x, toward the
+// shadowed one.
+struct RefPair {
+    shadowed: vec3f,
+    unshadowed: vec3f,
+}
+
+fn ref_sample_pair(x: vec3f, n: vec3f, o: vec3f, albedo: vec3f, f0: vec3f, alpha_b: f32, aniso: vec4f, seed: ptr<function, u32>) -> RefPair {
+    let r = ref_receiver_at(x, n, o, albedo, f0, alpha_b, aniso, true);
+    let light = ref_light_strategy(r, false, seed);
+    var pair = RefPair(vec3f(0.0), light.value);
+    if (max(light.value.r, max(light.value.g, light.value.b)) > 0.0 && !ref_occluded(x, light.y)) {
+        pair.shadowed = light.value;
+    }
+    let s = ref_brdf_strategy(r, seed);
+    if (s.pdf <= 0.0) {
+        return pair;
+    }
+    let eps = ref_ray_epsilon();
+    var nearest = 3.0e38;
+    var at_nearest = vec3f(0.0);
+    var walk = occlusion_walk(x, s.w, 0.0, 3.0e38);
+    loop {
+        let hit = occlusion_walk_next(&walk);
+        if (hit.t < 0.0) {
+            break;
+        }
+        let f = ref_brdf_hit(r, s, hit, seed);
+        pair.unshadowed += f;
+        if (hit.t > eps && hit.t < nearest) {
+            nearest = hit.t;
+            at_nearest = f;
+        }
+    }
+    pair.shadowed += at_nearest;
+    return pair;
 }

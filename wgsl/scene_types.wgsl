@@ -182,4 +182,7 @@ struct Frame {
     indirect_step: u32,
     // 1 when the reference casts rays between reflector and receiver (occlusion.wgsl).
     reference_visibility: u32,
+    // 1 when the SG chain's light is scaled by the reference pass's ratio of shadowed to
+    // unshadowed light (visibility_ratio.wgsl).
+    chain_visibility: u32,
 }

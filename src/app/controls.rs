@@ -49,7 +49,7 @@ pub struct Controls {
     pub cull: Option<f32>,
     /// The interreflection's resolution.
     pub indirect_scale: IndirectScale,
-    /// The reference casts rays between reflector and receiver (the SG modes have none).
+    /// What stands between reflector and receiver casts its shadow ([`Settings::visibility`]).
     pub visibility: bool,
 }
 
@@ -108,7 +108,7 @@ impl Controls {
             reference_samples_per_frame: self.samples_per_frame.max(1),
             cull: self.cull,
             indirect_scale: self.indirect_scale,
-            reference_visibility: self.visibility,
+            visibility: self.visibility,
             ..Default::default()
         }
     }

@@ -148,16 +148,16 @@ impl ViewerApp {
                 c.indirect_scale = if half { IndirectScale::Half } else { IndirectScale::Full };
             }
             ui.end_row();
-            if c.mode == Mode::Reference || c.error_reference == Mode::Reference {
+            ui.label("");
+            ui.checkbox(&mut c.visibility, "visibility")
+                .on_hover_text("what stands between reflector and receiver casts its shadow: rays in the reference, a ratio of traced shadowed to unshadowed light for the SG modes");
+            ui.end_row();
+            if c.mode == Mode::Reference || c.error_reference == Mode::Reference || c.visibility {
                 ui.label("samples/frame");
                 ui.add(egui::Slider::new(&mut c.samples_per_frame, 1..=256).logarithmic(true));
                 ui.end_row();
                 ui.label("stop at (spp)");
                 ui.add(egui::Slider::new(&mut c.reference_cap, 16..=65536).logarithmic(true));
-                ui.end_row();
-                ui.label("");
-                ui.checkbox(&mut c.visibility, "visibility (reference)")
-                    .on_hover_text("rays between reflector and receiver: what stands between casts its shadow");
                 ui.end_row();
             }
         });
@@ -196,6 +196,8 @@ impl ViewerApp {
             c.mode == Mode::Reference || (c.output == ViewOutput::Error && c.error_reference == Mode::Reference);
         if progressive {
             ui.label(format!("reference: {} / {} samples per pixel", vp.reference_samples(), c.reference_cap));
+        } else if c.visibility {
+            ui.label(format!("visibility: {} / {} samples per pixel", vp.reference_samples(), c.reference_cap));
         }
         let u = vp.uploads();
         ui.small(format!(

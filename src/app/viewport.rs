@@ -218,9 +218,9 @@ impl Viewport {
         }
     }
 
-    /// Whether the reference would still add samples.
+    /// Whether the reference, or the chain's visibility ratio, would still add samples.
     fn accumulating(&self, c: &Controls, mode: Mode, output: Output) -> bool {
-        mode == Mode::Reference && output != Output::Direct && self.renderer.reference_samples() < c.reference_cap
+        c.settings(mode, output).accumulates() && self.renderer.reference_samples() < c.reference_cap
     }
 
     /// Whether `c` asks for scene changes the renderer does not have yet.

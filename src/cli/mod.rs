@@ -87,7 +87,7 @@ enum Command {
         output: Output,
         #[arg(long, default_value = "320x240")]
         size: String,
-        /// Samples per pixel of the reference
+        /// Samples per pixel of the reference (and of the SG modes' visibility ratio)
         #[arg(long, default_value_t = 256)]
         spp: u32,
         #[arg(long, default_value_t = 1.0)]
@@ -106,9 +106,10 @@ enum Command {
         /// difference measures its noise
         #[arg(long, default_value_t = 0)]
         seed: u32,
-        /// Visibility between reflector and receiver, for the reference: on casts a ray per
-        /// sample so that what stands between them casts its shadow; off (the SG chain's
-        /// assumption) lets reflectors light receivers through anything
+        /// Visibility between reflector and receiver: on, what stands between them casts its
+        /// shadow (the reference casts a ray per sample; the SG modes scale their light by the
+        /// share of it traced rays find unhidden, from --spp samples a pixel, filtered); off
+        /// lets reflectors light receivers through anything
         #[arg(long, value_parser = on_off, default_value = "off", action = clap::ArgAction::Set)]
         visibility: bool,
         /// Resolution of the interreflection: 1, or 0.5 (one pixel in four shaded, the rest

@@ -107,12 +107,6 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
             return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {e}")));
         }
     }
-    if args.visibility && args.mode != Mode::Reference {
-        return Err(Failure::Input(format!(
-            "--visibility on is the reference's (--mode reference): mode {} has no visibility between reflector and receiver",
-            args.mode.name()
-        )));
-    }
     check_extension(args.out, "png", "--out")?;
     check_writable(args.out)?;
     if let Some(p) = args.hdr {
@@ -141,13 +135,15 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         cull: args.cull,
         reference_mis: args.mis,
         reference_seed: args.seed,
-        reference_visibility: args.visibility,
+        visibility: args.visibility,
         indirect_scale: args.indirect_scale,
         ..Default::default()
     };
     renderer.render(&settings).map_err(|e| Failure::Runtime(e.to_string()))?;
     gpu.wait().map_err(|e| Failure::Runtime(e.to_string()))?;
-    let converging = mode == Mode::Reference && output != Output::Direct;
+    // The reference, or the SG chain's visibility ratio, converges over frames.
+    let converging = settings.accumulates();
+    let what = if mode == Mode::Reference { "reference" } else { "visibility" };
     let bar = sgltc::progress::Progress::new(args.spp as u64, "samples per pixel");
     let mut next_note = 1;
     while converging && renderer.reference_samples() < args.spp {
@@ -156,7 +152,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         // A line at each doubling, for logs (the bar shows the rest).
         if done >= next_note {
             bar.note(&format!(
-                "sgltc: reference {done}/{} samples per pixel ({:.1} s)",
+                "sgltc: {what} {done}/{} samples per pixel ({:.1} s)",
                 args.spp,
                 start.elapsed().as_secs_f64()
             ));

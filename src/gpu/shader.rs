@@ -46,6 +46,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("reflector_rest", include_str!("../../wgsl/reflector_rest.wgsl")),
     ("interreflection", include_str!("../../wgsl/interreflection.wgsl")),
     ("upsample", include_str!("../../wgsl/upsample.wgsl")),
+    ("visibility_ratio", include_str!("../../wgsl/visibility_ratio.wgsl")),
     ("cluster", include_str!("../../wgsl/cluster.wgsl")),
     ("cluster_radiance", include_str!("../../wgsl/cluster_radiance.wgsl")),
     ("bindings/occluders", include_str!("../../wgsl/bindings/occluders.wgsl")),

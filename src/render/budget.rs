@@ -7,9 +7,9 @@ use super::RenderError;
 
 /// Largest image side the renderer accepts.
 pub const MAX_SIZE: u32 = 8192;
-/// Bytes per pixel of the per-pixel storage buffers (each one `vec4f`: the receiver passes'
-/// sum, the reference's sum).
-const PIXEL_SUM_BYTES: u64 = 16;
+/// Bytes per pixel of the largest per-pixel storage buffer: the reference's two `vec4f` (its
+/// sum, and the unshadowed sum of the SG modes' visibility ratio); the receiver passes' is one.
+const PIXEL_SUM_BYTES: u64 = 32;
 
 /// Checks an image of `width` × `height` and `reflectors` reflector triangles against
 /// `limits`: the texture size, and every storage buffer against the largest binding.
@@ -27,7 +27,7 @@ pub fn check(limits: &wgpu::Limits, width: u32, height: u32, reflectors: u64) ->
             Ok(())
         }
     };
-    need("the per-pixel sums (16 bytes a pixel)", pixels * PIXEL_SUM_BYTES)?;
+    need("the per-pixel sums (32 bytes a pixel)", pixels * PIXEL_SUM_BYTES)?;
     // A record per triangle and per cluster of the hierarchy (2N − 1).
     need("the reflectors' radiance (288 bytes a triangle, with the hierarchy's)", reflectors * 2 * RADIANCE_STRIDE)
 }

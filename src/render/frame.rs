@@ -47,8 +47,10 @@ pub struct FrameUniform {
     pub indirect_step: u32,
     /// 1 when the reference casts rays between reflector and receiver.
     pub reference_visibility: u32,
+    /// 1 when the SG chain's light is scaled by the visibility ratio the reference pass sums.
+    pub chain_visibility: u32,
     /// WGSL's padding of the struct to 16 bytes.
-    pub _pad: [u32; 3],
+    pub _pad: [u32; 2],
 }
 
 /// What the frame uniform is made from besides the settings.
@@ -99,8 +101,9 @@ impl FrameUniform {
             reference_approx: settings.reference_approximations.bits(),
             reference_mis: settings.reference_mis as u32,
             indirect_step: settings.indirect_scale.step(),
-            reference_visibility: settings.reference_visibility as u32,
-            _pad: [0; 3],
+            reference_visibility: (settings.visibility && settings.mode == Mode::Reference) as u32,
+            chain_visibility: settings.chain_visibility() as u32,
+            _pad: [0; 2],
         }
     }
 }
@@ -118,7 +121,7 @@ pub const REF_RAY_SAMPLES_PER_PASS: u32 = 8;
 /// none (`tests/render_error_budget.rs` checks the mean).
 pub fn reference_samples_per_pass(settings: &Settings) -> u32 {
     let requested = settings.reference_samples_per_frame.max(1);
-    if settings.reference_visibility || settings.reference_mis {
+    if settings.visibility || settings.reference_mis {
         return requested.min(REF_RAY_SAMPLES_PER_PASS);
     }
     requested

@@ -77,6 +77,9 @@ pub struct Renderer {
     /// sums.
     last_estimator: (Approximations, bool, bool),
     last_cull: Option<f32>,
+    /// The settings whose SG chain the receiver passes' sums hold, while frames only add
+    /// visibility samples to it ([`Settings::chain_visibility`]); `None` otherwise.
+    last_chain: Option<Settings>,
     dirty: Dirty,
 }
 
@@ -96,6 +99,7 @@ impl Renderer {
             last_mode: None,
             last_estimator: (Approximations::NONE, false, false),
             last_cull: None,
+            last_chain: None,
             dirty: Dirty { shadows: true, radiance: true, gbuffer: true, reference: true, cull: true },
         })
     }
@@ -230,7 +234,12 @@ impl Renderer {
         self.checked(|r| {
             match settings.mode {
                 Mode::Reference => r.res.reference.prepare(),
-                _ => r.res.receiver.prepare(settings),
+                _ => {
+                    r.res.receiver.prepare(settings);
+                    if settings.chain_visibility() {
+                        r.res.reference.prepare();
+                    }
+                }
             }
             Ok(())
         })
@@ -253,13 +262,12 @@ impl Renderer {
         Ok(FrameTime { wall, gpu })
     }
 
-    /// Renders until the reference has `samples` samples per pixel (other modes: one frame),
-    /// waiting between frames (native only).
+    /// Renders until the reference, or the SG chain's visibility ratio, has `samples` samples
+    /// per pixel (otherwise one frame), waiting between frames (native only).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn render_converged(&mut self, settings: &Settings, samples: u32) -> Result<(), RenderError> {
         self.render(settings)?;
-        while settings.mode == Mode::Reference && settings.output != Output::Direct && self.reference_samples < samples
-        {
+        while settings.accumulates() && self.reference_samples < samples {
             crate::gpu::context::wait(&self.res.device)?;
             self.render(settings)?;
         }
@@ -303,12 +311,19 @@ impl Renderer {
     /// Records and submits one frame: the passes whose inputs changed, then the receiver (or
     /// reference), compose and tonemap passes.
     fn encode_frame(&mut self, settings: &Settings, timer: Option<&Timer>) -> Result<(), RenderError> {
-        let estimator = (settings.reference_approximations, settings.reference_mis, settings.reference_visibility);
+        let estimator = (settings.reference_approximations, settings.reference_mis, settings.visibility);
         if self.last_mode != Some(settings.mode) || self.last_estimator != estimator {
-            self.dirty.reference |= settings.mode == Mode::Reference;
+            self.dirty.reference |= settings.accumulates();
             self.last_mode = Some(settings.mode);
             self.last_estimator = estimator;
         }
+        // With the chain's visibility, a frame that changes nothing but adds samples keeps the
+        // receiver passes' sums: only the visibility ratio converges.
+        let chain = Settings { exposure: 1.0, reference_seed: 0, reference_samples_per_frame: 0, ..*settings };
+        let d = self.dirty;
+        let chain_current = settings.chain_visibility()
+            && !(d.reference || d.shadows || d.radiance || d.gbuffer || (d.cull && settings.cull.is_some()))
+            && self.last_chain == Some(chain);
         let res = &self.res;
         let mut encoder = res.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         if self.dirty.reference {
@@ -345,16 +360,18 @@ impl Renderer {
         }
         let size = (res.targets.width, res.targets.height);
         if settings.output != Output::Direct {
-            if reference {
-                res.reference.encode(&mut encoder, &sets, size, begin.take())?;
-                self.reference_frames += 1;
-                self.reference_samples += frame::reference_samples_per_pass(settings);
-            } else {
+            if !reference && !chain_current {
                 let total = if settings.cull.is_some() { res.tiles.capacity } else { res.gpu_scene.reflector_count };
                 let chunks = res.receiver.write_chunks(&res.queue, total);
                 res.receiver.encode(&mut encoder, &sets, settings, size, chunks, &mut begin)?;
             }
+            if settings.accumulates() {
+                res.reference.encode(&mut encoder, &sets, size, begin.take())?;
+                self.reference_frames += 1;
+                self.reference_samples += frame::reference_samples_per_pass(settings);
+            }
         }
+        self.last_chain = settings.chain_visibility().then_some(chain);
         let started = begin.is_none();
         let compose_ts = timer.map(|t| if started { t.render_end() } else { t.render_writes() });
         res.compose.encode(&mut encoder, &sets, &res.targets, compose_ts);

@@ -122,10 +122,12 @@ pub struct Settings {
     /// multiple importance sampling: converges where glossy receivers see glossy reflectors,
     /// at the cost of a ray walked through the scene's hierarchy per sample.
     pub reference_mis: bool,
-    /// The reference casts a ray between each reflector point and the receiver, so that
-    /// what stands between them casts its shadow (`wgsl/occlusion.wgsl`); off, reflectors
-    /// light receivers through anything, as the SG chain does.
-    pub reference_visibility: bool,
+    /// What stands between a reflector and a receiver casts its shadow: the reference casts
+    /// a ray between each reflector point and the receiver (`wgsl/occlusion.wgsl`); the SG
+    /// modes scale their light by the ratio of shadowed to unshadowed light, which the
+    /// reference pass estimates from the same samples and the compose pass filters over alike
+    /// pixels (`wgsl/visibility_ratio.wgsl`). Off, reflectors light receivers through anything.
+    pub visibility: bool,
     /// The resolution the receiver passes shade at (the SG modes; the reference is always
     /// full): half shades one pixel of each 2×2 block and the compose pass upsamples.
     pub indirect_scale: IndirectScale,
@@ -249,6 +251,20 @@ impl Approximations {
     }
 }
 
+impl Settings {
+    /// Whether the SG chain's light is scaled by the visibility ratio (a chain mode with
+    /// [`Settings::visibility`], showing indirect light).
+    pub fn chain_visibility(&self) -> bool {
+        self.visibility && self.mode != Mode::Reference && self.output != Output::Direct
+    }
+
+    /// Whether frames add Monte Carlo samples to running sums (the reference, or the chain's
+    /// visibility ratio), so that a still view converges over frames.
+    pub fn accumulates(&self) -> bool {
+        (self.mode == Mode::Reference && self.output != Output::Direct) || self.chain_visibility()
+    }
+}
+
 impl Default for Settings {
     fn default() -> Self {
         Settings {
@@ -260,7 +276,7 @@ impl Default for Settings {
             cull: None,
             reference_approximations: Approximations::NONE,
             reference_mis: false,
-            reference_visibility: false,
+            visibility: false,
             indirect_scale: IndirectScale::Full,
         }
     }

@@ -1,6 +1,8 @@
 //! The progressive Monte Carlo reference (`wgsl/reference_accumulate.wgsl`, compute): each
-//! dispatch adds samples per pixel to a running sum that the compose pass divides out. Its own
-//! group also holds the ray casts' hierarchy (`wgsl/bindings/occluders.wgsl`).
+//! dispatch adds samples per pixel to a running sum that the compose pass divides out; or, for
+//! the SG modes' visibility, to the sums of shadowed and unshadowed light whose ratio the
+//! compose pass takes. Its own group also holds the ray casts' hierarchy
+//! (`wgsl/bindings/occluders.wgsl`).
 
 use super::storage_buffer;
 use crate::gpu::bind::{LazyPipeline, SetGroups, SetLayouts, Shader};
@@ -18,7 +20,8 @@ pub struct ReferencePass {
     /// Built when the reference first draws.
     pipeline: LazyPipeline,
     own: wgpu::BindGroup,
-    /// Per pixel: summed samples (rgb) and their count (w).
+    /// Per pixel: summed samples (rgb) and their count (w); then, per pixel again, the
+    /// unshadowed sums of the chain's visibility ratio.
     pub sum: wgpu::Buffer,
 }
 
@@ -33,14 +36,14 @@ impl ReferencePass {
     ) -> Result<ReferencePass, GpuError> {
         let shader = Shader::new(device, &SHADER, sets, &[])?;
         let pipeline = shader.lazy_compute_pipeline(device, "main");
-        let sum = pixel_sums(device, "reference_sum", width, height);
+        let sum = reference_sums(device, width, height);
         let own = own_group(&shader, device, &sum, scene)?;
         Ok(ReferencePass { shader, pipeline, own, sum })
     }
 
     /// New sums for a new image size; [`ReferencePass::rebind`] binds them.
     pub fn resize(&mut self, device: &wgpu::Device, width: u32, height: u32) {
-        self.sum = pixel_sums(device, "reference_sum", width, height);
+        self.sum = reference_sums(device, width, height);
     }
 
     /// Binds the current sums and the scene's current hierarchy (after a resize, or after the
@@ -89,6 +92,12 @@ fn own_group(
             ("occluders", scene.occluders.as_entire_binding()),
         ],
     )
+}
+
+/// Two `vec4f` per pixel (the reference's sums, then the visibility ratio's unshadowed ones),
+/// cleared by `clear_buffer`.
+fn reference_sums(device: &wgpu::Device, width: u32, height: u32) -> wgpu::Buffer {
+    storage_buffer(device, "reference_sum", 2 * width as u64 * height as u64 * 16, wgpu::BufferUsages::COPY_DST)
 }
 
 /// One `vec4f` per pixel, cleared by `clear_buffer`.
