@@ -28,7 +28,7 @@ function options() {
     const v = Number(params.get(k));
     o[k] = Number.isFinite(v) ? v : params.get(k);
   }
-  for (const k of ['mode', 'output', 'reference', 'animate']) if (params.has(k)) o[k] = params.get(k);
+  for (const k of ['mode', 'output', 'reference', 'animate', 'visibility']) if (params.has(k)) o[k] = params.get(k);
   return JSON.stringify(o);
 }
 

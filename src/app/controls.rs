@@ -81,7 +81,7 @@ impl Controls {
             fit_to_view: false,
             cull: options.cull,
             indirect_scale: options.indirect_scale,
-            visibility: false,
+            visibility: options.visibility,
         };
         c.take_scene(scene);
         c

@@ -100,6 +100,8 @@ pub struct ViewerOptions {
     pub cull: Option<f32>,
     /// The interreflection's resolution (as `sgltc render --indirect-scale`).
     pub indirect_scale: crate::render::IndirectScale,
+    /// Visibility between reflector and receiver (as `sgltc render --visibility`).
+    pub visibility: bool,
 }
 
 impl Default for ViewerOptions {
@@ -119,6 +121,7 @@ impl Default for ViewerOptions {
             animate: Animate::None,
             cull: crate::render::Settings::default().cull,
             indirect_scale: crate::render::IndirectScale::Full,
+            visibility: false,
         }
     }
 }
@@ -137,6 +140,7 @@ struct PageOptions {
     animate: Option<String>,
     cull: Option<f32>,
     indirect_scale: Option<f32>,
+    visibility: Option<String>,
 }
 
 impl ViewerOptions {
@@ -200,6 +204,12 @@ impl ViewerOptions {
                 problem: format!("must be 1 or 0.5, got {x}"),
             })?;
         }
+        if let Some(v) = page.visibility {
+            o.visibility = crate::render::settings::parse_on_off(&v).ok_or_else(|| AppError::Option {
+                option: "visibility",
+                problem: format!("must be on or off, got {v:?}"),
+            })?;
+        }
         o.validate()?;
         Ok(o)
     }
@@ -236,6 +246,8 @@ mod tests {
         assert!(ViewerOptions::from_json(r#"{"mode": "fast"}"#).unwrap_err().to_string().contains("fast"));
         assert!(ViewerOptions::from_json(r#"{"width": 0}"#).is_err());
         assert!(ViewerOptions::from_json(r#"{"colour": 1}"#).is_err());
+        assert!(ViewerOptions::from_json(r#"{"visibility": "on"}"#).unwrap().visibility);
+        assert!(ViewerOptions::from_json(r#"{"visibility": "yes"}"#).unwrap_err().to_string().contains("on or off"));
         let half = ViewerOptions::from_json(r#"{"indirect_scale": 0.5}"#).unwrap();
         assert_eq!(half.indirect_scale, crate::render::IndirectScale::Half);
         assert!(ViewerOptions::from_json(r#"{"indirect_scale": 0.3}"#).unwrap_err().to_string().contains("0.3"));

@@ -203,6 +203,10 @@ enum Command {
         /// upsampled with depth- and normal-aware weights)
         #[arg(long, value_parser = indirect_scale, default_value = "1")]
         indirect_scale: IndirectScale,
+        /// Visibility between reflector and receiver, on or off (as for render; the panel's
+        /// checkbox)
+        #[arg(long, value_parser = on_off, default_value = "off", action = clap::ArgAction::Set)]
+        visibility: bool,
     },
     /// Write the built-in scene (OBJ, MTL, scene.json) into a folder
     MakeDefaultScene { dir: PathBuf },
@@ -342,6 +346,7 @@ pub fn main() -> ExitCode {
             animate,
             cull,
             indirect_scale,
+            visibility,
         } => view::run(view::ViewArgs {
             scene: scene.as_deref(),
             size: &size,
@@ -355,6 +360,7 @@ pub fn main() -> ExitCode {
             animate,
             cull,
             indirect_scale,
+            visibility,
         }),
         Command::Bench { json, frames, size, max_triangles, modes, cull, no_reference, quick, half_size } => {
             if modes.contains(&Mode::Reference) {

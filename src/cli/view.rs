@@ -23,6 +23,7 @@ pub struct ViewArgs<'a> {
     pub animate: Animate,
     pub cull: Option<f32>,
     pub indirect_scale: IndirectScale,
+    pub visibility: bool,
 }
 
 pub fn run(args: ViewArgs) -> Result<(), Failure> {
@@ -55,6 +56,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         animate: args.animate,
         cull: args.cull,
         indirect_scale: args.indirect_scale,
+        visibility: args.visibility,
     };
     options.validate().map_err(|e| Failure::Input(e.to_string()))?;
     // Room for the panel beside the image at its pixel size.
