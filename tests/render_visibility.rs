@@ -150,17 +150,26 @@ fn the_chain_with_visibility_loses_the_share_of_light_the_screen_hides() {
     let gpu = common::gpu();
     let s = scene(true);
     let mut r = common::renderer(&gpu, s.clone(), W, H);
+    // From 1024 samples a pixel the ratio is the pixel's own (visibility_ratio.wgsl); at 512,
+    // a 3x3 window. Its noise at one pixel is a few percent, so each point is a 5x5 block:
+    // the light it keeps against the light the quadrature keeps at its pixels. (The traced
+    // share runs 0.7-1.6% above the quadrature's here; without it the chain would keep 1.)
     let on = chain(&mut r, true, 512);
     let off = chain(&mut r, false, 1);
     for py in [H / 2 - 4, H / 2, H / 2 + 4] {
         let px = W / 2;
-        let x = floor_point(&s, px, py);
-        let want = quadrature(&s, x, true).x / quadrature(&s, x, false).x;
-        let i = (py * W + px) as usize;
-        let got = on[i][0] as f64 / off[i][0] as f64;
-        eprintln!("pixel {py}: the chain keeps {got:.4} of its light, the quadrature {want:.4}");
+        let (mut kept, mut sent, mut q_on, mut q_off) = (0.0, 0.0, 0.0, 0.0);
+        for (bx, by) in (px - 2..=px + 2).flat_map(|x| (py - 2..=py + 2).map(move |y| (x, y))) {
+            let x = floor_point(&s, bx, by);
+            assert!(x.z > 0.25 && x.z < 0.75 && x.x.abs() < 0.25, "pixel ({bx}, {by}) sees the tile at {x}");
+            let i = (by * W + bx) as usize;
+            (kept, sent) = (kept + on[i][0] as f64, sent + off[i][0] as f64);
+            (q_on, q_off) = (q_on + quadrature(&s, x, true).x, q_off + quadrature(&s, x, false).x);
+        }
+        let (got, want) = (kept / sent, q_on / q_off);
+        eprintln!("pixels about row {py}: the chain keeps {got:.4} of its light, the quadrature {want:.4}");
         assert!(want < 0.9, "the screen should hide a good part of the wall");
-        assert!((got - want).abs() < 0.02, "pixel row {py}: the chain keeps {got} of its light, the quadrature {want}");
+        assert!((got - want).abs() < 0.03, "about row {py}: the chain keeps {got} of its light, the quadrature {want}");
     }
 }
 
