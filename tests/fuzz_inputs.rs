@@ -380,8 +380,19 @@ fn gltf_files_never_panic_and_accepted_ones_render_finite_pixels() {
 fn page_options_and_indirect_scale_never_panic() {
     use sgltc::app::options::ViewerOptions;
     use sgltc::render::IndirectScale;
-    const FIELDS: [&str; 10] =
-        ["width", "height", "mode", "output", "reference", "exposure", "animate", "cull", "indirect_scale", "colour"];
+    const FIELDS: [&str; 11] = [
+        "width",
+        "height",
+        "mode",
+        "output",
+        "reference",
+        "exposure",
+        "animate",
+        "cull",
+        "indirect_scale",
+        "visibility",
+        "colour",
+    ];
     let fields = proptest::collection::vec((0..FIELDS.len(), json_value()), 0..4);
     let scale = prop_oneof![
         Just("0.5".to_string()),
