@@ -94,13 +94,12 @@ fn own_group(
     )
 }
 
-/// Two `vec4f` per pixel (the reference's sums, then the visibility ratio's unshadowed ones),
-/// cleared by `clear_buffer`.
+/// Two `vec4f` per pixel: the reference's sums, then the visibility ratio's unshadowed ones.
 fn reference_sums(device: &wgpu::Device, width: u32, height: u32) -> wgpu::Buffer {
-    storage_buffer(device, "reference_sum", 2 * width as u64 * height as u64 * 16, wgpu::BufferUsages::COPY_DST)
+    pixel_sums(device, "reference_sum", width, 2 * height)
 }
 
-/// One `vec4f` per pixel, cleared by `clear_buffer`.
+/// One `vec4f` per pixel of a `width` × `height` image, cleared by `clear_buffer`.
 pub(crate) fn pixel_sums(device: &wgpu::Device, label: &str, width: u32, height: u32) -> wgpu::Buffer {
     storage_buffer(device, label, width as u64 * height as u64 * 16, wgpu::BufferUsages::COPY_DST)
 }
