@@ -333,33 +333,37 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
             shadow[l] = lobe_shadow(tri, x, lobe.axis_sharpness.xyz, lobe.axis_sharpness.w, lobe.amplitude.w, l, whole.omega);
         }
     }
-    var split = false;
-    if (REFINED && !cluster) {
-        split = ir_split(r, &whole, 0u);
-    }
-    if (!split) {
-        return max(ir_piece(r, tri, &rad, lobes, &shadow, &q, &whole, cluster), vec3f(0.0));
-    }
-    // T's pieces depth first, without a stack: `path` holds a child index (2 bits) per level.
-    ir_split_budget -= 1u;
+    // T's pieces depth first, without a stack: `path` holds a child index (2 bits) per level,
+    // and depth 0 is T whole. (One call of ir_piece, which is large: lavapipe's compiler makes
+    // a second inlined copy cost more than the splits themselves.)
     var c = vec3f(0.0);
     var path = 0u;
-    var depth = 1u;
+    var depth = 0u;
     loop {
-        var piece = p;
-        for (var d = 0u; d < depth; d++) {
-            refined_child(&piece, (path >> (2u * (depth - 1u - d))) & 3u);
+        var pq = q;
+        var seen = whole;
+        if (depth > 0u) {
+            var piece = p;
+            for (var d = 0u; d < depth; d++) {
+                refined_child(&piece, (path >> (2u * (depth - 1u - d))) & 3u);
+            }
+            pq = polygon_clip(&piece, true);
+            if (pq.n >= 3u) {
+                seen = refined_seen(&pq, REFINED);
+            }
         }
-        var pq = polygon_clip(&piece, true);
         if (pq.n >= 3u) {
-            var seen = refined_seen(&pq, REFINED);
-            if (ir_split(r, &seen, depth)) {
+            var split = false;
+            if (REFINED && !cluster) {
+                split = ir_split(r, &seen, depth);
+            }
+            if (split) {
                 ir_split_budget -= 1u;
                 path = path << 2u;
                 depth += 1u;
                 continue;
             }
-            c += ir_piece(r, tri, &rad, lobes, &shadow, &pq, &seen, false);
+            c += ir_piece(r, tri, &rad, lobes, &shadow, &pq, &seen, cluster);
         }
         // The next piece: up past last children, then the next sibling.
         while (depth > 0u && (path & 3u) == 3u) {

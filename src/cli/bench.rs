@@ -39,6 +39,9 @@ pub struct BenchArgs<'a> {
     /// Largest scene for which an uncut `exact` frame is rendered when `exact` is not among
     /// the modes (the error of the cut frames against it).
     pub exact_max_triangles: u32,
+    /// Largest synthetic field with an uncut frame of each mode; above it only the cut frame
+    /// is rendered (the uncut one at 65536 takes 11 minutes on lavapipe), without its error.
+    pub unculled_max_triangles: u32,
     /// Smallest image half-resolution indirect is measured at (`WxH`).
     pub half_size: &'a str,
 }
@@ -74,6 +77,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         reference,
         json_stdout,
         exact_max_triangles,
+        unculled_max_triangles,
         half_size,
     } = args;
     if !(cull.is_finite() && (0.0..1.0).contains(&cull)) {
@@ -128,11 +132,25 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             if real && !big_enough {
                 studies.push((name.clone(), scene.clone()));
             }
-            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles, half: real && big_enough };
+            let plan = Plan {
+                frames,
+                modes: &modes,
+                eps: cull,
+                exact_max_triangles,
+                unculled_max_triangles: if real { u32::MAX } else { unculled_max_triangles },
+                half: real && big_enough,
+            };
             rows.extend(bench_scene(&gpu, scene, &name, (w, h), &plan, &bar)?);
         }
         for (name, scene) in studies {
-            let plan = Plan { frames, modes: &modes, eps: cull, exact_max_triangles, half: true };
+            let plan = Plan {
+                frames,
+                modes: &modes,
+                eps: cull,
+                exact_max_triangles,
+                unculled_max_triangles: u32::MAX,
+                half: true,
+            };
             rows.extend(bench_scene(&gpu, scene, &name, half_min, &plan, &bar)?);
         }
     }
@@ -222,6 +240,8 @@ struct Plan<'a> {
     modes: &'a [Mode],
     eps: f32,
     exact_max_triangles: u32,
+    /// Largest scene with uncut frames (the cut's error needs them).
+    unculled_max_triangles: u32,
     /// Also measure half-resolution indirect, cut and uncut.
     half: bool,
 }
@@ -234,24 +254,30 @@ fn bench_scene(
     plan: &Plan,
     bar: &Progress,
 ) -> Result<Vec<Row>, Failure> {
-    let Plan { frames, modes, eps, exact_max_triangles, half } = *plan;
+    let Plan { frames, modes, eps, exact_max_triangles, unculled_max_triangles, half } = *plan;
     bar.note(&format!("bench: {name} at {}x{} ...", size.0, size.1));
     let r = &mut Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, size.0, size.1)).map_err(fail)?;
-    let with_exact = r.reflector_count() <= exact_max_triangles;
     let n = r.reflector_count();
+    let uncut = n <= unculled_max_triangles;
+    let with_exact = uncut && n <= exact_max_triangles;
     let (w, h) = r.size();
-    // Shadows, radiance and G-buffer once, outside the timings.
-    r.render(&settings(Mode::Ltc, None)).map_err(fail)?;
+    // Shadows, radiance and G-buffer once, outside the timings (through the cut where there
+    // is to be no uncut frame: at 65536 triangles an uncut one takes minutes).
+    r.render(&settings(Mode::Ltc, if uncut { None } else { Some(eps) })).map_err(fail)?;
     gpu.wait().map_err(fail)?;
     let mut rows = Vec::new();
     let mut exact = None;
     for &mode in modes {
-        let (unculled_ms, full) = timed_indirect(gpu, r, &indirect(mode, None, IndirectScale::Full), frames)?;
+        let full = if uncut {
+            Some(timed_indirect(gpu, r, &indirect(mode, None, IndirectScale::Full), frames)?)
+        } else {
+            None
+        };
         let (culled_ms, culled) = timed_indirect(gpu, r, &indirect(mode, Some(eps), IndirectScale::Full), frames)?;
         let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
-        let error = super::compare::rmse(&culled, &full).1;
+        let error = full.as_ref().map(|(_, f)| super::compare::rmse(&culled, f).1);
         if mode == Mode::Exact {
-            exact = Some(full.clone());
+            exact = full.as_ref().map(|(_, f)| f.clone());
         }
         if exact.is_none() && with_exact {
             // One uncut `exact` frame, the chain's best image, for the error of the cut frames.
@@ -260,24 +286,33 @@ fn bench_scene(
             exact = Some(r.read_hdr().map_err(fail)?);
         }
         let error_vs_exact = exact.as_ref().map(|e| super::compare::rmse(&culled, e).1);
-        bar.note(&format!(
-            "bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {error:.2e})",
-            mode.name()
-        ));
-        bar.step();
         let all = (w * h) as f64 * n as f64;
-        rows.push(Row {
-            scene: name.into(),
-            size,
-            triangles: n,
-            mode,
-            culled: false,
-            ms: unculled_ms,
-            evaluations: all,
-            error: None,
-            error_vs_exact: exact.as_ref().filter(|_| mode != Mode::Exact).map(|e| super::compare::rmse(&full, e).1),
-            scale: IndirectScale::Full,
-        });
+        match &full {
+            Some((unculled_ms, full)) => {
+                bar.note(&format!(
+                    "bench: {name} {}: {unculled_ms:.1} ms, culled {culled_ms:.1} ms (error {:.2e})",
+                    mode.name(),
+                    error.unwrap_or_default()
+                ));
+                rows.push(Row {
+                    scene: name.into(),
+                    size,
+                    triangles: n,
+                    mode,
+                    culled: false,
+                    ms: *unculled_ms,
+                    evaluations: all,
+                    error: None,
+                    error_vs_exact: exact
+                        .as_ref()
+                        .filter(|_| mode != Mode::Exact)
+                        .map(|e| super::compare::rmse(full, e).1),
+                    scale: IndirectScale::Full,
+                });
+            }
+            None => bar.note(&format!("bench: {name} {}: culled {culled_ms:.1} ms (no uncut frame)", mode.name())),
+        }
+        bar.step();
         rows.push(Row {
             scene: name.into(),
             size,
@@ -286,14 +321,14 @@ fn bench_scene(
             culled: true,
             ms: culled_ms,
             evaluations: kept,
-            error: Some(error),
+            error,
             error_vs_exact,
             scale: IndirectScale::Full,
         });
-        if half {
+        if let (true, Some((_, full))) = (half, &full) {
             // A quarter of the pixels shaded: the evaluations scale with the shaded pixels.
             let shaded = (w.div_ceil(2) * h.div_ceil(2)) as f64 / (w * h) as f64;
-            for (cull, whole, evaluations) in [(None, &full, all), (Some(eps), &culled, kept)] {
+            for (cull, whole, evaluations) in [(None, full, all), (Some(eps), &culled, kept)] {
                 let (ms, image) = timed_indirect(gpu, r, &indirect(mode, cull, IndirectScale::Half), frames)?;
                 let error = super::compare::rmse(&image, whole).1;
                 bar.note(&format!(
@@ -328,6 +363,11 @@ fn find<'a>(rows: &'a [Row], like: &Row, culled: bool) -> Option<&'a Row> {
     })
 }
 
+/// A table cell: the figure, or "-" where it was not measured.
+fn figure(v: Option<f64>, show: impl Fn(f64) -> String) -> String {
+    v.filter(|v| v.is_finite()).map_or_else(|| "-".into(), show)
+}
+
 fn print_rows(rows: &[Row], to_stderr: bool) {
     let out = |line: String| if to_stderr { eprintln!("{line}") } else { println!("{line}") };
     out(String::new());
@@ -335,21 +375,23 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
         "{:<16} {:>9} {:>6} {:<7} {:>11} {:>10} {:>9} {:>9} {:>10} {:>10}",
         "scene", "size", "N", "mode", "ms/frame", "cut ms", "speed-up", "evals/px", "cut err", "vs exact"
     ));
-    for r in rows.iter().filter(|r| !r.culled && r.scale == IndirectScale::Full) {
-        let c = find(rows, r, true);
-        let px = r.evaluations / r.triangles.max(1) as f64;
+    // One line per scene and mode: its uncut row, or its cut row where there is no uncut one.
+    let lines = rows.iter().filter(|r| r.scale == IndirectScale::Full && (!r.culled || find(rows, r, false).is_none()));
+    for line in lines {
+        let (u, c) = if line.culled { (None, Some(line)) } else { (Some(line), find(rows, line, true)) };
+        let per_pixel = (line.size.0 as f64) * (line.size.1 as f64);
         out(format!(
-            "{:<16} {:>9} {:>6} {:<7} {:>11.1} {:>10.1} {:>9.2} {:>9.1} {:>10.2e} {:>10.2e}",
-            r.scene,
-            format!("{}x{}", r.size.0, r.size.1),
-            r.triangles,
-            r.mode.name(),
-            r.ms,
-            c.map_or(f64::NAN, |c| c.ms),
-            c.map_or(f64::NAN, |c| r.ms / c.ms),
-            c.map_or(f64::NAN, |c| c.evaluations / px),
-            c.and_then(|c| c.error).unwrap_or(f64::NAN),
-            c.and_then(|c| c.error_vs_exact).unwrap_or(f64::NAN)
+            "{:<16} {:>9} {:>6} {:<7} {:>11} {:>10} {:>9} {:>9} {:>10} {:>10}",
+            line.scene,
+            format!("{}x{}", line.size.0, line.size.1),
+            line.triangles,
+            line.mode.name(),
+            figure(u.map(|u| u.ms), |v| format!("{v:.1}")),
+            figure(c.map(|c| c.ms), |v| format!("{v:.1}")),
+            figure(u.zip(c).map(|(u, c)| u.ms / c.ms), |v| format!("{v:.2}")),
+            figure(c.map(|c| c.evaluations / per_pixel), |v| format!("{v:.1}")),
+            figure(c.and_then(|c| c.error), |v| format!("{v:.2e}")),
+            figure(c.and_then(|c| c.error_vs_exact), |v| format!("{v:.2e}"))
         ));
     }
     if rows.iter().any(|r| r.scale == IndirectScale::Half) {
@@ -362,15 +404,15 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
         for h in rows.iter().filter(|r| r.scale == IndirectScale::Half) {
             let f = find(rows, h, h.culled);
             out(format!(
-                "{:<16} {:>9} {:<7} {:<5} {:>11.1} {:>11.1} {:>9.2} {:>12.2e}",
+                "{:<16} {:>9} {:<7} {:<5} {:>11} {:>11.1} {:>9} {:>12}",
                 h.scene,
                 format!("{}x{}", h.size.0, h.size.1),
                 h.mode.name(),
                 if h.culled { "yes" } else { "no" },
-                f.map_or(f64::NAN, |f| f.ms),
+                figure(f.map(|f| f.ms), |v| format!("{v:.1}")),
                 h.ms,
-                f.map_or(f64::NAN, |f| f.ms / h.ms),
-                h.error.unwrap_or(f64::NAN)
+                figure(f.map(|f| f.ms / h.ms), |v| format!("{v:.2}")),
+                figure(h.error, |v| format!("{v:.2e}"))
             ));
         }
     }

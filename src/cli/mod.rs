@@ -153,15 +153,16 @@ enum Command {
         #[arg(long, default_value_t = bench::CULL_EPSILON)]
         cull: f32,
         /// Smallest image half-resolution indirect is measured at (its error is that of
-        /// pixels twice as large)
-        #[arg(long, default_value = bench::HALF_MIN_SIZE)]
-        half_size: String,
+        /// pixels twice as large); 320x240, or the quick profile's own 64x64
+        #[arg(long)]
+        half_size: Option<String>,
         /// Skip the reference's equal-error measurement
         #[arg(long)]
         no_reference: bool,
-        /// The small profile: 64x64, one frame, best only, N up to 65536 (the uncut exact frame
-        /// up to 16384), no reference, the JSON document on stdout (overrides --size, --frames,
-        /// --modes, --max-triangles)
+        /// The small profile, under 15 minutes on a 2-core software adapter: 64x64, one frame,
+        /// best only, N up to 65536 (uncut frames up to 16384, the uncut exact one up to 1024),
+        /// half resolution at 64x64, no reference, the JSON document on stdout (overrides
+        /// --size, --frames, --modes, --max-triangles)
         #[arg(long)]
         quick: bool,
     },
@@ -375,8 +376,9 @@ pub fn main() -> ExitCode {
                     cull,
                     reference: false,
                     json_stdout: true,
-                    exact_max_triangles: 16384,
-                    half_size: &half_size,
+                    exact_max_triangles: 1024,
+                    unculled_max_triangles: 16384,
+                    half_size: half_size.as_deref().unwrap_or("64x64"),
                 })
             } else {
                 bench::run(bench::BenchArgs {
@@ -389,7 +391,8 @@ pub fn main() -> ExitCode {
                     reference: !no_reference,
                     json_stdout: false,
                     exact_max_triangles: u32::MAX,
-                    half_size: &half_size,
+                    unculled_max_triangles: u32::MAX,
+                    half_size: half_size.as_deref().unwrap_or(bench::HALF_MIN_SIZE),
                 })
             }
         }
