@@ -268,13 +268,16 @@ fn bench_scene(
     let mut rows = Vec::new();
     let mut exact = None;
     for &mode in modes {
+        // The cut frames first: their untimed first frame (timed_indirect) also readies the
+        // mode's pipeline for the uncut ones (a first uncut frame of the default scene took
+        // 6.8 s where the next takes about 2).
+        let (culled_ms, culled) = timed_indirect(gpu, r, &indirect(mode, Some(eps), IndirectScale::Full), frames)?;
+        let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let full = if uncut {
             Some(timed_indirect(gpu, r, &indirect(mode, None, IndirectScale::Full), frames)?)
         } else {
             None
         };
-        let (culled_ms, culled) = timed_indirect(gpu, r, &indirect(mode, Some(eps), IndirectScale::Full), frames)?;
-        let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let error = full.as_ref().map(|(_, f)| super::compare::rmse(&culled, f).1);
         if mode == Mode::Exact {
             exact = full.as_ref().map(|(_, f)| f.clone());
