@@ -439,6 +439,9 @@ fn print_rows(rows: &[Row], to_stderr: bool) {
             ));
         }
     }
+    if ![Mode::Ltc, Mode::Taylor, Mode::Exact].iter().all(|m| rows.iter().any(|r| r.mode == *m)) {
+        return;
+    }
     out(String::new());
     out("cost per pixel-triangle evaluation, unculled, same run:".into());
     for r in rows.iter().filter(|r| !r.culled && r.scale == IndirectScale::Full && r.mode == Mode::Ltc) {
