@@ -269,8 +269,8 @@ fn bench_scene(
     let mut exact = None;
     for &mode in modes {
         // The cut frames first: their untimed first frame (timed_indirect) also readies the
-        // mode's pipeline for the uncut ones (a first uncut frame of the default scene took
-        // 6.8 s where the next takes about 2).
+        // mode's pipeline for the uncut ones (in the quick profile, the first uncut frame of
+        // the default scene without contact refinement took 6.8 s this way, 2.4 s warm).
         let (culled_ms, culled) = timed_indirect(gpu, r, &indirect(mode, Some(eps), IndirectScale::Full), frames)?;
         let kept: f64 = r.read_tile_counts().map_err(fail)?.iter().map(|&(c, px)| c as f64 * px as f64).sum();
         let full = if uncut {
