@@ -179,3 +179,26 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// `--size` and `bench --half-size` take any text: either a size of at least 1×1 that
+        /// reads back as the text said, or a refusal that names the flag and echoes the input.
+        #[test]
+        fn sizes_parse_or_are_refused_by_name(s in "[0-9]{0,11}[xX ]?[0-9+-]{0,11}|.{0,16}") {
+            match parse_size(&s) {
+                Ok((w, h)) => {
+                    prop_assert!(w >= 1 && h >= 1, "{s:?} gave {w}x{h}");
+                    let (a, b) = s.split_once(['x', 'X']).unwrap();
+                    prop_assert_eq!((a.trim().parse::<u32>().ok(), b.trim().parse::<u32>().ok()), (Some(w), Some(h)));
+                }
+                Err(Failure::Input(m)) => prop_assert!(m.contains("--size") && m.contains(&format!("{s:?}")), "{m}"),
+                Err(_) => prop_assert!(false, "{s:?}: a bad size is bad input (exit code 2)"),
+            }
+        }
+    }
+}
