@@ -166,29 +166,52 @@ fn ir_incoming(lobe: Lobe, n: vec3f) -> Incoming {
     return Incoming(sg, asg_new(vec3f(0.0, 0.0, 1.0), vec3f(1.0, 0.0, 0.0), 1.0, 1.0), false);
 }
 
-// ∫_q incoming × the clamped-cosine SG.
-fn ir_cosine_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
-    if (ANISOTROPIC && inc.is_asg) {
-        let p = asg_product(asg_factor(inc.asg), asg_sg_factor(r.cos_lobe.axis, r.cos_lobe.sharpness));
-        return r.cos_lobe.amplitude * ir_product_integral(p, q);
-    }
-    return ir_sg_integral(sg_product(inc.sg, r.cos_lobe), q);
+// One integral of a piece: an SG's, or (ANISOTROPIC, is_asg) a Laplace product of ASGs
+// times `scale`. The piece takes all of its integrals through one call of ir_term_integral
+// (ir_piece), as the triangle takes its pieces through one call of ir_piece.
+struct Term {
+    sg: Sg,
+    asg: AsgResult,
+    scale: f32,
+    is_asg: bool,
 }
 
-// ∫_q incoming × the receiver's GGX lobe (without spec_h).
-fn ir_spec_term(inc: Incoming, r: Receiver, q: ptr<function, Polygon>) -> f32 {
+fn ir_sg_term(sg: Sg) -> Term {
+    return Term(sg, AsgResult(asg_new(vec3f(0.0, 0.0, 1.0), vec3f(1.0, 0.0, 0.0), 1.0, 1.0), 0.0, false), 0.0, false);
+}
+
+fn ir_asg_term(p: AsgResult, scale: f32) -> Term {
+    return Term(Sg(vec3f(0.0, 0.0, 1.0), 1.0, 0.0), p, scale, true);
+}
+
+fn ir_term_integral(t: Term, q: ptr<function, Polygon>) -> f32 {
+    if (ANISOTROPIC && t.is_asg) {
+        return t.scale * ir_product_integral(t.asg, q);
+    }
+    return ir_sg_integral(t.sg, q);
+}
+
+// Incoming × the clamped-cosine SG.
+fn ir_cosine_term(inc: Incoming, r: Receiver) -> Term {
+    if (ANISOTROPIC && inc.is_asg) {
+        return ir_asg_term(asg_product(asg_factor(inc.asg), asg_sg_factor(r.cos_lobe.axis, r.cos_lobe.sharpness)), r.cos_lobe.amplitude);
+    }
+    return ir_sg_term(sg_product(inc.sg, r.cos_lobe));
+}
+
+// Incoming × the receiver's GGX lobe (without spec_h).
+fn ir_spec_term(inc: Incoming, r: Receiver) -> Term {
     if (ANISOTROPIC && r.aniso) {
         var other = asg_sg_factor(inc.sg.axis, inc.sg.sharpness);
         if (ANISOTROPIC && inc.is_asg) {
             other = asg_factor(inc.asg);
         }
-        return r.spec_asg_amplitude * ir_product_integral(asg_product(asg_factor(r.spec_asg), other), q);
+        return ir_asg_term(asg_product(asg_factor(r.spec_asg), other), r.spec_asg_amplitude);
     }
     if (ANISOTROPIC && inc.is_asg) {
-        let p = asg_product(asg_factor(inc.asg), asg_sg_factor(r.spec_lobe.axis, r.spec_lobe.sharpness));
-        return r.spec_lobe.amplitude * ir_product_integral(p, q);
+        return ir_asg_term(asg_product(asg_factor(inc.asg), asg_sg_factor(r.spec_lobe.axis, r.spec_lobe.sharpness)), r.spec_lobe.amplitude);
     }
-    return ir_sg_integral(sg_product(inc.sg, r.spec_lobe), q);
+    return ir_sg_term(sg_product(inc.sg, r.spec_lobe));
 }
 
 // What a cluster's representative (src/render/hierarchy.rs) sends toward x, as factors on its
@@ -302,8 +325,8 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         p.v[1] = frame_to_local(tri.v1.xyz - x, n);
         p.v[2] = frame_to_local(tri.v2.xyz - x, n);
     }
-    var q = polygon_clip(&p, true);
-    if (q.n < 3u) {
+    if (max(p.v[0].z, max(p.v[1].z, p.v[2].z)) <= 0.0) {
+        // Below the receiver's horizon (polygon_clip would leave nothing).
         return vec3f(0.0);
     }
     var rad = radiance[t];
@@ -323,43 +346,45 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         let to_x = normalize(x - (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0);
         rad.diffuse = vec4f(rad.diffuse.rgb * brdf_diffuse_exitance(m.f0.rgb, material_diffuse_alpha(m, nt), dot(nt, to_x)), 0.0);
     }
-    var whole = refined_seen(&q, REFINED);
-    // Each lobe's shadow over its footprint on the whole of T.
+    // Each lobe's shadow over its footprint on the whole of T (at depth 0, below).
     var shadow: array<f32, MAX_LIGHTS>;
-    for (var l = 0u; l < lobes; l++) {
-        shadow[l] = 1.0;
-        let lobe = rad.lobes[l];
-        if (REFINED && !cluster && max(lobe.amplitude.r, max(lobe.amplitude.g, lobe.amplitude.b)) > 0.0) {
-            shadow[l] = lobe_shadow(tri, x, lobe.axis_sharpness.xyz, lobe.axis_sharpness.w, lobe.amplitude.w, l, whole.omega);
-        }
-    }
-    var split = false;
-    if (REFINED && !cluster) {
-        split = ir_split(r, &whole, 0u);
-    }
-    if (!split) {
-        return max(ir_piece(r, tri, &rad, lobes, &shadow, &q, &whole, cluster), vec3f(0.0));
-    }
-    // T's pieces depth first, without a stack: `path` holds a child index (2 bits) per level.
-    ir_split_budget -= 1u;
+    // T's pieces depth first, without a stack: `path` holds a child index (2 bits) per level,
+    // and depth 0 is T whole. (One call of each large function: lavapipe's compiler makes a
+    // second inlined copy of ir_piece cost more than the splits themselves.)
     var c = vec3f(0.0);
     var path = 0u;
-    var depth = 1u;
+    var depth = 0u;
     loop {
         var piece = p;
         for (var d = 0u; d < depth; d++) {
             refined_child(&piece, (path >> (2u * (depth - 1u - d))) & 3u);
         }
         var pq = polygon_clip(&piece, true);
+        var seen: Seen;
         if (pq.n >= 3u) {
-            var seen = refined_seen(&pq, REFINED);
-            if (ir_split(r, &seen, depth)) {
+            seen = refined_seen(&pq, REFINED);
+        }
+        if (depth == 0u) {
+            for (var l = 0u; l < lobes; l++) {
+                shadow[l] = 1.0;
+                let lobe = rad.lobes[l];
+                if (pq.n >= 3u && REFINED && !cluster && max(lobe.amplitude.r, max(lobe.amplitude.g, lobe.amplitude.b)) > 0.0) {
+                    shadow[l] = lobe_shadow(tri, x, lobe.axis_sharpness.xyz, lobe.axis_sharpness.w, lobe.amplitude.w, l, seen.omega);
+                }
+            }
+        }
+        if (pq.n >= 3u) {
+            var split = false;
+            if (REFINED && !cluster) {
+                split = ir_split(r, &seen, depth);
+            }
+            if (split) {
                 ir_split_budget -= 1u;
                 path = path << 2u;
                 depth += 1u;
                 continue;
             }
-            c += ir_piece(r, tri, &rad, lobes, &shadow, &pq, &seen, false);
+            c += ir_piece(r, tri, &rad, lobes, &shadow, &pq, &seen, cluster);
         }
         // The next piece: up past last children, then the next sibling.
         while (depth > 0u && (path & 3u) == 3u) {
@@ -404,13 +429,17 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
         rest = refined_rest(seen, r.o_local, r.f0, r.alpha, r.spec_h, r.spec_lobe);
     }
     var c = vec3f(0.0);
+    // The SG integral of the receiver's GGX lobe over T's diffuse part (refined, glossy), to
+    // be weighed in below with the lobes' integrals.
+    var spec_weight = vec3f(0.0);
     if (refined > 0.0) {
         // Diffuse part of T: Lambert exactly (the form factor), GGX as its SG lobe plus the
         // rest, constant over q per unit cosine.
         let ff = ltc_integral(q, 1.0);
         var d = albedo * ff;
         if (r.glossy) {
-            d += r.spec_h * ir_sg_integral(r.spec_lobe, q) + rest * (PI * ff / max(cos_c, 1e-4));
+            spec_weight = refined * diffuse * r.spec_h;
+            d += rest * (PI * ff / max(cos_c, 1e-4));
         }
         c = refined * diffuse * d;
     }
@@ -424,25 +453,42 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
         }
         c += (1.0 - refined) * d;
     }
-    // Glossy part of T: light arriving along ω left T along -ω.
-    for (var l = 0u; l < lobes; l++) {
-        let lobe = (*rad).lobes[l];
-        let amp = lobe.amplitude.rgb * (*shadow)[l];
-        if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
+    // The Lambert term through the cosine SG (the paper's); refined, the true cosine and the
+    // GGX's rest at the mean direction in its place, as that SG's value there scales them (the
+    // product's integral is better conditioned than the lobe's own, whose axis may lie below
+    // the horizon, where q is clipped). The same for every lobe.
+    let per_cosine_sg = (albedo * (cos_c / PI) + rest) / sg_eval(r.cos_lobe, mean);
+    // Term 0 is that GGX lobe; then, per lobe l of T, its product with the receiver's cosine SG
+    // (2l + 1) and with its GGX lobe (2l + 2): the glossy part of T, light arriving along ω
+    // that left T along −ω. Lobe l's incoming SG is found at its first term.
+    var incoming: Incoming;
+    for (var k = 0u; k < 2u * lobes + 1u; k++) {
+        var term = ir_sg_term(r.spec_lobe);
+        var weight = spec_weight;
+        if (k > 0u) {
+            let l = (k - 1u) / 2u;
+            let lobe = (*rad).lobes[l];
+            let amp = lobe.amplitude.rgb * (*shadow)[l];
+            if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
+                continue;
+            }
+            if (k % 2u == 1u) {
+                incoming = ir_incoming(lobe, n);
+                let w = select(refined, 0.0, ANISOTROPIC && incoming.is_asg);
+                term = ir_cosine_term(incoming, r);
+                weight = amp * (w * per_cosine_sg + (1.0 - w) * albedo / PI);
+            } else {
+                if (!r.glossy) {
+                    continue;
+                }
+                term = ir_spec_term(incoming, r);
+                weight = amp * r.spec_h;
+            }
+        }
+        if (all(weight == vec3f(0.0))) {
             continue;
         }
-        let incoming = ir_incoming(lobe, n);
-        // The Lambert term through the cosine SG (the paper's); refined, the true cosine and the
-        // GGX's rest at the mean direction in its place, as that SG's value there scales them
-        // (the product's integral is better conditioned than the lobe's own, whose axis may lie
-        // below the horizon, where q is clipped).
-        let w = select(refined, 0.0, ANISOTROPIC && incoming.is_asg);
-        let shown = ir_cosine_term(incoming, r, q);
-        let per_cosine_sg = (albedo * (cos_c / PI) + rest) / sg_eval(r.cos_lobe, mean);
-        c += amp * shown * (w * per_cosine_sg + (1.0 - w) * albedo / PI);
-        if (r.glossy) {
-            c += amp * r.spec_h * ir_spec_term(incoming, r, q);
-        }
+        c += weight * ir_term_integral(term, q);
     }
     return c;
 }

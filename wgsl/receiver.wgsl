@@ -24,28 +24,30 @@ const RECEIVER_WORKGROUP: u32 = 8u;
 // This dispatch's range, at a dynamic offset.
 @group(3) @binding(3) var<uniform> chunk: IndexRange;
 
-// Σ over reflector triangles [first, last).
-fn receiver_all(s: Surface, first: u32, last: u32) -> vec3f {
-    let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha, s.alpha_t, s.tangent);
-    var sum = vec3f(0.0);
-    for (var t = first; t < min(last, frame.reflector_count); t++) {
-        sum += ir_triangle(r, t);
+// Σ over this dispatch's range [first, last) of the reflector triangles, or with the cut of
+// the entries of the pixel's tile list. One call of ir_receiver and of ir_triangle for both:
+// lavapipe's compiler makes each inlined copy of the chain cost time.
+fn receiver_sum(s: Surface, pixel: vec2u, first: u32, last: u32) -> vec3f {
+    let culled = frame.culling != 0u;
+    var count = min(last, frame.reflector_count);
+    var list = 0u;
+    if (culled) {
+        let tile = (pixel.y / CULL_TILE) * frame.tiles_across + pixel.x / CULL_TILE;
+        let capacity = frame.tile_capacity;
+        count = min(min(tile_cuts[tile].count, capacity), last);
+        list = tile * capacity;
     }
-    return sum;
-}
-
-// Σ over entries [first, last) of the pixel's tile list.
-fn receiver_culled(s: Surface, pixel: vec2u, first: u32, last: u32) -> vec3f {
-    let tile = (pixel.y / CULL_TILE) * frame.tiles_across + pixel.x / CULL_TILE;
-    let capacity = frame.tile_capacity;
-    let count = min(min(tile_cuts[tile].count, capacity), last);
     if (first >= count) {
         return vec3f(0.0);
     }
     let r = ir_receiver(s.x, s.n, s.o, s.albedo, s.f0, s.alpha, s.alpha_t, s.tangent);
     var sum = vec3f(0.0);
     for (var i = first; i < count; i++) {
-        sum += ir_triangle(r, tile_lists[tile * capacity + i]);
+        var t = i;
+        if (culled) {
+            t = tile_lists[list + i];
+        }
+        sum += ir_triangle(r, t);
     }
     return sum;
 }
@@ -60,11 +62,5 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     if (s.background) {
         return;
     }
-    var add: vec3f;
-    if (frame.culling != 0u) {
-        add = receiver_culled(s, pixel, chunk.first, chunk.last);
-    } else {
-        add = receiver_all(s, chunk.first, chunk.last);
-    }
-    indirect_sum[indirect_index(id.xy)] += vec4f(add, 0.0);
+    indirect_sum[indirect_index(id.xy)] += vec4f(receiver_sum(s, pixel, chunk.first, chunk.last), 0.0);
 }
