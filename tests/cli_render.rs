@@ -77,8 +77,9 @@ fn bad_input_is_reported_without_output() {
     fails(&["render", "--scene", &bad, "--out", o], "malformed OBJ", &png);
     let nomtl = write("nomtl.obj", &format!("mtllib missing.mtl\nusemtl reflector_a\n{tri}"));
     fails(&["render", "--scene", &nomtl, "--out", o], "missing.mtl", &png);
-    let plain = write("plain.obj", &format!("mtllib m.mtl\nusemtl plain\n{tri}"));
-    fails(&["render", "--scene", &plain, "--out", o], "has no reflectors", &png);
+    write("plain.obj", &format!("mtllib m.mtl\nusemtl plain\n{tri}o bare\nusemtl reflector_a\n"));
+    let bare = write("bare.json", "{\"obj\": \"plain.obj\", \"reflectors\": [\"bare\"]}");
+    fails(&["render", "--scene", &bare, "--out", o], "has no reflectors", &png);
     let nan = write("nan.obj", &format!("mtllib m.mtl\nusemtl reflector_a\n{tri}v nan 0 0\nf 1 2 4\n"));
     fails(&["render", "--scene", &nan, "--out", o], "NaN", &png);
     let json = write("scene.json", "{\"obj\": \"plain.obj\", \"camera\": [1, 2]}");

@@ -156,8 +156,9 @@ mod tests {
         assert!(e.contains("m.mtl"), "{e}");
         let e = from_files(&[file("x.obj", "v 0 0 0\nv 1 q 0\nf 1 2 3\n")]).err().unwrap().to_string();
         assert!(e.contains("malformed OBJ"), "{e}");
-        let e = from_files(&[file("x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")]).err().unwrap().to_string();
-        assert!(e.contains("no reflectors"), "{e}");
+        // Nothing marked as a reflector: every mesh is one.
+        let (s, _) = from_files(&[file("x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")]).unwrap();
+        assert!(s.meshes.iter().all(|m| m.reflector));
         let scene = r#"{"obj": "room.obj", "reflector_edge": 0.1}"#;
         let (s, _) = from_files(&[file("s.json", scene), file("room.obj", OBJ), file("m.mtl", MTL)]).unwrap();
         assert_eq!(s.reflector_edge, 0.1);

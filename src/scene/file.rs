@@ -17,7 +17,9 @@
 //! point lights, else the scene's emitters alone, else one white light just above the camera
 //! (a headlight: a light inside the bounds would sit inside a closed object);
 //! `reflectors` adds object, node, mesh or material names to the `reflector*` material rule
-//! (and glTF's `"reflector": true` extras), `"*"` every mesh; `reflector_edge` (default: an
+//! (and glTF's `"reflector": true` extras), `"*"` every mesh. Where neither the list nor the
+//! model marks a reflector, every mesh reflects (light bounces off every surface; a scene that
+//! wants fewer reflectors, for speed, names them). `reflector_edge` (default: an
 //! eighth of the bounds' diagonal) is the largest edge of a reflector triangle after
 //! subdivision, and `contact_levels` (default 1, at most 8; 0 for none) how many times a piece
 //! near another surface is halved again (`scene::refine`). A model given directly gets all the defaults.
@@ -133,13 +135,29 @@ pub fn load_with_notes(path: &Path) -> Result<(Scene, Vec<String>), SceneError> 
     } else {
         (SceneFile::default(), load_model(path, &[])?)
     };
-    let notes = model.notes.clone();
+    let mut notes = model.notes.clone();
+    if reflects_by_default(&desc, &model.meshes) {
+        notes.push(format!(
+            "{label}: no mesh is marked as a reflector, so every mesh reflects (name the ones that should in the \
+             scene file's \"reflectors\", or give their materials names starting with \"reflector\")"
+        ));
+    }
     Ok((assemble(&label, desc, model)?, notes))
+}
+
+/// Whether every mesh reflects because neither the scene file's `reflectors` nor the model
+/// (`reflector*` materials, glTF extras) marks any with triangles.
+pub fn reflects_by_default(desc: &SceneFile, meshes: &[super::Mesh]) -> bool {
+    desc.reflectors.is_empty() && !meshes.iter().any(|m| m.reflector && !m.indices.is_empty())
 }
 
 /// Applies the scene file (and defaults for what it leaves out) to a loaded model.
 pub fn assemble(label: &str, desc: SceneFile, model: Model) -> Result<Scene, SceneError> {
-    let Model { meshes, materials, camera, lights, .. } = model;
+    let every = reflects_by_default(&desc, &model.meshes);
+    let Model { mut meshes, materials, camera, lights, .. } = model;
+    if every {
+        meshes.iter_mut().for_each(|m| m.reflector = true);
+    }
     let mut scene = Scene {
         meshes,
         materials,
@@ -186,4 +204,31 @@ pub fn assemble(label: &str, desc: SceneFile, model: Model) -> Result<Scene, Sce
     }
     scene.validate(label)?;
     Ok(scene)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ROOM: &str = "mtllib m.mtl\no floor\nusemtl white\nv 0 0 0\nv 1 0 0\nv 0 0 -1\nf 1 2 3\n\
+                        o wall\nusemtl MAT\nv 0 0 -1\nv 1 0 -1\nv 0 1 -1\nf 4 5 6\n";
+
+    /// Which meshes of ROOM reflect, its wall's material named `mat`, with `reflectors` listed.
+    fn reflecting(mat: &str, reflectors: &[&str]) -> Vec<bool> {
+        let mtl = format!("newmtl white\nKd 0.8 0.8 0.8\nnewmtl {mat}\nKd 0.5 0.1 0.1\n");
+        let text = ROOM.replace("MAT", mat);
+        let list: Vec<String> = reflectors.iter().map(|r| r.to_string()).collect();
+        let (meshes, materials) = obj::load_text("room.obj", &text, &|_| Ok(mtl.clone()), &list).unwrap();
+        let desc = SceneFile { reflectors: list, ..SceneFile::default() };
+        let scene = assemble("room.obj", desc, Model::new(meshes, materials)).unwrap();
+        scene.meshes.iter().map(|m| m.reflector).collect()
+    }
+
+    #[test]
+    fn every_mesh_reflects_unless_the_file_or_the_model_says_which() {
+        assert_eq!(reflecting("red", &[]), [true, true], "nothing marked: every mesh");
+        assert_eq!(reflecting("reflector_red", &[]), [false, true], "the model's reflector* material");
+        assert_eq!(reflecting("red", &["floor"]), [true, false], "the scene file's list");
+        assert_eq!(reflecting("reflector_red", &["floor"]), [true, true], "both");
+    }
 }

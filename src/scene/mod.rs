@@ -231,11 +231,12 @@ pub enum SceneError {
     /// Values no renderer can use (NaN vertices, a zero-size camera, …).
     #[error("invalid scene: {0}")]
     Invalid(String),
-    /// No mesh is a reflector.
+    /// No mesh with triangles is a reflector (the ones marked have none).
     #[error(
-        "scene {0} has no reflectors: a mesh is a reflector when its material's name starts \
-         with \"reflector\", the scene file lists its object or material name in \"reflectors\", \
-         or (glTF) its node, mesh or material has \"reflector\": true in its extras"
+        "scene {0} has no reflectors: the meshes marked as reflectors have no triangles (a mesh is a \
+         reflector when its material's name starts with \"reflector\", the scene file lists its object \
+         or material name in \"reflectors\", or (glTF) its node, mesh or material has \"reflector\": \
+         true in its extras; where nothing is marked, every mesh is)"
     )]
     NoReflectors(String),
 }

@@ -10,8 +10,8 @@
 //! is refused rather than ignored.
 //! A mesh is a **reflector** when its material's name starts with `reflector` (any case) or
 //! its object or material name is listed by the caller (the scene file's `reflectors`, where
-//! `"*"` lists every mesh).
-//! Every mesh is a receiver.
+//! `"*"` lists every mesh); where nothing is, the scene makes every mesh one
+//! (`file::reflects_by_default`). Every mesh is a receiver.
 
 use super::{Anisotropy, Material, Mesh, SceneError};
 use glam::Vec3;
