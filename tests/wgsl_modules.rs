@@ -143,40 +143,6 @@ fn one_pi_and_one_f90_rule() {
     }
 }
 
-/// The call sites of each function of `module`, by name: how often a statement anywhere in
-/// the module calls it.
-fn call_sites(module: &naga::Module) -> std::collections::HashMap<String, usize> {
-    fn walk(block: &naga::Block, module: &naga::Module, out: &mut std::collections::HashMap<String, usize>) {
-        for statement in block.iter() {
-            match statement {
-                naga::Statement::Call { function, .. } => {
-                    let name = module.functions[*function].name.clone().unwrap_or_default();
-                    *out.entry(name).or_default() += 1;
-                }
-                naga::Statement::Block(b) => walk(b, module, out),
-                naga::Statement::If { accept, reject, .. } => {
-                    walk(accept, module, out);
-                    walk(reject, module, out);
-                }
-                naga::Statement::Switch { cases, .. } => cases.iter().for_each(|c| walk(&c.body, module, out)),
-                naga::Statement::Loop { body, continuing, .. } => {
-                    walk(body, module, out);
-                    walk(continuing, module, out);
-                }
-                _ => {}
-            }
-        }
-    }
-    let mut out = std::collections::HashMap::new();
-    for (_, f) in module.functions.iter() {
-        walk(&f.body, module, &mut out);
-    }
-    for e in &module.entry_points {
-        walk(&e.function.body, module, &mut out);
-    }
-    out
-}
-
 #[test]
 fn the_receiver_calls_each_large_function_once() {
     // lavapipe's compiler inlines every call, and each inlined copy of the chain costs time
@@ -185,11 +151,9 @@ fn the_receiver_calls_each_large_function_once() {
     // command of the README on the default scene). So each of these has one call site.
     let receivers = sgltc::render::passes::receiver::SHADERS.iter();
     for spec in receivers.chain(&sgltc::render::passes::receiver::ANISOTROPIC_SHADERS) {
-        let source = spec.source().unwrap();
-        let module = naga::front::wgsl::parse_str(&source).unwrap();
-        let calls = call_sites(&module);
+        let r = Reflection::new(&spec.source().unwrap(), &spec.label()).unwrap();
         for name in ["ir_receiver", "ir_triangle", "ir_piece", "ir_term_integral", "lobe_shadow", "polygon_light"] {
-            assert_eq!(calls.get(name).copied().unwrap_or(0), 1, "{}: call sites of {name}", spec.label());
+            assert_eq!(r.call_sites(name), 1, "{}: call sites of {name}", spec.label());
         }
     }
 }

@@ -181,6 +181,34 @@ impl Reflection {
         }
     }
 
+    /// How many call statements anywhere in the module (functions and entry points) call the
+    /// function named `name`: lavapipe inlines each, so the receiver's large functions are
+    /// called from one place (`tests/wgsl_modules.rs`).
+    pub fn call_sites(&self, name: &str) -> usize {
+        fn walk(block: &naga::Block, module: &naga::Module, name: &str) -> usize {
+            block
+                .iter()
+                .map(|statement| match statement {
+                    naga::Statement::Call { function, .. } => {
+                        (module.functions[*function].name.as_deref() == Some(name)) as usize
+                    }
+                    naga::Statement::Block(b) => walk(b, module, name),
+                    naga::Statement::If { accept, reject, .. } => {
+                        walk(accept, module, name) + walk(reject, module, name)
+                    }
+                    naga::Statement::Switch { cases, .. } => cases.iter().map(|c| walk(&c.body, module, name)).sum(),
+                    naga::Statement::Loop { body, continuing, .. } => {
+                        walk(body, module, name) + walk(continuing, module, name)
+                    }
+                    _ => 0,
+                })
+                .sum()
+        }
+        let m = &self.module;
+        m.functions.iter().map(|(_, f)| walk(&f.body, m, name)).sum::<usize>()
+            + m.entry_points.iter().map(|e| walk(&e.function.body, m, name)).sum::<usize>()
+    }
+
     /// Size and `(member, offset)` list of struct `name`, as naga lays it out for WGSL.
     pub fn struct_layout(&self, name: &str) -> Option<(u64, Vec<(String, u64)>)> {
         self.module.types.iter().find_map(|(_, t)| match (&t.name, &t.inner) {
