@@ -155,12 +155,14 @@ fn the_bound_holds_and_is_nearly_reached_where_a_representative_misses() {
 /// intensity lobes, 1.45e-2 (−1.5%: what is left of the cut's error is a deficit,
 /// docs/method.md §2.7). With the coupled diffuse term and the refined receiver, 2.1e-2
 /// (−2.3%): a triangle's diffuse part reaches each receiver through its exitance factor
-/// toward it, a cluster's is its triangles' mean over directions (docs/method.md §1.2).
+/// toward it, a cluster's is its triangles' mean over directions (docs/method.md §1.2). With
+/// the cut ranking clusters by the square of their inexactness (cheaper fine cuts, coarser
+/// coarse ones: wgsl/cull.wgsl) and two lobes a cluster, 3.0e-2 (−1.6%).
 #[test]
 fn a_coarse_cut_follows_bright_near_and_glossy_clusters() {
     let gpu = common::gpu();
     let (w, h) = (48, 48);
-    for (glossy, rmse_max, light_max) in [(false, 1e-2, 5e-3), (true, 2.5e-2, 3e-2)] {
+    for (glossy, rmse_max, light_max) in [(false, 1e-2, 5e-3), (true, 3.5e-2, 3e-2)] {
         let mut scene = synthetic::panel_field(2048, 7);
         if !glossy {
             scene.materials[0].f0 = Vec3::ZERO;

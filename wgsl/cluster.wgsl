@@ -3,7 +3,7 @@
 //
 // What a cluster of the reflector hierarchy sends (src/render/hierarchy.rs), given to its
 // representative triangle: the mean diffuse radiance of its triangles, by area; and up to
-// MAX_LIGHTS glossy lobes of *intensity* — what the triangles send per steradian in each
+// CLUSTER_LOBES glossy lobes of *intensity* — what the triangles send per steradian in each
 // direction, I(ω) = Σ A_t (n_t·ω)⁺ L_t(ω), whatever the light — merged from its children's
 // by moments. cluster_radiance.wgsl merges two children into their parent; cull.wgsl bounds
 // what an entry can send; interreflection.wgsl reads a cluster's lobe as radiance over its
@@ -119,7 +119,7 @@ fn lobe_from_sum(s: LobeSum) -> Lobe {
     return Lobe(vec4f(s.mean / (r * total), lambda), vec4f(s.energy / sg_total(lambda), s.sharpness / total), vec4f(s.normal / total, s.area_peak));
 }
 
-// The lobes of two entries, reduced to MAX_LIGHTS: the pair that loses least merged, until
+// The lobes of two entries, reduced to CLUSTER_LOBES: the pair that loses least merged, until
 // they fit.
 var<private> lobe_sums: array<LobeSum, 8>;
 var<private> lobe_count: u32;
@@ -133,7 +133,7 @@ fn lobes_add(s: LobeSum) {
 
 fn lobes_reduce() {
     loop {
-        if (lobe_count <= MAX_LIGHTS) {
+        if (lobe_count <= CLUSTER_LOBES) {
             break;
         }
         var best = 3.0e38;
@@ -168,7 +168,7 @@ fn lobes_add_entry(rad: ReflectorRadiance, is_cluster: bool, n: vec3f, area: f32
 
 // The record of a cluster from its children's (a of area wa, b of area wb; power bounds pa,
 // pb; a triangle child's normal na or nb): the diffuse part by area, the lobes of both
-// reduced to MAX_LIGHTS, the power bound in diffuse.w.
+// reduced to CLUSTER_LOBES (the record's other lobes zero), the power bound in diffuse.w.
 fn cluster_merge(a: ReflectorRadiance, a_cluster: bool, na: vec3f, wa: f32, pa: f32, b: ReflectorRadiance, b_cluster: bool, nb: vec3f, wb: f32, pb: f32) -> ReflectorRadiance {
     var out: ReflectorRadiance;
     let w = max(wa + wb, 1e-30);

@@ -19,13 +19,19 @@
 //
 // The cut. B is far above what a representative is actually off by, which falls with the
 // angle the cluster subtends: the cut ranks clusters by their estimated error
-// B · max(r/d, g) (r the box's half diagonal, d the distance between the boxes, g how far the
+// B · max(r/d, g)² (r the box's half diagonal, d the distance between the boxes, g how far the
 // merged lobes may be off: cluster_lobe_divergence), starts at the root and opens the cluster
 // of largest estimate, replacing it by its children, until every cluster left is estimated
 // within ε of the tile's total (each entry's power over its squared distance from the
 // tile's centre) — lightcuts' criterion — or the list is full.
 //
-// At most CUT_HEAP entries, so about 15000 loop iterations per invocation: within the 65535
+// Squared, the estimate follows a representative's error better where it is small (a
+// far cluster's error falls faster than its angle): on the default scene the cut at ε = 2e-4
+// is as close to the reference as the linear key at 8e-4, at a frame 15% cheaper; coarse
+// cuts, which keep clusters the square under-rates, are less accurate (the glossy panel
+// field at ε = 1e-2: 3.0e-2 off the uncut image against 2.1e-2).
+//
+// At most CUT_HEAP entries, so about 30000 loop iterations per invocation: within the 65535
 // that lavapipe allows, whatever the scene's size.
 
 // Per tile, what its cut holds; and the lists, `frame.tile_capacity` entries apiece.
@@ -34,7 +40,7 @@
 @group(3) @binding(2) var<storage, read> clusters: array<Cluster>;
 
 // Longest list (src/render/passes/cull.rs `CULL_CAPACITY`), and the cut's heap.
-const CUT_HEAP: u32 = 512u;
+const CUT_HEAP: u32 = 1024u;
 const CULL_KEEP: f32 = 3.0e38; // "no bound"
 
 // Depth slabs of a tile: its pixels are split by distance from the eye into this many
@@ -314,7 +320,7 @@ fn cut_add(cut: ptr<function, Cut>, e: u32, b: TileBox) {
     (*cut).estimate += cull_entry_estimate(e, b);
     if (cluster) {
         let inexact = max(cull_cluster_spread(e - n, b), cluster_lobe_divergence(radiance[e]));
-        heap_push(select(bound, bound * inexact, finite), e, bound);
+        heap_push(select(bound, bound * inexact * inexact, finite), e, bound);
         if (!finite) {
             (*cut).unbounded++;
         }

@@ -330,14 +330,14 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
         return vec3f(0.0);
     }
     var rad = radiance[t];
-    // A triangle has a lobe per light; a cluster up to MAX_LIGHTS, whatever the lights.
+    // A triangle has a lobe per light; a cluster up to CLUSTER_LOBES, whatever the lights.
     var lobes = frame.light_count;
     if (cluster) {
         rad.diffuse *= view.diffuse;
-        for (var l = 0u; l < MAX_LIGHTS; l++) {
+        for (var l = 0u; l < CLUSTER_LOBES; l++) {
             rad.lobes[l] = ir_cluster_lobe(rad.lobes[l], view);
         }
-        lobes = MAX_LIGHTS;
+        lobes = CLUSTER_LOBES;
     } else {
         // The coupled diffuse term of T sends its mean radiance times its factor toward x (a
         // cluster's mean stands for its triangles' over all directions).

@@ -20,11 +20,14 @@
 // is small beside the triangle's solid angle omega. Point lights only: an area light's soft
 // shadow, which the map drawn from its centroid makes hard, stays the mean (on the glossy
 // Cornell box taking it at the footprint raised best's error against the reference 0.038 →
-// 0.060); its lobe has no mean (amplitude.w = 0).
+// 0.060); its lobe has no mean (amplitude.w = 0). A triangle lit at all seven points of its
+// mean (shadow_visibility_triangle) is taken as lit throughout: its footprint's five
+// shadow-map reads were 9% of `best`'s frame with the cut on the default scene, where most
+// triangles see the light whole.
 fn lobe_shadow(tri: Reflector, x: vec3f, axis: vec3f, sharpness: f32, mean: f32, l: u32, omega: f32) -> f32 {
     let lambda = max(sharpness, 1e-4);
     let w = clamp(omega * lambda / (2.0 * PI), 0.0, 1.0);
-    if (mean <= 0.0 || w <= 0.0) {
+    if (mean <= 0.0 || mean >= 1.0 || w <= 0.0) {
         return 1.0;
     }
     let nt = tri.normal_area.xyz;

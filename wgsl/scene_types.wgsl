@@ -4,6 +4,11 @@
 
 // Point and area lights the renderer takes (src/scene/mod.rs `MAX_LIGHTS`).
 const MAX_LIGHTS: u32 = 4u;
+// Glossy lobes a cluster of the reflector hierarchy keeps (cluster.wgsl), whatever the lights:
+// each costs the receiver two SG integrals. Two, not four: on the default scene the image
+// moves by 3e-4 (relative RMSE), on the 4096-triangle panel field the cut at ε = 1e-3 goes
+// from 1.05e-2 to 9.3e-3 off the uncut image, and a cut frame is about 5% cheaper.
+const CLUSTER_LOBES: u32 = 2u;
 // Triangles of all area lights together (src/scene/mod.rs `MAX_EMITTER_TRIANGLES`).
 const MAX_EMITTER_TRIANGLES: u32 = 64u;
 // Cube-map faces of all shadow maps.

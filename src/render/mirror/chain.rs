@@ -126,7 +126,7 @@ pub struct Lighting<'a> {
 fn lobe_shadow(v: [DVec3; 3], nt: DVec3, x: DVec3, lobe: &Lobe, light: usize, omega: f64, lighting: &Lighting) -> f64 {
     let lambda = lobe.sharpness.max(1e-4);
     let w = (omega * lambda / (2.0 * PI)).clamp(0.0, 1.0);
-    if lobe.shadow <= 0.0 || w <= 0.0 {
+    if lobe.shadow <= 0.0 || lobe.shadow >= 1.0 || w <= 0.0 {
         return 1.0;
     }
     let d = -lobe.axis;

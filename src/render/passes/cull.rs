@@ -13,7 +13,7 @@ pub const SHADER: ShaderSpec = ShaderSpec::new("cull");
 pub const CULL_TILE: u32 = 8;
 /// Most entries a tile can list (`CUT_HEAP` in `wgsl/cull.wgsl`; less when the hierarchy has
 /// fewer, or when the lists would pass a 128 MiB storage binding).
-pub const CULL_CAPACITY: u32 = 512;
+pub const CULL_CAPACITY: u32 = 1024;
 
 /// `TileCut` of `wgsl/scene_types.wgsl`: what the cut left one tile.
 #[repr(C)]
