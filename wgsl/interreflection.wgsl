@@ -156,10 +156,15 @@ struct Incoming {
     is_asg: bool,
 }
 
+// Whether a reflector's lobe arrives as an ASG (an anisotropic reflector's; ANISOTROPIC only).
+fn ir_lobe_is_asg(lobe: Lobe) -> bool {
+    return ANISOTROPIC && lobe.tangent_mu.w > 0.0;
+}
+
 fn ir_incoming(lobe: Lobe, n: vec3f) -> Incoming {
     let axis = -frame_to_local(lobe.axis_sharpness.xyz, n);
     let sg = Sg(axis, lobe.axis_sharpness.w, 1.0);
-    if (ANISOTROPIC && lobe.tangent_mu.w > 0.0) {
+    if (ir_lobe_is_asg(lobe)) {
         let tangent = frame_to_local(lobe.tangent_mu.xyz, n);
         return Incoming(sg, asg_new(axis, tangent, lobe.axis_sharpness.w, lobe.tangent_mu.w), true);
     }
@@ -401,6 +406,9 @@ fn ir_triangle(r: Receiver, t: u32) -> vec3f {
     return max(c, vec3f(0.0));
 }
 
+// Most integrals a piece takes: its receiver's GGX lobe, and two per lobe.
+const MAX_PIECE_TERMS: u32 = 2u * MAX_LIGHTS + 1u;
+
 // What one piece of reflector triangle tri (its clipped polygon q, seen as `seen` says) sends
 // to the receiver, from tri's radiance record `rad` with its first `lobes` lobes and their
 // shadows over their footprints.
@@ -460,35 +468,45 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
     let per_cosine_sg = (albedo * (cos_c / PI) + rest) / sg_eval(r.cos_lobe, mean);
     // Term 0 is that GGX lobe; then, per lobe l of T, its product with the receiver's cosine SG
     // (2l + 1) and with its GGX lobe (2l + 2): the glossy part of T, light arriving along ω
-    // that left T along −ω. Lobe l's incoming SG is found at its first term.
-    var incoming: Incoming;
+    // that left T along −ω. The terms that carry weight are picked first and only they are
+    // integrated: on a SIMD CPU adapter (llvmpipe) an iteration skipped by `continue` still
+    // costs its whole body, an integral, where a shorter loop costs nothing (a diffuse
+    // receiver needs one integral a lobe, not three).
+    var picked: array<u32, MAX_PIECE_TERMS>;
+    var weights: array<vec3f, MAX_PIECE_TERMS>;
+    var count = 0u;
     for (var k = 0u; k < 2u * lobes + 1u; k++) {
-        var term = ir_sg_term(r.spec_lobe);
         var weight = spec_weight;
         if (k > 0u) {
             let l = (k - 1u) / 2u;
             let lobe = (*rad).lobes[l];
             let amp = lobe.amplitude.rgb * (*shadow)[l];
-            if (max(amp.r, max(amp.g, amp.b)) <= 0.0) {
-                continue;
-            }
             if (k % 2u == 1u) {
-                incoming = ir_incoming(lobe, n);
-                let w = select(refined, 0.0, ANISOTROPIC && incoming.is_asg);
-                term = ir_cosine_term(incoming, r);
+                let w = select(refined, 0.0, ir_lobe_is_asg(lobe));
                 weight = amp * (w * per_cosine_sg + (1.0 - w) * albedo / PI);
             } else {
-                if (!r.glossy) {
-                    continue;
-                }
+                weight = select(vec3f(0.0), amp * r.spec_h, r.glossy);
+            }
+            weight = select(vec3f(0.0), weight, max(amp.r, max(amp.g, amp.b)) > 0.0);
+        }
+        if (any(weight != vec3f(0.0))) {
+            picked[count] = k;
+            weights[count] = weight;
+            count++;
+        }
+    }
+    for (var j = 0u; j < count; j++) {
+        let k = picked[j];
+        var term = ir_sg_term(r.spec_lobe);
+        if (k > 0u) {
+            let incoming = ir_incoming((*rad).lobes[(k - 1u) / 2u], n);
+            if (k % 2u == 1u) {
+                term = ir_cosine_term(incoming, r);
+            } else {
                 term = ir_spec_term(incoming, r);
-                weight = amp * r.spec_h;
             }
         }
-        if (all(weight == vec3f(0.0))) {
-            continue;
-        }
-        c += weight * ir_term_integral(term, q);
+        c += weights[j] * ir_term_integral(term, q);
     }
     return c;
 }
