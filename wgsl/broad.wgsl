@@ -1,6 +1,6 @@
 // #import polygon
 //
-// Solid angle and first moment of a polygon in the lobe frame (src/math/broad.rs).
+// Solid angle and first moment of a polygon of unit directions (src/math/broad.rs).
 
 fn broad_solid_angle(p: ptr<function, Polygon>) -> f32 {
     var omega = 0.0;
@@ -13,8 +13,10 @@ fn broad_solid_angle(p: ptr<function, Polygon>) -> f32 {
     return omega;
 }
 
-fn broad_first_moment(p: ptr<function, Polygon>) -> f32 {
-    var sum = 0.0;
+// The first-moment vector ∫_P ω dω (its z is src/math/broad.rs `first_moment`): a rotation
+// turns it as it turns the polygon, so one vector serves every lobe frame.
+fn broad_first_moment(p: ptr<function, Polygon>) -> vec3f {
+    var sum = vec3f(0.0);
     let n = (*p).n;
     for (var i = 0u; i < n; i++) {
         let a = (*p).v[i];
@@ -22,7 +24,7 @@ fn broad_first_moment(p: ptr<function, Polygon>) -> f32 {
         let c = cross(a, b);
         let len = length(c);
         if (len > 0.0) {
-            sum += atan2(len, dot(a, b)) * c.z / len;
+            sum += atan2(len, dot(a, b)) * c / len;
         }
     }
     return 0.5 * sum;

@@ -48,7 +48,7 @@ fn area_light(i: u32, x: vec3f, n: vec3f, v: vec3f, albedo: vec3f, f0: vec3f, al
         var q = emitter_polygon(t, x, n);
         if (q.n >= 3u) {
             let kd = brdf_coupled_albedo(albedo_out, f0, alpha, polygon_mean_direction(&q).z);
-            sum += polygon_light(light.intensity.rgb, &q, o_local, kd, f0, alpha, glossy);
+            sum += polygon_light(light.intensity.rgb, &q, ltc_integral(&q, 1.0), o_local, kd, f0, alpha, glossy);
         }
     }
     return vis * sum;

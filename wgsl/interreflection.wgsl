@@ -51,7 +51,8 @@ const REFINED: bool = SG_METHOD != SG_METHOD_LTC;
 // (src/render/passes/receiver.rs specialises it): untaken, they still cost llvmpipe 40%.
 const ANISOTROPIC: bool = true;
 
-fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
+// `prepared` is `poly` as sg_polygon prepares it, for the Taylor method.
+fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>, prepared: ptr<function, SgPolygon>) -> f32 {
     if (lobe.amplitude <= 0.0) {
         return 0.0;
     }
@@ -61,7 +62,7 @@ fn ir_sg_integral(lobe: Sg, poly: ptr<function, Polygon>) -> f32 {
             i = sg_integral_ltc(lobe.sharpness, lobe.axis, poly);
         }
         case SG_METHOD_TAYLOR: {
-            i = sg_integral_taylor(lobe.sharpness, lobe.axis, poly);
+            i = sg_integral_taylor_prepared(lobe.sharpness, lobe.axis, prepared);
         }
         default: {
             i = sg_integral_exact(lobe.sharpness, lobe.axis, poly);
@@ -189,11 +190,11 @@ fn ir_asg_term(p: AsgResult, scale: f32) -> Term {
     return Term(Sg(vec3f(0.0, 0.0, 1.0), 1.0, 0.0), p, scale, true);
 }
 
-fn ir_term_integral(t: Term, q: ptr<function, Polygon>) -> f32 {
+fn ir_term_integral(t: Term, q: ptr<function, Polygon>, prepared: ptr<function, SgPolygon>) -> f32 {
     if (ANISOTROPIC && t.is_asg) {
         return t.scale * ir_product_integral(t.asg, q);
     }
-    return ir_sg_integral(t.sg, q);
+    return ir_sg_integral(t.sg, q, prepared);
 }
 
 // Incoming × the clamped-cosine SG.
@@ -440,10 +441,15 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
     // The SG integral of the receiver's GGX lobe over T's diffuse part (refined, glossy), to
     // be weighed in below with the lobes' integrals.
     var spec_weight = vec3f(0.0);
+    // q prepared once for all its SG integrals (sg_polygon: its unit directions, solid angle
+    // and first moment); its first moment's z over π is its form factor, which both forms of
+    // T's diffuse part take (one computation: on llvmpipe the branch a piece does not take
+    // costs as much as the one it takes).
+    var prepared = sg_polygon(q);
+    let ff = prepared.moment.z / PI;
     if (refined > 0.0) {
         // Diffuse part of T: Lambert exactly (the form factor), GGX as its SG lobe plus the
         // rest, constant over q per unit cosine.
-        let ff = ltc_integral(q, 1.0);
         var d = albedo * ff;
         if (r.glossy) {
             spec_weight = refined * diffuse * r.spec_h;
@@ -455,7 +461,7 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
         // The paper's chain: the diffuse part of T a uniform polygonal light through the
         // receiver's Lambert lobe and its GGX LTC (polygon_light.wgsl); for an anisotropic
         // receiver, its GGX part through the receiver's ASG lobe.
-        var d = polygon_light(diffuse, q, r.o_local, albedo, r.f0, r.alpha, r.sg_glossy);
+        var d = polygon_light(diffuse, q, ff, r.o_local, albedo, r.f0, r.alpha, r.sg_glossy);
         if (ANISOTROPIC && r.glossy && r.aniso) {
             d += diffuse * r.spec_h * ir_asg_integral(r.spec_asg, r.spec_asg_amplitude, q);
         }
@@ -506,7 +512,7 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
                 term = ir_spec_term(incoming, r);
             }
         }
-        c += weights[j] * ir_term_integral(term, q);
+        c += weights[j] * ir_term_integral(term, q, &prepared);
     }
     return c;
 }

@@ -14,11 +14,11 @@
 // LTC (ggx_ltc.wgsl). Mirrored in f64 by src/render/mirror/.
 
 // What a receiver of albedo, F0 and α, viewed along o_local (receiver frame), reflects of a
-// polygon `q` of radiance L (q: clipped to the receiver's hemisphere, receiver frame).
-// `albedo` is the coupled diffuse term's for this polygon (brdf_coupled_albedo at its mean
-// direction).
-fn polygon_light(l: vec3f, q: ptr<function, Polygon>, o_local: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, glossy: bool) -> vec3f {
-    var c = albedo * l * ltc_integral(q, 1.0);
+// polygon `q` of radiance L (q: clipped to the receiver's hemisphere, receiver frame; `ff` its
+// form factor, ltc_integral(q, 1), which the chain has beside). `albedo` is the coupled
+// diffuse term's for this polygon (brdf_coupled_albedo at its mean direction).
+fn polygon_light(l: vec3f, q: ptr<function, Polygon>, ff: f32, o_local: vec3f, albedo: vec3f, f0: vec3f, alpha: f32, glossy: bool) -> vec3f {
+    var c = albedo * l * ff;
     if (glossy) {
         c += l * ggx_ltc_integral(q, o_local, alpha, f0);
     }

@@ -36,19 +36,45 @@ fn sg_integral_ltc(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f
     return sg_clamp_to_lobe(sg_lobe_total(lambda) * ltc_integral(&up, 1.0 / (a * a)), lambda);
 }
 
+// A polygon prepared once for several SG integrals over it (the chain's terms over one
+// piece): its unit directions counter-clockwise (n = 0 when its plane holds the shading
+// point; polygon_in_frame), and what the broad terms need of it, which no rotation changes:
+// its solid angle and first-moment vector.
+struct SgPolygon {
+    unit: Polygon,
+    solid_angle: f32,
+    moment: vec3f,
+}
+
+fn sg_polygon(world: ptr<function, Polygon>) -> SgPolygon {
+    var unit = polygon_in_frame(world, mat3x3f(vec3f(1.0, 0.0, 0.0), vec3f(0.0, 1.0, 0.0), vec3f(0.0, 0.0, 1.0)));
+    return SgPolygon(unit, broad_solid_angle(&unit), broad_first_moment(&unit));
+}
+
 // sgltc's method: five Taylor lobes, plus broad-lobe terms where the table has them.
 fn sg_integral_taylor(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f32 {
-    var local = polygon_local(world, axis);
-    if (local.n == 0u) {
+    var p = sg_polygon(world);
+    return sg_integral_taylor_prepared(lambda, axis, &p);
+}
+
+// The same over a prepared polygon: only the rotation into the lobe's frame, the clip and the
+// series are the lobe's own.
+fn sg_integral_taylor_prepared(lambda: f32, axis: vec3f, prepared: ptr<function, SgPolygon>) -> f32 {
+    let n = (*prepared).unit.n;
+    if (n == 0u) {
         return 0.0;
+    }
+    let basis = frame_basis(axis);
+    var local: Polygon;
+    local.n = n;
+    for (var i = 0u; i < n; i++) {
+        local.v[i] = (*prepared).unit.v[i] * basis;
     }
     var up = polygon_clip(&local, true);
     let p = sg_table_taylor(lambda);
     let e = ltc_series(&up, p.u0);
-    var v = dot(p.w.lo, e.lo) + p.w.hi * e.hi;
-    if (p.solid_w != 0.0 || p.moment_w != 0.0) {
-        v += p.solid_w * broad_solid_angle(&local) / (4.0 * PI) + p.moment_w * broad_first_moment(&local) / PI;
-    }
+    let broad = p.solid_w * (*prepared).solid_angle / (4.0 * PI) + p.moment_w * dot((*prepared).moment, axis) / PI;
+    let v = dot(p.w.lo, e.lo) + p.w.hi * e.hi + broad;
     return sg_clamp_to_lobe(sg_lobe_total(lambda) * v, lambda);
 }
 
