@@ -28,8 +28,9 @@ MEDIAN = re.compile(r"median frame time over \d+ frame\(s\): ([0-9.]+) ms wall")
 
 
 def frame_ms(command: str, size: str) -> float:
-    argv = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24"] + shlex.split(command)
-    argv[4:5] = [argv[4], "view", "--size", size, "--frames", "6", "--animate", "orbit"]
+    binary, *flags = shlex.split(command)
+    argv = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", binary, "view"]
+    argv += ["--size", size, "--frames", "6", "--animate", "orbit", *flags]
     env = dict(os.environ)
     env.setdefault("XDG_RUNTIME_DIR", "/tmp/sgltc-xdg")
     os.makedirs(env["XDG_RUNTIME_DIR"], exist_ok=True)
