@@ -442,13 +442,10 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
     // be weighed in below with the lobes' integrals.
     var spec_weight = vec3f(0.0);
     // q prepared once for all its SG integrals (sg_polygon: its unit directions, solid angle
-    // and first moment), from what `seen` has of it; its first moment's z over π is its form
-    // factor, which both forms of T's diffuse part take (one computation: on llvmpipe the
-    // branch a piece does not take costs as much as the one it takes). The paper's chain
-    // (not REFINED) has no solid angle, and no Taylor integral to take it. (A pointer into
-    // `seen` as the argument fails naga 30's SPIR-V writer: the directions are copied.)
-    var unit = (*seen).unit;
-    var prepared = sg_polygon(&unit, omega);
+    // and first moment); its first moment's z over π is its form factor, which both forms of
+    // T's diffuse part take (one computation: on llvmpipe the branch a piece does not take
+    // costs as much as the one it takes).
+    var prepared = sg_polygon(q);
     let ff = prepared.moment.z / PI;
     if (refined > 0.0) {
         // Diffuse part of T: Lambert exactly (the form factor), GGX as its SG lobe plus the

@@ -32,37 +32,25 @@ fn polygon_local(world: ptr<function, Polygon>, axis: vec3f) -> Polygon {
 // The same in the orthonormal frame whose columns are `basis` (an ASG's tangent, bitangent
 // and axis).
 fn polygon_in_frame(world: ptr<function, Polygon>, basis: mat3x3f) -> Polygon {
-    var unit: Polygon;
-    unit.n = (*world).n;
-    for (var i = 0u; i < unit.n; i++) {
-        unit.v[i] = normalize((*world).v[i]);
-    }
-    var out = polygon_oriented(&unit);
-    for (var i = 0u; i < out.n; i++) {
-        out.v[i] = out.v[i] * basis;
-    }
-    return out;
-}
-
-// Unit directions `unit` counter-clockwise seen from outside the sphere: as they are, or
-// reversed; n = 0 when the polygon's plane holds the shading point. For callers that have
-// the unit directions already (the chain's pieces, refined.wgsl `Seen`).
-fn polygon_oriented(unit: ptr<function, Polygon>) -> Polygon {
-    let n = (*unit).n;
-    if (POLYGON_HOST_ORIENTED) {
-        return *unit;
-    }
     var out: Polygon;
     out.n = 0u;
     // Σ det(u0, u_i - u0, u_{i+1} - u0): differences first, for tiny polygons. Its sign is
     // the winding; relative to Σ |u_i - u0| |u_{i+1} - u0| it is the sine of the polygon's
     // flatness as seen from the origin, and below 1e-5 (f32 noise) the polygon is flat.
-    let u0 = (*unit).v[0];
+    let n = (*world).n;
+    if (POLYGON_HOST_ORIENTED) {
+        for (var i = 0u; i < n; i++) {
+            out.v[i] = normalize((*world).v[i]) * basis;
+        }
+        out.n = n;
+        return out;
+    }
+    let u0 = normalize((*world).v[0]);
     var volume = 0.0;
     var scale = 0.0;
     for (var i = 1u; i + 1u < n; i++) {
-        let e1 = (*unit).v[i] - u0;
-        let e2 = (*unit).v[i + 1u] - u0;
+        let e1 = normalize((*world).v[i]) - u0;
+        let e2 = normalize((*world).v[i + 1u]) - u0;
         volume += dot(u0, cross(e1, e2));
         scale += length(e1) * length(e2);
     }
@@ -71,7 +59,8 @@ fn polygon_oriented(unit: ptr<function, Polygon>) -> Polygon {
     }
     let flip = volume < 0.0;
     for (var i = 0u; i < n; i++) {
-        out.v[i] = (*unit).v[select(i, n - 1u - i, flip)];
+        let j = select(i, n - 1u - i, flip);
+        out.v[i] = normalize((*world).v[j]) * basis;
     }
     out.n = n;
     return out;

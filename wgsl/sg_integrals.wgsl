@@ -38,7 +38,7 @@ fn sg_integral_ltc(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f
 
 // A polygon prepared once for several SG integrals over it (the chain's terms over one
 // piece): its unit directions counter-clockwise (n = 0 when its plane holds the shading
-// point; polygon_oriented), and what the broad terms need of it, which no rotation changes:
+// point; polygon_in_frame), and what the broad terms need of it, which no rotation changes:
 // its solid angle and first-moment vector.
 struct SgPolygon {
     unit: Polygon,
@@ -46,17 +46,14 @@ struct SgPolygon {
     moment: vec3f,
 }
 
-// From `unit`, a polygon's unit directions in any order, and its solid angle, where the
-// caller has both (the chain's pieces: refined.wgsl `Seen`): only the winding is decided here.
-fn sg_polygon(unit: ptr<function, Polygon>, solid_angle: f32) -> SgPolygon {
-    var oriented = polygon_oriented(unit);
-    return SgPolygon(oriented, solid_angle, broad_first_moment(&oriented));
+fn sg_polygon(world: ptr<function, Polygon>) -> SgPolygon {
+    var unit = polygon_in_frame(world, mat3x3f(vec3f(1.0, 0.0, 0.0), vec3f(0.0, 1.0, 0.0), vec3f(0.0, 0.0, 1.0)));
+    return SgPolygon(unit, broad_solid_angle(&unit), broad_first_moment(&unit));
 }
 
 // sgltc's method: five Taylor lobes, plus broad-lobe terms where the table has them.
 fn sg_integral_taylor(lambda: f32, axis: vec3f, world: ptr<function, Polygon>) -> f32 {
-    var unit = polygon_in_frame(world, mat3x3f(vec3f(1.0, 0.0, 0.0), vec3f(0.0, 1.0, 0.0), vec3f(0.0, 0.0, 1.0)));
-    var p = SgPolygon(unit, broad_solid_angle(&unit), broad_first_moment(&unit));
+    var p = sg_polygon(world);
     return sg_integral_taylor_prepared(lambda, axis, &p);
 }
 
