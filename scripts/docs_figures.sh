@@ -33,7 +33,7 @@ $sgltc montage --out docs/render/error_vs_reference.png "$tmp/ltc_vs_reference.p
 $sgltc render --size 320x240 --out docs/render/full_taylor.png
 
 echo "== synthetic panel field, 4096 reflector triangles, 256x256: per-tile culling"
-$sgltc render --scene synthetic:4096 --size 256x256 --mode taylor --output indirect --exposure 4 \
+$sgltc render --scene synthetic:4096 --size 256x256 --mode taylor --output indirect --exposure 4 --cull off \
   --hdr "$tmp/all.pfm" --out "$tmp/all.png"
 $sgltc render --scene synthetic:4096 --size 256x256 --mode taylor --output indirect --exposure 4 --cull 1e-4 \
   --hdr "$tmp/culled.pfm" --out "$tmp/culled.png"

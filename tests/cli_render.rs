@@ -90,6 +90,8 @@ fn bad_input_is_reported_without_output() {
     fails(&["render", "--indirect-scale", "0.25", "--out", o], "--indirect-scale", &png);
     fails(&["render", "--indirect-scale", "nan", "--out", o], "possible values: 1, 0.5", &png);
     fails(&["render", "--visibility", "yes", "--out", o], "possible values: on, off", &png);
+    fails(&["render", "--cull", "1", "--out", o], "--cull", &png);
+    fails(&["render", "--cull", "NaN", "--out", o], "or off", &png);
     let nowhere = Path::new("/no/such/dir/out.png");
     fails(&["render", "--size", "8x8", "--out", nowhere.to_str().unwrap()], "cannot write", nowhere);
     let pfm = write("x.pfm", "not a pfm");

@@ -374,8 +374,9 @@ fn gltf_files_never_panic_and_accepted_ones_render_finite_pixels() {
 }
 
 /// The browser page's options (`ViewerOptions::from_json`, JSON the page's URL carries) and
-/// the `--indirect-scale` and `--visibility` values: any text is refused with a reason or gives
-/// options that validate; the scale is 1 or 0.5 and nothing else, the switch on or off.
+/// the `--indirect-scale`, `--cull` and `--visibility` values: any text is refused with a
+/// reason or gives options that validate; the scale is 1 or 0.5 and nothing else, the cut off
+/// or a budget in [0, 1), the switch on or off.
 #[test]
 fn page_options_and_indirect_scale_never_panic() {
     use sgltc::app::options::ViewerOptions;
@@ -422,6 +423,15 @@ fn page_options_and_indirect_scale_never_panic() {
                     prop_assert!(v == s.value() as f64 && (v == 1.0 || v == 0.5), "{scale:?} gave {s:?}");
                 }
                 None => prop_assert!(!matches!(scale.trim().parse::<f64>(), Ok(v) if v == 1.0 || v == 0.5)),
+            }
+            // The same texts as a --cull value: off, or a budget in [0, 1) and nothing else.
+            match sgltc::render::settings::parse_cull(&scale) {
+                Ok(Some(e)) => prop_assert!((0.0..1.0).contains(&e), "{scale:?} gave {e}"),
+                Ok(None) => prop_assert!(scale.trim() == "off", "{scale:?} gave off"),
+                Err(why) => {
+                    prop_assert!(why.contains(&format!("{scale:?}")), "{why}");
+                    prop_assert!(!matches!(scale.trim().parse::<f32>(), Ok(e) if (0.0..1.0).contains(&e)));
+                }
             }
             // The same texts as a --visibility value.
             match sgltc::render::settings::parse_on_off(&scale) {

@@ -63,6 +63,28 @@ fn the_cut_is_accurate_selective_reproducible_and_within_its_bound() {
     assert_eq!(again, full, "turning the cut off restores the uncut image");
 }
 
+/// What a user gets without choosing: the cut at `DEFAULT_CULL`, in the library's settings and
+/// so in the CLI, the viewer and the page; on the default scene a few per cent from the uncut
+/// image (2.97e-2 at 64×48 when written), where the reference is 0.046 from the uncut `best`.
+#[test]
+fn the_default_is_the_cut_at_its_budget() {
+    use sgltc::render::settings::DEFAULT_CULL;
+    assert_eq!(Settings::default().cull, Some(DEFAULT_CULL));
+    assert_eq!(sgltc::app::options::ViewerOptions::default().cull, Some(DEFAULT_CULL));
+    let gpu = common::gpu();
+    let (w, h) = (64, 48);
+    let mut r = common::renderer(&gpu, sgltc::scene::default_scene::load().unwrap(), w, h);
+    let uncut = common::hdr(&mut r, Mode::Taylor, Output::Indirect, 1);
+    r.render_converged(&Settings { mode: Mode::Taylor, output: Output::Indirect, ..Default::default() }, 1).unwrap();
+    let cut = r.read_hdr().unwrap().rgb;
+    let kept: f64 = r.read_tile_counts().unwrap().iter().map(|&(c, px)| c as f64 * px as f64).sum();
+    let fraction = kept / (w * h * r.reflector_count()) as f64;
+    let error = common::relative_rmse(&cut, &uncut);
+    eprintln!("default cut: {:.1}% of the evaluations, relative RMSE {error:.2e} from uncut", 100.0 * fraction);
+    assert!(error > 0.0 && error < 0.05, "the default cut is {error} from the uncut image");
+    assert!(fraction < 0.5, "the default cut keeps {fraction} of the evaluations");
+}
+
 /// Two reflector triangles at one height above a white floor, facing down: a glossy speck
 /// right above the light, whose sharp reflected lobe points straight down at the floor under
 /// it, and 3 m away a large, dim diffuse sheet. The speck has nearly all the cluster's power

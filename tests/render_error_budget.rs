@@ -16,6 +16,8 @@ fn indirect(r: &mut Renderer, mode: Mode, approx: Approximations, spp: u32, seed
         reference_seed: seed,
         reference_approximations: approx,
         reference_mis: true,
+        // The chain's approximations, which the reference's switches make; not the cut's.
+        cull: None,
         ..Default::default()
     };
     r.render(&Settings { mode: Mode::Ltc, ..s }).unwrap();

@@ -1,4 +1,6 @@
-//! Golden images of the default scene, every mode and output, on the software adapter.
+//! Golden images of the default scene, every mode and output, on the software adapter; the
+//! chain uncut (`common::settings`), whose images the per-tile cut's thresholds would tie to
+//! rounding (render_culling holds the cut to its bound).
 //!
 //! Tolerance (8-bit display images): at most 0.5% of pixels may differ at all, and none by
 //! more than 2 levels in any channel. lavapipe renders byte-identically run to run; the

@@ -138,9 +138,17 @@ struct PageOptions {
     reference: Option<String>,
     exposure: Option<f32>,
     animate: Option<String>,
-    cull: Option<f32>,
+    cull: Option<PageCull>,
     indirect_scale: Option<f32>,
     visibility: Option<String>,
+}
+
+/// The page's `cull`: a budget ε, or `"off"`.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum PageCull {
+    Budget(f32),
+    Text(String),
 }
 
 impl ViewerOptions {
@@ -197,7 +205,14 @@ impl ViewerOptions {
             })?;
         }
         o.exposure = page.exposure.unwrap_or(o.exposure);
-        o.cull = page.cull.or(o.cull);
+        match page.cull {
+            Some(PageCull::Budget(e)) => o.cull = Some(e),
+            Some(PageCull::Text(t)) => {
+                o.cull = crate::render::settings::parse_cull(&t)
+                    .map_err(|problem| AppError::Option { option: "cull", problem })?
+            }
+            None => {}
+        }
         if let Some(x) = page.indirect_scale {
             o.indirect_scale = crate::render::IndirectScale::from_value(x.into()).ok_or_else(|| AppError::Option {
                 option: "indirect_scale",
@@ -252,6 +267,11 @@ mod tests {
         assert_eq!(half.indirect_scale, crate::render::IndirectScale::Half);
         assert!(ViewerOptions::from_json(r#"{"indirect_scale": 0.3}"#).unwrap_err().to_string().contains("0.3"));
         let text = ViewerOptions::from_json(r#"{"width": 64, "cull": "abc"}"#).unwrap_err().to_string();
-        assert!(text.contains("\"cull\"") && text.contains("abc"), "{text}");
+        assert!(text.starts_with("cull") && text.contains("abc"), "{text}");
+        assert_eq!(ViewerOptions::default().cull, Some(crate::render::settings::DEFAULT_CULL));
+        assert_eq!(ViewerOptions::from_json(r#"{"cull": "off"}"#).unwrap().cull, None);
+        assert_eq!(ViewerOptions::from_json(r#"{"cull": 0.001}"#).unwrap().cull, Some(0.001));
+        let text = ViewerOptions::from_json(r#"{"cull": [1]}"#).unwrap_err().to_string();
+        assert!(text.contains("cull"), "{text}");
     }
 }

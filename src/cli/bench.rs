@@ -542,7 +542,8 @@ fn reference_equal_error(gpu: &Gpu, w: u32, h: u32) -> Result<serde_json::Value,
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(default_scene::load().map_err(fail)?, w, h))
             .map_err(fail)?;
-    let base = Settings { output: Output::Indirect, reference_samples_per_frame: 64, ..Default::default() };
+    // `best` uncut, as the README's figures of this study were measured.
+    let base = Settings { output: Output::Indirect, reference_samples_per_frame: 64, cull: None, ..Default::default() };
     r.render_converged(&Settings { mode: Mode::Reference, reference_seed: 1, ..base }, TRUTH_SPP).map_err(fail)?;
     let truth = r.read_hdr().map_err(fail)?;
     let best_ms = median_ms(gpu, &mut r, &Settings { mode: Mode::Taylor, output: Output::Full, ..base }, 3)?;

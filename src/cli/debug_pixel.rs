@@ -24,7 +24,8 @@ pub fn run(scene: Option<&Path>, size: &str, x: u32, y: u32, cases: Option<&Path
     let run = |e: sgltc::render::RenderError| Failure::Runtime(e.to_string());
     let mut shader = Vec::new();
     for mode in [Mode::Ltc, Mode::Taylor, Mode::Exact] {
-        r.render_converged(&Settings { mode, output: Output::Indirect, ..Default::default() }, 1).map_err(run)?;
+        r.render_converged(&Settings { mode, output: Output::Indirect, cull: None, ..Default::default() }, 1)
+            .map_err(run)?;
         let hdr = r.read_hdr().map_err(run)?;
         shader.push((mode, hdr.rgb[(y * w + x) as usize]));
     }

@@ -95,9 +95,10 @@ enum Command {
         /// Also write linear radiance: FILE.exr (OpenEXR, 32-bit float RGB) or FILE.pfm
         #[arg(long)]
         hdr: Option<PathBuf>,
-        /// The per-tile cut of the reflector hierarchy with budget ε (e.g. 0.001); off by default
-        #[arg(long)]
-        cull: Option<f32>,
+        /// The per-tile cut of the reflector hierarchy with budget ε in [0, 1), or off (every
+        /// reflector triangle at every pixel)
+        #[arg(long, value_parser = cull_budget, default_value = DEFAULT_CULL_TEXT)]
+        cull: CullBudget,
         /// The reference also samples the receiver's BRDF (multiple importance sampling):
         /// converges where glossy surfaces face each other, at the cost of a ray per sample
         #[arg(long)]
@@ -197,9 +198,10 @@ enum Command {
         /// Change something every frame, to time frames: none, orbit (camera), light or exposure
         #[arg(long, value_enum, default_value_t = Animate::None)]
         animate: Animate,
-        /// The per-tile cut of the reflector hierarchy with budget ε (as for render); off by default
-        #[arg(long)]
-        cull: Option<f32>,
+        /// The per-tile cut of the reflector hierarchy with budget ε, or off (as for render; the
+        /// panel's checkbox)
+        #[arg(long, value_parser = cull_budget, default_value = DEFAULT_CULL_TEXT)]
+        cull: CullBudget,
         /// Resolution of the interreflection: 1, or 0.5 (one pixel in four shaded, the rest
         /// upsampled with depth- and normal-aware weights)
         #[arg(long, value_parser = indirect_scale, default_value = "1")]
@@ -251,6 +253,18 @@ enum Command {
 /// `--output` of `view`: a light output or `error`.
 fn on_off(s: &str) -> Result<bool, String> {
     sgltc::render::settings::parse_on_off(s).ok_or_else(|| format!("invalid value {s:?} (possible values: on, off)"))
+}
+
+/// `--cull`'s default as clap writes it: [`sgltc::render::settings::DEFAULT_CULL`], which a
+/// test holds it to.
+const DEFAULT_CULL_TEXT: &str = "2e-4";
+
+/// `--cull`'s value: a budget, or `None` for off. An alias, so that clap takes what
+/// [`cull_budget`] parses as the value rather than making the flag optional.
+type CullBudget = Option<f32>;
+
+fn cull_budget(s: &str) -> Result<CullBudget, String> {
+    sgltc::render::settings::parse_cull(s)
 }
 
 fn indirect_scale(s: &str) -> Result<IndirectScale, String> {
@@ -424,4 +438,18 @@ pub fn main() -> ExitCode {
 /// Writes `bytes` to `path` atomically (nothing partial, nothing left behind).
 pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), Failure> {
     Ok(sgltc::files::write_atomic(path, bytes)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cull_flag_defaults_to_the_renderer_default_and_takes_off() {
+        assert_eq!(cull_budget(DEFAULT_CULL_TEXT), Ok(Some(sgltc::render::settings::DEFAULT_CULL)));
+        assert_eq!(cull_budget("off"), Ok(None));
+        for bad in ["1", "-1e-3", "NaN", "inf", "on", ""] {
+            assert!(cull_budget(bad).is_err(), "{bad:?} should be refused");
+        }
+    }
 }

@@ -102,11 +102,6 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     if !(args.exposure.is_finite() && args.exposure > 0.0) {
         return Err(Failure::Input("--exposure must be a positive number".into()));
     }
-    if let Some(e) = args.cull {
-        if !(e.is_finite() && (0.0..1.0).contains(&e)) {
-            return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {e}")));
-        }
-    }
     check_extension(args.out, "png", "--out")?;
     check_writable(args.out)?;
     if let Some(p) = args.hdr {

@@ -77,6 +77,8 @@ pub fn measure(
             reference_seed: seed,
             reference_approximations: approx,
             reference_mis: true,
+            // The chain's own approximations, without the cut's (measured on its own).
+            cull: None,
             ..Default::default()
         };
         // A new seed alone does not restart the sums: go through another mode.

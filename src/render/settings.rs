@@ -113,7 +113,7 @@ pub struct Settings {
     pub reference_seed: u32,
     /// The per-tile cut of the reflector hierarchy with budget ε (`wgsl/cull.wgsl`,
     /// docs/method.md §2.7): each cluster left in a tile's cut is estimated within ε of the
-    /// tile's total; or off (every triangle at every pixel).
+    /// tile's total; or off (every triangle at every pixel). [`DEFAULT_CULL`] unless chosen.
     pub cull: Option<f32>,
     /// The SG chain's approximations the `reference` mode makes (for the error budget);
     /// none by default.
@@ -131,6 +131,22 @@ pub struct Settings {
     /// The resolution the receiver passes shade at (the SG modes; the reference is always
     /// full): half shades one pixel of each 2×2 block and the compose pass upsamples.
     pub indirect_scale: IndirectScale,
+}
+
+/// The cut's budget ε unless one is chosen: on the default scene at 2e-4 the `indirect`
+/// image of `best` is 0.049 from the converged reference against 0.046 uncut, at a fraction of
+/// the uncut frame (README, *What the chain's accuracy costs*).
+pub const DEFAULT_CULL: f32 = 2e-4;
+
+/// The cut as the command line and the page write it: a budget ε in [0, 1), or `off`.
+pub fn parse_cull(s: &str) -> Result<Option<f32>, String> {
+    if s.trim() == "off" {
+        return Ok(None);
+    }
+    match s.trim().parse::<f32>() {
+        Ok(e) if (0.0..1.0).contains(&e) => Ok(Some(e)),
+        _ => Err(format!("invalid value {s:?} (a budget ε in [0, 1), e.g. 2e-4, or off)")),
+    }
 }
 
 /// A switch as the command line writes it (`--visibility on|off`): `on` or `off`, exactly.
@@ -273,7 +289,7 @@ impl Default for Settings {
             exposure: 1.0,
             reference_samples_per_frame: 16,
             reference_seed: 0,
-            cull: None,
+            cull: Some(DEFAULT_CULL),
             reference_approximations: Approximations::NONE,
             reference_mis: false,
             visibility: false,

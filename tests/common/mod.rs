@@ -35,8 +35,10 @@ pub fn renderer(gpu: &Gpu, scene: Scene, w: u32, h: u32) -> Renderer {
     Renderer::new(&gpu.device, &gpu.queue, RendererOptions::new(scene, w, h)).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// `mode` and `output`, uncut: the chain as the f64 mirror computes it, and what the goldens
+/// hold (a cut's thresholds would tie them to rounding). The default cut is render_culling's.
 pub fn settings(mode: Mode, output: Output) -> Settings {
-    Settings { mode, output, exposure: 1.0, reference_samples_per_frame: 16, ..Default::default() }
+    Settings { mode, output, exposure: 1.0, reference_samples_per_frame: 16, cull: None, ..Default::default() }
 }
 
 /// Renders and returns linear RGB.
