@@ -166,7 +166,7 @@ impl ViewerOptions {
         if !(self.exposure.is_finite() && self.exposure > 0.0) {
             return bad("exposure", format!("must be a positive number, got {}", self.exposure));
         }
-        if self.cull.is_some_and(|e| !(0.0..1.0).contains(&e)) {
+        if self.cull.is_some_and(|e| !crate::render::settings::CULL_RANGE.contains(&e)) {
             return bad("cull", format!("the culling budget must be in [0, 1), got {:?}", self.cull));
         }
         if self.frames == Some(0) {

@@ -135,7 +135,7 @@ impl ViewerApp {
             ui.horizontal(|ui| {
                 let mut on = c.cull.is_some();
                 if ui.checkbox(&mut on, "hierarchy cut, ε").changed() {
-                    c.cull = on.then_some(c.cull.unwrap_or(crate::render::settings::DEFAULT_CULL));
+                    c.cull = on.then_some(crate::render::settings::DEFAULT_CULL);
                 }
                 if let Some(e) = &mut c.cull {
                     ui.add(egui::Slider::new(e, 1e-5..=0.1).logarithmic(true));

@@ -80,7 +80,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         unculled_max_triangles,
         half_size,
     } = args;
-    if !(cull.is_finite() && (0.0..1.0).contains(&cull)) {
+    if !sgltc::render::settings::CULL_RANGE.contains(&cull) {
         return Err(Failure::Input(format!("--cull takes a budget ε in [0, 1), got {cull}")));
     }
     let (w, h) = parse_size(size)?;

@@ -138,13 +138,17 @@ pub struct Settings {
 /// the uncut frame (README, *What the chain's accuracy costs*).
 pub const DEFAULT_CULL: f32 = 2e-4;
 
+/// Budgets the cut takes (one rule for the command line, the page and the bench; NaN is in no
+/// range).
+pub const CULL_RANGE: std::ops::Range<f32> = 0.0..1.0;
+
 /// The cut as the command line and the page write it: a budget ε in [0, 1), or `off`.
 pub fn parse_cull(s: &str) -> Result<Option<f32>, String> {
     if s.trim() == "off" {
         return Ok(None);
     }
     match s.trim().parse::<f32>() {
-        Ok(e) if (0.0..1.0).contains(&e) => Ok(Some(e)),
+        Ok(e) if CULL_RANGE.contains(&e) => Ok(Some(e)),
         _ => Err(format!("invalid value {s:?} (a budget ε in [0, 1), e.g. 2e-4, or off)")),
     }
 }
