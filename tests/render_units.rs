@@ -65,8 +65,8 @@ fn the_image_does_not_depend_on_the_unit_of_length() {
             // bounds before it). Its signed rest (the true GGX minus its SG where that is
             // negative, a difference of near values, §2.2) follows it more at a few pixels:
             // relative RMSE 5.3e-4 to 8.1e-4 and 66 to 127 pixels by up to 10 levels over
-            // these scales (when written). Cut at 2e-4, where a flipped decision adds its share
-            // of ε: 8.0e-4 to 9.4e-4 and 215 to 436 pixels by up to 10 levels.
+            // these scales (when written). Cut at DEFAULT_CULL (1e-3), where a flipped decision
+            // adds its share of ε: 9.8e-4 to 1.18e-3 and 228 to 373 pixels by up to 10 levels.
             let most = if cull.is_none() { 1e-3 } else { 2e-3 };
             assert!(rel <= most, "cut {cull:?}, scale {s:e}: relative RMSE {rel}");
             assert!(worst <= 12, "cut {cull:?}, scale {s:e}: {worst} levels");

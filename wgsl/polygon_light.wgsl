@@ -25,13 +25,6 @@ fn polygon_light(l: vec3f, q: ptr<function, Polygon>, ff: f32, o_local: vec3f, a
     return c;
 }
 
-// Polygons up to REFINED_FULL_SOLID_ANGLE (sr) take the chain's refined receiver
-// (interreflection.wgsl), from REFINED_MAX_SOLID_ANGLE on the paper's, blended between: over
-// a large polygon (beside the receiver) what the refined form takes as constant is not, and
-// the paper's does better (src/render/mirror/chain.rs `REFINED_SOLID_ANGLES`).
-const REFINED_FULL_SOLID_ANGLE: f32 = 0.2;
-const REFINED_MAX_SOLID_ANGLE: f32 = 0.4;
-
 // The mean of a polygon's unit directions (q relative to the shading point, receiver frame),
 // normalised: where the chain takes what varies slowly over it (the coupled diffuse term's
 // factor, the receiver's BRDF beyond its SG; docs/method.md §2.2).

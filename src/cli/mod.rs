@@ -257,7 +257,7 @@ fn on_off(s: &str) -> Result<bool, String> {
 
 /// `--cull`'s default as clap writes it: [`sgltc::render::settings::DEFAULT_CULL`], which a
 /// test holds it to.
-const DEFAULT_CULL_TEXT: &str = "2e-4";
+const DEFAULT_CULL_TEXT: &str = "1e-3";
 
 /// `--cull`'s value: a budget, or `None` for off. An alias, so that clap takes what
 /// [`cull_budget`] parses as the value rather than making the flag optional.

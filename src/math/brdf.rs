@@ -199,6 +199,25 @@ pub fn spec_eval_cos(n: DVec3, l: DVec3, v: DVec3, f0: DVec3, alpha: f64) -> DVe
     schlick(f0, h.dot(v)) * spec
 }
 
+/// How far an isotropic receiver's GGX · cos, of roughness at most `alpha_max`, can be below
+/// its peak `F90 / (4 π α² n·o)` toward a direction whose angle from the view's mirror
+/// direction has cosine `cos_gap`, in both forms the chain takes it:
+/// - the true GGX: the half vector is at least half that angle from the normal (reflecting
+///   the view about `h` moves the reflected direction at most twice as fast as `h`), and
+///   `D(θ)/D(0) ≤ 1 / (sin²θ/α² + cos²θ)²`, which grows with α;
+/// - its warped SG, of sharpness `1/(2α² n·o) ≥ 1/(2α²)` about that direction.
+///
+/// The cut's BRDF bound (`cull_spec_falloff` in `wgsl/cull.wgsl`): a cluster far from every
+/// receiver's mirror direction can send a glossy tile only its diffuse part and this share
+/// of its GGX peak.
+pub fn spec_falloff_bound(cos_gap: f64, alpha_max: f64) -> f64 {
+    let a2 = alpha_max * alpha_max;
+    let s2 = 0.5 * (1.0 - cos_gap);
+    let ggx = 1.0 / (s2 / a2 + 1.0 - s2);
+    let sg = ((cos_gap - 1.0) / (2.0 * a2)).exp();
+    (ggx * ggx).max(sg)
+}
+
 /// `f(l, v) · (n·l)` for unit `n`, `l`, `v`: the coupled diffuse term plus GGX, zero below
 /// either horizon (`brdf_eval_cos`).
 pub fn eval_cos(n: DVec3, l: DVec3, v: DVec3, albedo: DVec3, f0: DVec3, alpha: f64) -> DVec3 {
@@ -223,6 +242,37 @@ mod tests {
         let [a, b] = ALBEDO_MEAN_BOUNDS;
         let line = format!("const CULL_ALBEDO_MEANS: vec2f = vec2f({a}, {b});");
         assert!(include_str!("../../wgsl/cull.wgsl").contains(&line), "wgsl/cull.wgsl should hold {line}");
+    }
+
+    proptest::proptest! {
+        /// The cut's falloff bounds both the GGX and its warped SG: for any view, direction
+        /// and roughness up to `alpha_max`, each is at most the peak (taken at the receiver's
+        /// own α, F90 = 1) times the falloff at the direction's angle from the mirror direction.
+        #[test]
+        fn the_falloff_bounds_the_ggx_and_its_warped_sg(
+            cos_o in 0.05f64..1.0, phi_o in 0.0f64..6.3,
+            cos_w in 0.0f64..1.0, phi_w in 0.0f64..6.3,
+            alpha in 0.02f64..1.0, wider in 0.0f64..1.0,
+        ) {
+            let dir = |c: f64, p: f64| DVec3::new((1.0 - c * c).sqrt() * p.cos(), (1.0 - c * c).sqrt() * p.sin(), c);
+            let (n, o, w) = (DVec3::Z, dir(cos_o, phi_o), dir(cos_w, phi_w));
+            let alpha_max = alpha + wider * (1.0 - alpha);
+            let peak = 1.0 / (4.0 * PI * alpha * alpha * cos_o);
+            let bound = peak * spec_falloff_bound(w.dot(reflect(o, n)), alpha_max) * (1.0 + 1e-9);
+            let ggx = spec_eval_cos(n, w, o, DVec3::ONE, alpha).x;
+            let sg = super::super::sg::Sg::ggx_ndf(n, alpha).warp_ndf(o).eval(w) / (4.0 * cos_o);
+            proptest::prop_assert!(ggx <= bound, "GGX {ggx} over the bound {bound}");
+            proptest::prop_assert!(sg <= bound, "warped SG {sg} over the bound {bound}");
+        }
+    }
+
+    #[test]
+    fn the_falloff_is_one_at_the_mirror_direction_and_falls_away_from_it() {
+        assert!((spec_falloff_bound(1.0, 0.1) - 1.0).abs() < 1e-12);
+        assert!(spec_falloff_bound(0.9, 0.1) < 0.05);
+        assert!((spec_falloff_bound(-1.0, 1.0) - 1.0).abs() < 1e-12, "α = 1: no falloff");
+        let line = "fn cull_spec_falloff(cos_gap: f32, alpha_max: f32) -> f32 {";
+        assert!(include_str!("../../wgsl/cull.wgsl").contains(line), "wgsl/cull.wgsl should hold {line}");
     }
 
     #[test]

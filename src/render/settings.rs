@@ -133,10 +133,12 @@ pub struct Settings {
     pub indirect_scale: IndirectScale,
 }
 
-/// The cut's budget ε unless one is chosen: on the default scene at 2e-4 the `indirect`
-/// image of `best` is 0.049 from the converged reference against 0.046 uncut, at a fraction of
-/// the uncut frame (README, *What the chain's accuracy costs*).
-pub const DEFAULT_CULL: f32 = 2e-4;
+/// The cut's budget ε unless one is chosen: with the cut's BRDF bound toward each cluster
+/// (docs/method.md §2.7), at 1e-3 the default scene's `best` `indirect` image is about as far
+/// from the uncut one as the cut before it was at 2e-4, with about as many evaluations, and
+/// half as far with every surface reflecting at 160×120 (README, *The cut follows the
+/// receiver's lobe*).
+pub const DEFAULT_CULL: f32 = 1e-3;
 
 /// Budgets the cut takes (one rule for the command line, the page and the bench; NaN is in no
 /// range).
@@ -149,7 +151,7 @@ pub fn parse_cull(s: &str) -> Result<Option<f32>, String> {
     }
     match s.trim().parse::<f32>() {
         Ok(e) if CULL_RANGE.contains(&e) => Ok(Some(e)),
-        _ => Err(format!("invalid value {s:?} (a budget ε in [0, 1), e.g. 2e-4, or off)")),
+        _ => Err(format!("invalid value {s:?} (a budget ε in [0, 1), e.g. 1e-3, or off)")),
     }
 }
 

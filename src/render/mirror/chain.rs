@@ -40,7 +40,7 @@ pub struct Receiver {
 
 /// Polygons up to the first solid angle (sr) take the refined receiver, from the second on the
 /// paper's form, blended linearly between (`REFINED_FULL_SOLID_ANGLE`, `REFINED_MAX_SOLID_ANGLE`
-/// in `wgsl/polygon_light.wgsl`, applied by `refined_weight` in `wgsl/refined.wgsl`): what the refined form takes as constant over a polygon is
+/// in `wgsl/consts.wgsl`, applied by `refined_weight` in `wgsl/refined.wgsl`): what the refined form takes as constant over a polygon is
 /// not, over one that fills much of the view beside the receiver, and the paper's does better.
 pub const REFINED_SOLID_ANGLES: [f64; 2] = [0.2, 0.4];
 
