@@ -179,7 +179,9 @@ fn the_bound_holds_and_is_nearly_reached_where_a_representative_misses() {
 /// (−2.3%): a triangle's diffuse part reaches each receiver through its exitance factor
 /// toward it, a cluster's is its triangles' mean over directions (docs/method.md §1.2). With
 /// the cut ranking clusters by the square of their inexactness (cheaper fine cuts, coarser
-/// coarse ones: wgsl/cull.wgsl) and two lobes a cluster, 3.0e-2 (−1.6%).
+/// coarse ones: wgsl/cull.wgsl) and two lobes a cluster, 3.0e-2 (−1.6%). With the bound's BRDF
+/// toward each cluster and the glossy floor's lobe widths in the key, 1.33e-2 (−0.4%); the
+/// diffuse field 4.4e-3 (−0.2%).
 #[test]
 fn a_coarse_cut_follows_bright_near_and_glossy_clusters() {
     let gpu = common::gpu();

@@ -10,7 +10,8 @@
 // The bound. For every entry — a triangle or a cluster — B bounds what it can add to any
 // pixel of the tile, in any channel: its power bound Σ area × peak radiance over its
 // triangles, over the squared distance from its box to the tile's box, times the tile's
-// largest receiver BRDF·cos. A cluster is listed as its representative triangle; both the
+// largest receiver BRDF·cos toward the box (cull_slab_brdf: a glossy receiver's GGX falls
+// off away from its mirror direction, src/math/brdf.rs `spec_falloff_bound`). A cluster is listed as its representative triangle; both the
 // representative and the triangles it stands for send between 0 and B, so the tile's image
 // is within Σ B over its listed clusters of the image without the hierarchy. That sum is the
 // tile's `TileCut.error_bound`. Entries with B = 0 (a triangle with the tile behind its
@@ -19,11 +20,13 @@
 //
 // The cut. B is far above what a representative is actually off by, which falls with the
 // angle the cluster subtends: the cut ranks clusters by their estimated error
-// B · max(r/d, g)² (r the box's half diagonal, d the distance between the boxes, g how far the
-// merged lobes may be off: cluster_lobe_divergence), starts at the root and opens the cluster
-// of largest estimate, replacing it by its children, until every cluster left is estimated
-// within ε of the tile's total (each entry's power over its squared distance from the
-// tile's centre) — lightcuts' criterion — or the list is full.
+// B_d · max(r/d, g)² + B_s · max(r/(d w), r/d, g)² (B_s the bound's GGX part, B_d the rest;
+// r the box's half diagonal, d the distance between the boxes, g how far the merged lobes
+// may be off: cluster_lobe_divergence; w the narrowest GGX lobe of the tile's slab, which
+// resolves what is wider), starts at the root and opens the cluster of largest estimate,
+// replacing it by its children, until every cluster left is estimated within ε of the tile's
+// total (each entry's power over its squared distance from the tile's centre, times the same
+// BRDF) — lightcuts' criterion — or the list is full.
 //
 // Squared, the estimate follows a representative's error better where it is small (a
 // far cluster's error falls faster than its angle): on the default scene the cut at ε = 2e-4
