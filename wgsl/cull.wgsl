@@ -58,14 +58,13 @@ struct TileBox {
     // Largest f(ω, o) cos θ_ω over the tile's receivers, for any ω.
     brdf: f32,
     empty: bool,
-    // Per slab (empty where lo > hi): its box; its largest BRDF·cos for any ω; its largest
-    // diffuse and GGX parts of it (`spec` the GGX's peak); and the cone of its receivers'
+    // Per slab (empty where lo > hi): its box; its receivers' largest diffuse and GGX parts of
+    // BRDF·cos (`spec` the GGX's peak over ω); and the cone of its receivers'
     // mirror directions, about which their GGX falls off (cull_slab_brdf): its axis, its
     // half-angle β as cos β (-1 where a receiver's GGX does not fall off so, or β > π/2: too
     // wide to gain), and the largest roughness of the slab, which sets how fast.
     slab_lo: array<vec3f, TILE_SLABS>,
     slab_hi: array<vec3f, TILE_SLABS>,
-    slab_brdf: array<f32, TILE_SLABS>,
     slab_diffuse: array<f32, TILE_SLABS>,
     slab_spec: array<f32, TILE_SLABS>,
     slab_mirror: array<vec4f, TILE_SLABS>,
@@ -95,12 +94,19 @@ struct PixelBrdf {
     width: f32,
 }
 
-fn cull_pixel_brdf(p: vec2i, x: vec3f) -> PixelBrdf {
-    let albedo_roughness = textureLoad(gbuffer_albedo, p, 0);
-    let f0 = textureLoad(gbuffer_f0, p, 0);
+// The mirror direction of the view about the normal at pixel p (receiver at x), and n·o in w.
+fn cull_pixel_mirror(p: vec2i, x: vec3f) -> vec4f {
     let n = normalize(textureLoad(gbuffer_normal, p, 0).xyz);
     let o = normalize(frame.eye - x);
     let cos_o = dot(n, o);
+    return vec4f(2.0 * cos_o * n - o, cos_o);
+}
+
+fn cull_pixel_brdf(p: vec2i, x: vec3f) -> PixelBrdf {
+    let albedo_roughness = textureLoad(gbuffer_albedo, p, 0);
+    let f0 = textureLoad(gbuffer_f0, p, 0);
+    let mirror = cull_pixel_mirror(p, x);
+    let cos_o = mirror.w;
     let n_o = max(cos_o, 0.05);
     // Across the tangent and along it (f0.w, surface.wgsl).
     let a = min(albedo_roughness.w, f0.w);
@@ -114,7 +120,7 @@ fn cull_pixel_brdf(p: vec2i, x: vec3f) -> PixelBrdf {
     let albedo = albedo_roughness.rgb / max(vec3f(1.0) - mean, vec3f(1e-3));
     let kd = max(max(albedo.r, albedo.g), albedo.b);
     let directed = albedo_roughness.w == f0.w && cos_o > 0.05;
-    return PixelBrdf(1.17 * kd / PI, spec, max(albedo_roughness.w, f0.w), 2.0 * cos_o * n - o, directed, a);
+    return PixelBrdf(1.17 * kd / PI, spec, max(albedo_roughness.w, f0.w), mirror.xyz, directed, a);
 }
 
 // How far the GGX·cos of an isotropic receiver of roughness at most alpha_max can be below
@@ -189,7 +195,6 @@ fn cull_tile_box(tile: vec2u) -> TileBox {
     for (var k = 0u; k < TILE_SLABS; k++) {
         b.slab_lo[k] = vec3f(3.0e38);
         b.slab_hi[k] = vec3f(-3.0e38);
-        b.slab_brdf[k] = 0.0;
         b.slab_diffuse[k] = 0.0;
         b.slab_spec[k] = 0.0;
         b.slab_mirror[k] = vec4f(0.0);
@@ -228,11 +233,10 @@ fn cull_tile_box(tile: vec2u) -> TileBox {
                 }
                 let t = log(max(distance(g.xyz, frame.eye), near) / max(near, 1e-30)) / span;
                 let k = min(u32(f32(TILE_SLABS) * t), TILE_SLABS - 1u);
-                let f = cull_pixel_brdf(p, g.xyz);
                 if (sweep == 0u) {
+                    let f = cull_pixel_brdf(p, g.xyz);
                     b.slab_lo[k] = min(b.slab_lo[k], g.xyz);
                     b.slab_hi[k] = max(b.slab_hi[k], g.xyz);
-                    b.slab_brdf[k] = max(b.slab_brdf[k], f.diffuse + f.spec);
                     b.slab_diffuse[k] = max(b.slab_diffuse[k], f.diffuse);
                     b.slab_spec[k] = max(b.slab_spec[k], f.spec);
                     b.slab_alpha[k] = max(b.slab_alpha[k], f.alpha_max);
@@ -241,7 +245,8 @@ fn cull_tile_box(tile: vec2u) -> TileBox {
                     b.brdf = max(b.brdf, f.diffuse + f.spec);
                 } else {
                     // The cosine of the widest angle from the axis, kept (negated, below) in w.
-                    b.slab_mirror[k].w = max(b.slab_mirror[k].w, -dot(f.mirror, b.slab_mirror[k].xyz));
+                    let mirror = cull_pixel_mirror(p, g.xyz).xyz;
+                    b.slab_mirror[k].w = max(b.slab_mirror[k].w, -dot(mirror, b.slab_mirror[k].xyz));
                 }
             }
         }
@@ -460,6 +465,9 @@ fn cut_add(cut: ptr<function, Cut>, e: u32, b: TileBox) {
     }
 }
 
+// Eight tiles a workgroup, not 64: lavapipe runs each workgroup on one thread, and a small
+// frame has few tiles (48 at 64×48), which 64 a workgroup put on one core. Set while the
+// cut's BRDF bound was new; not measured apart from it. On a GPU the pass is short either way.
 @compute @workgroup_size(8)
 fn main(@builtin(global_invocation_id) id: vec3u) {
     let tiles_x = frame.tiles_across;
