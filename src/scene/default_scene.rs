@@ -1,7 +1,12 @@
 //! The built-in scene, written by code: a room whose glossy red wall and glossy floor throw
-//! coloured glossy reflections onto a diffuse box and a glossy sphere; and its brushed
-//! variant, the same room with a floor of brushed metal (anisotropic GGX, rougher across the
-//! room than along it), whose stretched highlights carry the red and blue walls' light.
+//! coloured glossy reflections onto a diffuse box and a glossy sphere. Every surface reflects
+//! (none of its materials is named `reflector*`, and its scene file lists none: the rule of
+//! [`crate::scene::file`]), so the box, the sphere and the white walls light the room too.
+//! Two variants: the brushed one, the same room with a floor of brushed metal (anisotropic
+//! GGX, rougher across the room than along it), whose stretched highlights carry the red and
+//! blue walls' light; and `three_reflectors.json`, where only the floor and the red and blue
+//! walls reflect, as the default scene did until every surface could (the README's earlier
+//! figures are of it).
 //!
 //! `sgltc make-default-scene DIR` writes these files; the copies in `assets/default_scene/`
 //! are its output (a test regenerates them) and are embedded for the browser and the CLI.
@@ -36,17 +41,22 @@ pub fn load() -> Result<Scene, SceneError> {
 /// File names of the brushed variant's OBJ, MTL and scene file (not embedded: `--scene
 /// assets/default_scene/brushed.json`).
 pub const BRUSHED_NAMES: [&str; 3] = ["brushed.obj", "brushed.mtl", "brushed.json"];
+/// File name of the variant in which only the floor and the red and blue walls reflect (not
+/// embedded: `--scene assets/default_scene/three_reflectors.json`).
+pub const THREE_REFLECTORS_NAME: &str = "three_reflectors.json";
+/// The objects that reflect in it.
+pub const THREE_REFLECTORS: [&str; 3] = ["floor", "red_wall", "blue_wall"];
 /// The floor's anisotropy in the brushed variant: strength 0.5, so `α_t = 0.1 + 0.9 · 0.25 =
 /// 0.325` across the room (x) against `α = 0.1` along it.
 const BRUSHED_FLOOR: &str = "aniso 0.5\naniso_dir 1 0 0\n";
 
-/// `(file name, contents)` of the six files: the default scene's three, then the brushed
-/// variant's.
+/// `(file name, contents)` of the seven files: the default scene's three, the brushed
+/// variant's three, and the three-reflector variant's scene file.
 pub fn generate() -> Vec<(&'static str, String)> {
     let brushed_obj = obj_text()
         .replacen("mtllib room.mtl", "mtllib brushed.mtl", 1)
-        .replace("usemtl reflector_floor\n", "usemtl reflector_brushed_floor\n");
-    let brushed_mtl = mtl_text().replacen("newmtl reflector_floor\n", "newmtl reflector_brushed_floor\n", 1);
+        .replace("usemtl polished_floor\n", "usemtl brushed_floor\n");
+    let brushed_mtl = mtl_text().replacen("newmtl polished_floor\n", "newmtl brushed_floor\n", 1);
     let brushed_mtl = brushed_mtl.replacen("Pr 0.1\n", &format!("Pr 0.1\n{BRUSHED_FLOOR}"), 1);
     let brushed_scene = scene_text().replacen(&format!("\"{OBJ_NAME}\""), &format!("\"{}\"", BRUSHED_NAMES[0]), 1);
     vec![
@@ -56,16 +66,17 @@ pub fn generate() -> Vec<(&'static str, String)> {
         (BRUSHED_NAMES[0], brushed_obj),
         (BRUSHED_NAMES[1], brushed_mtl),
         (BRUSHED_NAMES[2], brushed_scene),
+        (THREE_REFLECTORS_NAME, three_reflectors_text()),
     ]
 }
 
 fn mtl_text() -> String {
     let mats = [
         // name, Kd, Ks, Pr
-        ("reflector_red_wall", [0.50, 0.05, 0.04], [0.45, 0.08, 0.05], 0.25),
-        ("reflector_floor", [0.08, 0.08, 0.07], [0.70, 0.70, 0.70], 0.10),
+        ("red_paint", [0.50, 0.05, 0.04], [0.45, 0.08, 0.05], 0.25),
+        ("polished_floor", [0.08, 0.08, 0.07], [0.70, 0.70, 0.70], 0.10),
         ("white_paint", [0.75, 0.75, 0.72], [0.0, 0.0, 0.0], 1.0),
-        ("reflector_blue_wall", [0.14, 0.22, 0.55], [0.10, 0.12, 0.25], 0.35),
+        ("blue_paint", [0.14, 0.22, 0.55], [0.10, 0.12, 0.25], 0.35),
         ("white_box", [0.80, 0.80, 0.80], [0.0, 0.0, 0.0], 1.0),
         ("glossy_sphere", [0.25, 0.25, 0.28], [0.55, 0.55, 0.55], 0.12),
     ];
@@ -78,13 +89,26 @@ fn mtl_text() -> String {
 }
 
 fn scene_text() -> String {
-    let doc = serde_json::json!({
+    pretty(scene_doc())
+}
+
+fn three_reflectors_text() -> String {
+    let mut doc = scene_doc();
+    doc["reflectors"] = serde_json::json!(THREE_REFLECTORS);
+    pretty(doc)
+}
+
+fn pretty(doc: serde_json::Value) -> String {
+    serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+}
+
+fn scene_doc() -> serde_json::Value {
+    serde_json::json!({
         "obj": OBJ_NAME,
         "camera": {"eye": [0.0, 1.6, 5.6], "target": [0.0, 0.95, 0.0], "up": [0.0, 1.0, 0.0], "fov_y": 45.0},
         "lights": [{"position": [0.0, 2.5, 0.6], "color": [1.0, 0.95, 0.88], "intensity": 14.0}],
         "reflector_edge": 0.8,
-    });
-    serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+    })
 }
 
 struct ObjWriter {
@@ -128,15 +152,15 @@ fn obj_text() -> String {
     };
     let (x0, x1, y0, y1, z0, z1) = (-2.0, 2.0, 0.0, 3.0, -2.0, 3.0);
     let v = Vec3::new;
-    w.object("floor", "reflector_floor");
+    w.object("floor", "polished_floor");
     w.quad(v(x0, y0, z1), v(x1, y0, z1), v(x1, y0, z0), v(x0, y0, z0));
-    w.object("red_wall", "reflector_red_wall");
+    w.object("red_wall", "red_paint");
     w.quad(v(x0, y0, z0), v(x0, y1, z0), v(x0, y1, z1), v(x0, y0, z1));
     w.object("back_wall", "white_paint");
     w.quad(v(x0, y0, z0), v(x1, y0, z0), v(x1, y1, z0), v(x0, y1, z0));
     w.object("ceiling", "white_paint");
     w.quad(v(x0, y1, z0), v(x1, y1, z0), v(x1, y1, z1), v(x0, y1, z1));
-    w.object("blue_wall", "reflector_blue_wall");
+    w.object("blue_wall", "blue_paint");
     w.quad(v(x1, y0, z1), v(x1, y1, z1), v(x1, y1, z0), v(x1, y0, z0));
     // A box turned 25° about the vertical, near the red wall.
     w.object("box", "white_box");
@@ -194,7 +218,10 @@ mod tests {
             assert_eq!(text, &committed, "assets/default_scene/{name} is stale");
         }
         let scene = load().unwrap();
-        assert_eq!(scene.meshes.iter().filter(|m| m.reflector).count(), 3, "floor, red and blue walls reflect");
+        assert!(scene.meshes.iter().all(|m| m.reflector), "every surface reflects");
+        let three = crate::scene::file::load(&dir.join(THREE_REFLECTORS_NAME)).unwrap();
+        let reflecting: Vec<&str> = three.meshes.iter().filter(|m| m.reflector).map(|m| m.name.as_str()).collect();
+        assert_eq!(reflecting, THREE_REFLECTORS, "the three-reflector variant");
         let brushed = crate::scene::file::load(&dir.join(BRUSHED_NAMES[2])).unwrap();
         let floor = &brushed.materials[brushed.meshes[0].material];
         assert_eq!(floor.anisotropy.map(|a| (a.strength, a.direction)), Some((0.5, Vec3::X)), "{floor:?}");
