@@ -1,10 +1,11 @@
 //! The chain against the integral it stands for, at single receiver points of the default
-//! scene, with no GPU and no noise: the f64 mirror of the receiver pass
-//! (`render::mirror::chain`) against a quadrature of the true one-bounce integrand — every
-//! reflector triangle cut into k² pieces, each point lit by the point light through the true
-//! BRDF (ray-cast shadows), seen by the receiver through its true BRDF. What it shows is the
-//! refined chain's error (docs/method.md §2.2): the receiver's lobes, and the reflector's SG
-//! lobes with their rest, each constant per triangle.
+//! room with its three reflectors (`default_scene::load_three_reflectors`), with no GPU and
+//! no noise: the f64 mirror of the receiver pass (`render::mirror::chain`) against a
+//! quadrature of the true one-bounce integrand — every reflector triangle cut into k² pieces,
+//! each point lit by the point light through the true BRDF (ray-cast shadows), seen by the
+//! receiver through its true BRDF. What it shows is the refined chain's error
+//! (docs/method.md §2.2): the receiver's lobes, and the reflector's SG lobes with their rest,
+//! each constant per triangle.
 //!
 //! Run with `-- --nocapture` for the table (README, *The refined receiver*).
 
@@ -76,7 +77,7 @@ fn quadrature(scene: &Scene, r: &Receiver, k: usize) -> DVec3 {
 
 #[test]
 fn the_refined_receiver_carries_the_light_the_papers_loses() {
-    let scene = sgltc::scene::default_scene::load().unwrap();
+    let scene = sgltc::scene::default_scene::load_three_reflectors().unwrap();
     let set = reflectors(&scene);
     let radiance = all(&scene);
     let shadow_at = ray_cast_shadow(&scene);
@@ -130,7 +131,7 @@ fn a_box_on_the_floor_gets_its_light_with_and_without_contact_refinement() {
     // shadow, and 0.89 once contact refinement halved them near other surfaces. Taking each
     // lobe's shadow over its footprint (`lobe_shadow` (`wgsl/lobe_shadow.wgsl`)) gives 0.90 without the refinement
     // and 0.89 with it; the chain's split pieces (`refined_split`), 0.978 and 0.934.
-    let mut scene = sgltc::scene::default_scene::load().unwrap();
+    let mut scene = sgltc::scene::default_scene::load_three_reflectors().unwrap();
     assert_eq!(scene.contact_levels, 1, "the default scene refines once");
     let (table, asg) = (SgTable::embedded().unwrap(), AsgTable::embedded().unwrap());
     let m = {
@@ -219,8 +220,8 @@ fn the_reflectors_rest_sends_the_walls_ggx_tails() {
     // The walls' glossy part alone (their albedo 0): one SG per light under-sent across the
     // floor (0.84 of the quadrature at (-0.9, 0, 1.2), docs/method.md §2.2), which the rest of
     // the true GGX beyond it, uniform over each polygon, makes up.
-    let mut scene = sgltc::scene::default_scene::load().unwrap();
-    for m in scene.materials.iter_mut().filter(|m| m.name.ends_with("_wall") && m.name.starts_with("reflector")) {
+    let mut scene = sgltc::scene::default_scene::load_three_reflectors().unwrap();
+    for m in scene.materials.iter_mut().filter(|m| m.name == "red_paint" || m.name == "blue_paint") {
         m.albedo = glam::Vec3::ZERO;
     }
     let probe = FloorProbe::new(scene);
@@ -239,7 +240,7 @@ fn split_pieces_light_the_floor_at_the_walls_foot() {
     // lie across the floor's sharp GGX core (α = 0.1): taken whole they carried 0.66–1.62 of the
     // quadrature's light (the rest's negative part left out over polygons larger than the core,
     // the paper's form over large ones); split (`refined_split`), 0.98–1.22. At 1 cm, 0.85–1.26.
-    let probe = FloorProbe::new(sgltc::scene::default_scene::load().unwrap());
+    let probe = FloorProbe::new(sgltc::scene::default_scene::load_three_reflectors().unwrap());
     let mut worst: f64 = 0.0;
     for (d, z) in [(0.03, 0.6), (0.03, 1.7), (0.03, 2.6), (0.1, 0.6), (0.1, 1.7), (0.1, 2.6)] {
         let ratio = probe.ratio(DVec3::new(-2.0 + d, 0.0, z), 6);

@@ -32,9 +32,21 @@ pub const EMBEDDED_SCENE: &str = include_str!("../../assets/default_scene/scene.
 
 /// The embedded default scene, loaded.
 pub fn load() -> Result<Scene, SceneError> {
-    let (meshes, materials) = obj::load_text("default scene", EMBEDDED_OBJ, &|_| Ok(EMBEDDED_MTL.to_string()), &[])?;
-    let desc: file::SceneFile = serde_json::from_str(EMBEDDED_SCENE)
+    load_with(&[])
+}
+
+/// The embedded default scene with only [`THREE_REFLECTORS`] reflecting: what
+/// `assets/default_scene/three_reflectors.json` loads, without the file.
+pub fn load_three_reflectors() -> Result<Scene, SceneError> {
+    load_with(&THREE_REFLECTORS.map(String::from))
+}
+
+fn load_with(reflectors: &[String]) -> Result<Scene, SceneError> {
+    let (meshes, materials) =
+        obj::load_text("default scene", EMBEDDED_OBJ, &|_| Ok(EMBEDDED_MTL.to_string()), reflectors)?;
+    let mut desc: file::SceneFile = serde_json::from_str(EMBEDDED_SCENE)
         .map_err(|e| SceneError::SceneFile { path: "default scene".into(), cause: e.to_string() })?;
+    desc.reflectors = reflectors.to_vec();
     file::assemble("default scene", desc, crate::scene::Model::new(meshes, materials))
 }
 
@@ -222,6 +234,7 @@ mod tests {
         let three = crate::scene::file::load(&dir.join(THREE_REFLECTORS_NAME)).unwrap();
         let reflecting: Vec<&str> = three.meshes.iter().filter(|m| m.reflector).map(|m| m.name.as_str()).collect();
         assert_eq!(reflecting, THREE_REFLECTORS, "the three-reflector variant");
+        assert_eq!(load_three_reflectors().unwrap(), three, "the file and the embedded copy agree");
         let brushed = crate::scene::file::load(&dir.join(BRUSHED_NAMES[2])).unwrap();
         let floor = &brushed.materials[brushed.meshes[0].material];
         assert_eq!(floor.anisotropy.map(|a| (a.strength, a.direction)), Some((0.5, Vec3::X)), "{floor:?}");
