@@ -79,7 +79,7 @@ fn host_structs_match_wgsl_layouts() {
     check(&scene, "ReflectorRadiance", rust_layout!(GpuRadiance { diffuse, lobes }));
     check(&scene, "IndexRange", rust_layout!(sgltc::render::passes::ranges::IndexRange { first, last }));
     check(&scene, "TileCut", rust_layout!(sgltc::render::TileCut { count, error_bound, bound_total, opened }));
-    check(&scene, "Cluster", rust_layout!(sgltc::render::gpu_scene::GpuCluster { lo, hi, children }));
+    check(&scene, "Cluster", rust_layout!(sgltc::render::gpu_scene::GpuCluster { lo, hi, children, facing }));
     check(&scene, "ClusterShape", rust_layout!(sgltc::render::gpu_scene::GpuClusterShape { lo, hi, corners }));
     check(&scene, "Sym3", rust_layout!(sgltc::render::hierarchy::GpuSym3 { diagonal, off }));
     check(

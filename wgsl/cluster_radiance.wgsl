@@ -69,5 +69,5 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     // The box: the triangles', and the representative where it now sits.
     let lo = min(shape.lo.xyz, min(rep.v0.xyz, min(rep.v1.xyz, rep.v2.xyz)));
     let hi = max(shape.hi.xyz, max(rep.v0.xyz, max(rep.v1.xyz, rep.v2.xyz)));
-    clusters[k] = Cluster(vec4f(lo, c.lo.w), vec4f(hi, c.hi.w), c.children);
+    clusters[k] = Cluster(vec4f(lo, c.lo.w), vec4f(hi, c.hi.w), c.children, c.facing);
 }

@@ -321,40 +321,53 @@ fn cull_reach(b: TileBox, c: vec3f, e: vec3f, r: f32, power: f32, behind: u32) -
 }
 
 // Reach of entry e. A triangle's box is the sphere about its centroid through its farthest
-// vertex (taken as a cube of that radius), slabs wholly behind its plane get nothing,
-// exactly, and its bound is at most 2π × its peak × the tile's BRDF (Ω ≤ 2π). A cluster's is
-// its power bound over the squared distance between the boxes. (One call of cull_reach for
-// both: lavapipe's compiler inlines every call, and the cut took minutes to compile with
-// one per kind and call site.)
+// vertex (taken as a cube of that radius), and its bound is at most 2π × its peak × the
+// tile's BRDF (Ω ≤ 2π). A cluster's is its power bound over the squared distance between the
+// boxes. Slabs wholly behind the entry get nothing, exactly: behind a triangle's plane, or
+// behind every triangle of a cluster (its cone of normals, Cluster.facing: a floor's cluster
+// lights nothing on the floor, nor can it touch the floor's tiles). (One call of cull_reach
+// and one test of the slabs for both: lavapipe's compiler inlines every call, and the cut
+// took minutes to compile with one per kind and call site.)
 fn cull_entry_reach(e: u32, b: TileBox) -> Reach {
     let n = frame.reflector_count;
     var c: vec3f;
     var ext: vec3f;
     var r: f32;
     var power: f32;
-    var behind = 0u;
     var peak = 3.0e38;
+    // The plane every front lies above (normal, offset) and how far the normals may stray
+    // from it: a point p is behind them all where normal·p − offset + slack |p − v| ≤ 0 for
+    // every vertex v (src/render/hierarchy.rs `normal_cone`).
+    var normal: vec3f;
+    var offset: f32;
+    var slack = 0.0;
     if (e >= n) {
         let cl = clusters[e - n];
         c = 0.5 * (cl.lo.xyz + cl.hi.xyz);
         ext = 0.5 * (cl.hi.xyz - cl.lo.xyz);
         r = length(ext);
         power = radiance[e].diffuse.w;
+        normal = cl.facing.xyz;
+        offset = cl.hi.w;
+        slack = cl.facing.w;
     } else {
         let tri = reflectors[e];
-        let nt = tri.normal_area.xyz;
-        for (var k = 0u; k < TILE_SLABS; k++) {
-            let centre = 0.5 * (b.slab_lo[k] + b.slab_hi[k]);
-            let half = 0.5 * (b.slab_hi[k] - b.slab_lo[k]);
-            if (dot(nt, centre - tri.v0.xyz) + dot(abs(nt), half) <= 1e-4) {
-                behind |= 1u << k;
-            }
-        }
         c = (tri.v0.xyz + tri.v1.xyz + tri.v2.xyz) / 3.0;
         ext = vec3f(sqrt(max(max(dot(tri.v0.xyz - c, tri.v0.xyz - c), dot(tri.v1.xyz - c, tri.v1.xyz - c)), dot(tri.v2.xyz - c, tri.v2.xyz - c))));
         r = length(tri.v0.xyz - c);
         peak = radiance_peak(radiance[e]);
         power = peak * tri.normal_area.w;
+        normal = tri.normal_area.xyz;
+        offset = dot(normal, tri.v0.xyz);
+    }
+    var behind = 0u;
+    for (var k = 0u; k < TILE_SLABS; k++) {
+        let centre = 0.5 * (b.slab_lo[k] + b.slab_hi[k]);
+        let half = 0.5 * (b.slab_hi[k] - b.slab_lo[k]);
+        let stray = slack * (length(centre - c) + length(half) + r);
+        if (dot(normal, centre) + dot(abs(normal), half) - offset + stray <= 1e-4) {
+            behind |= 1u << k;
+        }
     }
     var reach = cull_reach(b, c, ext, r, power, behind);
     if (reach.bound < CULL_KEEP) {

@@ -85,9 +85,10 @@ struct ReflectorRadiance {
 // cluster e - reflector_count, whose representative and radiance record sit at index e of
 // `reflectors` and `radiance`.
 struct Cluster {
-    lo: vec4f,
-    hi: vec4f,
+    lo: vec4f, // w: its triangles' area
+    hi: vec4f, // w: the lowest a·v over their vertices (a = facing.xyz)
     children: vec4u, // (first entry, second entry, depth, 0)
+    facing: vec4f, // the cone of their normals: unit axis a, and max |n_t − a| in w
 }
 
 // What the host knows of a cluster's representative (src/render/hierarchy.rs

@@ -38,10 +38,15 @@ use std::collections::VecDeque;
 pub struct GpuCluster {
     /// Lower corner of its box; `w` is the total area of its triangles.
     pub lo: [f32; 4],
-    /// Upper corner of its box (`w` unused).
+    /// Upper corner of its box; `w` is the lowest `a·v` over its triangles' vertices `v`,
+    /// `a` the axis of `facing`: with it, the plane that every triangle's front lies above.
     pub hi: [f32; 4],
     /// Its two children as entries, its depth (the root is 0), and 0.
     pub children: [u32; 4],
+    /// The cone of its triangles' normals: a unit axis `a`, and in `w` the largest
+    /// `|n_t − a|`, so that the cut can drop what lies wholly behind them (`wgsl/cull.wgsl`
+    /// `cull_entry_reach`): a floor's cluster lights nothing on the floor.
+    pub facing: [f32; 4],
 }
 
 /// `ClusterShape` of `wgsl/scene_types.wgsl`: what the GPU places a cluster's
@@ -227,12 +232,15 @@ impl Hierarchy {
                 v2: [rep[2].x, rep[2].y, rep[2].z, vector as f32],
                 normal_area: [n.x, n.y, n.z, normal.dot(covariance * normal).max(0.0) as f32],
             });
-            let (mut box_lo, box_hi) = outward_box(lo, hi);
+            let (mut box_lo, mut box_hi) = outward_box(lo, hi);
             box_lo[3] = area as f32;
+            let (facing, lowest) = normal_cone(members.iter().map(|&t| &triangles[t as usize]), normal);
+            box_hi[3] = lowest;
             clusters.push(GpuCluster {
                 lo: box_lo,
                 hi: box_hi,
                 children: [children[k][0], children[k][1], depth[k], 0],
+                facing,
             });
         }
         Hierarchy { clusters, shapes, representatives, levels }
@@ -247,6 +255,27 @@ impl Hierarchy {
             triangles
         }
     }
+}
+
+/// The cone of the normals of `members` about `axis` (unit): the axis in f32 and the largest
+/// distance `|n_t − a|` of a triangle's normal from it, rounded up; and the lowest `a·v` over
+/// their vertices, rounded down. A point `p` then has every member's front behind it where
+/// `a·p − lowest + δ |p − v|` is at most 0 for every vertex `v`, since
+/// `n_t·(p − v) = a·(p − v) + (n_t − a)·(p − v)`.
+fn normal_cone<'a>(members: impl Iterator<Item = &'a GpuReflector>, axis: DVec3) -> ([f32; 4], f32) {
+    let a = axis.as_vec3();
+    let a64 = a.as_dvec3();
+    let (mut spread, mut lowest) = (0.0f64, f64::INFINITY);
+    for tri in members {
+        let n = DVec3::new(tri.normal_area[0] as f64, tri.normal_area[1] as f64, tri.normal_area[2] as f64);
+        spread = spread.max((n - a64).length());
+        for v in [tri.v0, tri.v1, tri.v2] {
+            lowest = lowest.min(a64.dot(DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)));
+        }
+    }
+    // The axis in f32 is not quite unit: |a| ≠ 1 moves a·p by up to |a − â| |p|, which the
+    // shader's margin (1e-4) covers for scenes within a few hundred units.
+    ([a.x, a.y, a.z, next_up(spread as f32, spread)], next_down(lowest as f32, lowest))
 }
 
 /// The f64 box `lo..hi` in f32, rounded outward so that it holds what the f64 one held (`w` 0).
@@ -403,6 +432,92 @@ mod tests {
                 .cross(Vec3::from_slice(&r.v2[..3]) - Vec3::from_slice(&r.v0[..3]));
             assert!(cross.dot(Vec3::Y) > 0.0, "counter-clockwise about its normal");
         }
+    }
+
+    /// A floor and a wall meeting at a corner, and a fan bent about it.
+    fn corner_scene() -> Vec<GpuReflector> {
+        let mut tris = grid(6);
+        let turn = glam::Mat3::from_rotation_z(std::f32::consts::FRAC_PI_2);
+        tris.extend(grid(6).iter().map(|t| {
+            let v = |p: [f32; 4]| turn * Vec3::from_slice(&p[..3]);
+            triangle(v(t.v0), v(t.v1), v(t.v2))
+        }));
+        for i in 0..12 {
+            let a = i as f32 * 0.2;
+            let o = Vec3::new(0.3, 0.2, 0.3);
+            tris.push(triangle(
+                o,
+                o + Vec3::new(a.cos(), 0.5, a.sin()) * 0.2,
+                o + Vec3::new((a + 0.2).cos(), 0.5, (a + 0.2).sin()) * 0.2,
+            ));
+        }
+        tris
+    }
+
+    #[test]
+    fn every_triangle_faces_within_its_clusters_cone_and_above_its_plane() {
+        for (tris, coplanar) in [(grid(8), true), (corner_scene(), false)] {
+            let n = tris.len() as u32;
+            let h = Hierarchy::build(&tris);
+            for (k, c) in h.clusters.iter().enumerate() {
+                let mut members = Vec::new();
+                leaves(&h, n, n + k as u32, &mut members);
+                let a = Vec3::from_slice(&c.facing[..3]);
+                for &t in &members {
+                    let tri = tris[t as usize];
+                    let nt = Vec3::from_slice(&tri.normal_area[..3]);
+                    assert!(
+                        (nt - a).length() <= c.facing[3],
+                        "cluster {k}: {nt} strays from {a} by more than {}",
+                        c.facing[3]
+                    );
+                    for v in [tri.v0, tri.v1, tri.v2] {
+                        let height = a.as_dvec3().dot(Vec3::from_slice(&v[..3]).as_dvec3());
+                        assert!(height >= c.hi[3] as f64, "cluster {k}: a vertex below its plane");
+                    }
+                }
+                if coplanar {
+                    assert!(
+                        c.facing[3] < 1e-6 && c.hi[3].abs() < 1e-6,
+                        "the floor's plane: {:?} {}",
+                        c.facing,
+                        c.hi[3]
+                    );
+                }
+            }
+        }
+    }
+
+    /// What the cut drops with the cone (`wgsl/cull.wgsl` `cull_entry_reach`) is dropped by
+    /// every triangle's own test: a point behind the cone's plane, by the slack, is behind
+    /// every member.
+    #[test]
+    fn a_point_behind_the_cone_is_behind_every_member() {
+        let tris = corner_scene();
+        let n = tris.len() as u32;
+        let h = Hierarchy::build(&tris);
+        let mut dropped = 0;
+        for (k, c) in h.clusters.iter().enumerate() {
+            let mut members = Vec::new();
+            leaves(&h, n, n + k as u32, &mut members);
+            let a = Vec3::from_slice(&c.facing[..3]);
+            let centre = 0.5 * (Vec3::from_slice(&c.lo[..3]) + Vec3::from_slice(&c.hi[..3]));
+            let radius = 0.5 * (Vec3::from_slice(&c.hi[..3]) - Vec3::from_slice(&c.lo[..3])).length();
+            for i in 0..400 {
+                let f = |m: u32| ((i * m) % 97) as f32 / 48.0 - 1.0;
+                let p = Vec3::new(f(13), f(29) * 0.3, f(41));
+                if a.dot(p) - c.hi[3] + c.facing[3] * ((p - centre).length() + radius) > 0.0 {
+                    continue;
+                }
+                dropped += 1;
+                for &t in &members {
+                    let tri = tris[t as usize];
+                    let side = Vec3::from_slice(&tri.normal_area[..3]).dot(p - Vec3::from_slice(&tri.v0[..3]));
+                    assert!(side <= 1e-6, "cluster {k}: {p} is in front of triangle {t} ({side})");
+                }
+            }
+        }
+        assert!(dropped > 1000, "the test drops something: {dropped}");
     }
 
     #[test]
