@@ -70,11 +70,11 @@ fn the_image_does_not_depend_on_the_unit_of_length() {
             // Those were of the room with three reflectors; with every surface reflecting (the
             // default scene since stop 40) the glossy sphere's rest joins in: uncut 8.8e-4 to
             // 1.24e-3 and 144 to 263 pixels (8.6%) by up to 10 levels. Cut, every scale is
-            // 5.6e-3 to 5.9e-3 from scale 1 (700 to 960 pixels by up to 25 levels) and, by
-            // those figures, about the same image as the others: at scale 1 the room's exact
-            // coordinates put a decision of the cut on its threshold, and the rounding of
-            // every scaled copy moves it off (not tracked down); with a cut that also tested
-            // clusters for facing away it went the other way (8e-7, nothing moved).
+            // 5.4e-3 to 5.7e-3 from scale 1 (690 to 960 pixels by up to 25 levels; without the
+            // cut's cone of normals 5.6e-3 to 5.9e-3) and, by those figures, about the same
+            // image as the others: at scale 1 the room's exact coordinates seem to put a
+            // decision of the cut on its threshold, which the rounding of every scaled copy
+            // moves off (not tracked down).
             let most = if cull.is_none() { 2e-3 } else { 8e-3 };
             assert!(rel <= most, "cut {cull:?}, scale {s:e}: relative RMSE {rel}");
             let levels = if cull.is_none() { 12 } else { 32 };
