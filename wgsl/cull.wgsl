@@ -11,11 +11,12 @@
 // pixel of the tile, in any channel: its power bound Σ area × peak radiance over its
 // triangles, over the squared distance from its box to the tile's box, times the tile's
 // largest receiver BRDF·cos toward the box (cull_slab_brdf: a glossy receiver's GGX falls
-// off away from its mirror direction, src/math/brdf.rs `spec_falloff_bound`). A cluster is listed as its representative triangle; both the
-// representative and the triangles it stands for send between 0 and B, so the tile's image
-// is within Σ B over its listed clusters of the image without the hierarchy. That sum is the
-// tile's `TileCut.error_bound`. Entries with B = 0 (a triangle with the tile behind its
-// plane, an unlit cluster) are dropped, exactly; a box touching the tile's has no bound: such
+// off away from its mirror direction, src/math/brdf.rs `spec_falloff_bound`). A cluster is
+// listed as its representative triangle; both the representative and the triangles it stands
+// for send between 0 and B, so the tile's image is within Σ B over its listed clusters of the
+// image without the hierarchy. That sum is the tile's `TileCut.error_bound`. Entries with
+// B = 0 (a triangle or a cluster with the tile behind all it faces, an unlit cluster) are
+// dropped, exactly; a box touching the tile's has no bound: such
 // a cluster is always opened, such a triangle always listed.
 //
 // The cut. B is far above what a representative is actually off by, which falls with the

@@ -152,21 +152,6 @@ impl Renderer {
             .collect())
     }
 
-    /// Per tile, after a culled frame, its list: entries `e < N` are reflector triangles,
-    /// the others clusters `e − N` of the hierarchy.
-    pub fn read_tile_lists(&self) -> Result<Vec<Vec<u32>>, RenderError> {
-        let tiles = &self.res.tiles;
-        let bytes = read_whole(&self.res.device, &self.res.queue, &tiles.lists)?;
-        let entries: &[u32] = bytemuck::cast_slice(&bytes);
-        let capacity = tiles.capacity as usize;
-        Ok(self
-            .read_tile_cuts()?
-            .iter()
-            .enumerate()
-            .map(|(i, (c, _))| entries[i * capacity..i * capacity + (c.count as usize).min(capacity)].to_vec())
-            .collect())
-    }
-
     /// Per tile, after a culled frame, its list's length and the pixels it covers.
     pub fn read_tile_counts(&self) -> Result<Vec<(u32, u32)>, RenderError> {
         Ok(self.read_tile_cuts()?.into_iter().map(|(c, px)| (c.count, px)).collect())
