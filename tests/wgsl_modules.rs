@@ -105,6 +105,7 @@ fn constants_agree_with_rust() {
     check(&receiver, "PI", std::f32::consts::PI as f64);
     check(&receiver, "SPLIT_DEPTH", sgltc::render::mirror::chain::SPLIT_DEPTH as f64);
     check(&receiver, "SPLIT_BUDGET", sgltc::render::mirror::chain::SPLIT_BUDGET as f64);
+    check(&receiver, "SG_NEGLIGIBLE", sgltc::math::sg::NEGLIGIBLE_EXPONENT);
     for (name, mode) in
         [("SG_METHOD_LTC", Mode::Ltc), ("SG_METHOD_TAYLOR", Mode::Taylor), ("SG_METHOD_EXACT", Mode::Exact)]
     {
@@ -131,7 +132,7 @@ fn constants_agree_with_rust() {
         check(&reference, name, set.bits() as f64);
     }
     assert_eq!(A::EACH.iter().fold(A::NONE, |s, e| s.union(e.0)), A::ALL);
-    assert_eq!(checked, 25);
+    assert_eq!(checked, 26);
 }
 
 #[test]

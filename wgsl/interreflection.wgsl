@@ -477,25 +477,33 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
     // that left T along −ω. The terms that carry weight are picked first and only they are
     // integrated: on a SIMD CPU adapter (llvmpipe) an iteration skipped by `continue` still
     // costs its whole body, an integral, where a shorter loop costs nothing (a diffuse
-    // receiver needs one integral a lobe, not three).
+    // receiver needs one integral a lobe, not three). Refined, a term whose SG is below
+    // e^-SG_NEGLIGIBLE of its amplitude all over q is left out too (sg_negligible_in_cap, for
+    // the cap about q's mean that holds it): 43% of the default scene's integrals at 64×48.
     var picked: array<u32, MAX_PIECE_TERMS>;
     var weights: array<vec3f, MAX_PIECE_TERMS>;
     var count = 0u;
     for (var k = 0u; k < 2u * lobes + 1u; k++) {
         var weight = spec_weight;
+        var term = ir_sg_term(r.spec_lobe);
         if (k > 0u) {
             let l = (k - 1u) / 2u;
             let lobe = (*rad).lobes[l];
             let amp = lobe.amplitude.rgb * (*shadow)[l];
+            let incoming = ir_incoming(lobe, n);
             if (k % 2u == 1u) {
                 let w = select(refined, 0.0, ir_lobe_is_asg(lobe));
                 weight = amp * (w * per_cosine_sg + (1.0 - w) * albedo / PI);
+                term = ir_cosine_term(incoming, r);
             } else {
                 weight = select(vec3f(0.0), amp * r.spec_h, r.glossy);
+                term = ir_spec_term(incoming, r);
             }
             weight = select(vec3f(0.0), weight, max(amp.r, max(amp.g, amp.b)) > 0.0);
         }
-        if (any(weight != vec3f(0.0))) {
+        let far = sg_negligible_in_cap(term.sg, mean, (*seen).cap);
+        let negligible = REFINED && !term.is_asg && far;
+        if (any(weight != vec3f(0.0)) && !negligible) {
             picked[count] = k;
             weights[count] = weight;
             count++;

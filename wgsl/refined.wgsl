@@ -12,11 +12,13 @@
 
 // A reflector triangle, or a piece of one, as the receiver sees it: its clipped polygon's unit
 // directions, their mean, and their solid angle (what the refined form and the rests are
-// weighed by).
+// weighed by); `cap` the cosine of the angle from the mean to the farthest of them, the cap
+// about the mean that holds the polygon (where that angle is under 90°).
 struct Seen {
     unit: Polygon,
     mean: vec3f,
     omega: f32,
+    cap: f32,
 }
 
 // The clipped polygon q (receiver frame, from the receiver) as Seen; its solid angle only
@@ -32,7 +34,12 @@ fn refined_seen(q: ptr<function, Polygon>, solid_angle: bool) -> Seen {
     if (solid_angle) {
         omega = abs(broad_solid_angle(&unit));
     }
-    return Seen(unit, polygon_mean_direction(&unit), omega);
+    let mean = polygon_mean_direction(&unit);
+    var cap = 1.0;
+    for (var k = 0u; k < unit.n; k++) {
+        cap = min(cap, dot(unit.v[k], mean));
+    }
+    return Seen(unit, mean, omega, cap);
 }
 
 // The refined form's weight for a polygon of solid angle omega: 1 up to
@@ -109,12 +116,8 @@ fn refined_split(seen: ptr<function, Seen>, sg_glossy: bool, lobe: Sg) -> bool {
     if (!sg_glossy || omega <= PI / lambda) {
         return false;
     }
-    let mean = (*seen).mean;
-    var radius = 0.0;
-    for (var k = 0u; k < (*seen).unit.n; k++) {
-        radius = max(radius, acos(clamp(dot((*seen).unit.v[k], mean), -1.0, 1.0)));
-    }
-    return acos(clamp(dot(lobe.axis, mean), -1.0, 1.0)) - radius < 3.0 * inverseSqrt(lambda);
+    let radius = acos(clamp((*seen).cap, -1.0, 1.0));
+    return acos(clamp(dot(lobe.axis, (*seen).mean), -1.0, 1.0)) - radius < 3.0 * inverseSqrt(lambda);
 }
 
 // Child k of the triangle `piece` (in place), cut at its edges' midpoints: the corners' three

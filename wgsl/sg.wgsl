@@ -14,6 +14,23 @@ fn sg_eval(s: Sg, v: vec3f) -> f32 {
     return s.amplitude * exp(s.sharpness * (dot(s.axis, v) - 1.0));
 }
 
+// The exponent past which an SG counts as nothing: e^-20 = 2e-9 of its amplitude, below f32's
+// resolution of a sum that holds the lobe's own integral.
+const SG_NEGLIGIBLE: f32 = 20.0;
+
+// Whether SG s is below e^-SG_NEGLIGIBLE of its amplitude over the whole cap of unit axis m
+// and cosine radius cap_cos (a radius under 90°): at the cap's point nearest its axis, at
+// angle θ − r from it, λ(1 − cos(θ − r)) > SG_NEGLIGIBLE. Used to leave out an integral over a
+// polygon the cap holds (interreflection.wgsl).
+fn sg_negligible_in_cap(s: Sg, m: vec3f, cap_cos: f32) -> bool {
+    let c = dot(s.axis, m);
+    if (cap_cos <= 0.0 || c >= cap_cos) {
+        return false;
+    }
+    let nearest = c * cap_cos + sqrt(max(1.0 - c * c, 0.0) * max(1.0 - cap_cos * cap_cos, 0.0));
+    return s.sharpness * (1.0 - nearest) > SG_NEGLIGIBLE;
+}
+
 fn sg_product(a: Sg, b: Sg) -> Sg {
     let u = a.axis * a.sharpness + b.axis * b.sharpness;
     let lambda = length(u);

@@ -17,6 +17,11 @@ pub struct Sg {
     pub amplitude: f64,
 }
 
+/// The exponent past which the chain counts an SG as nothing: `e^−20 = 2e-9` of its amplitude,
+/// below what f32 resolves in a sum that holds the lobe's own integral (`SG_NEGLIGIBLE` in
+/// `wgsl/sg.wgsl`).
+pub const NEGLIGIBLE_EXPONENT: f64 = 20.0;
+
 /// `∫_{S²} exp(λ(μ·v − 1)) dv = 2π/λ · (1 − e^{−2λ})`: the SG's total, the paper's
 /// normalisation, and the unit in which all integration errors are reported.
 pub fn lobe_total(lambda: f64) -> f64 {
@@ -53,6 +58,20 @@ impl Sg {
         Sg::new(axis, lambda, amplitude)
     }
 
+    /// Whether the SG is below `e^−NEGLIGIBLE_EXPONENT` of its amplitude over the whole cap of
+    /// unit axis `m` and cosine radius `cap_cos` (a radius under 90°; never for a larger one):
+    /// the cap's point nearest the axis lies at `θ − r` from it, and there `λ(1 − cos(θ − r))`
+    /// exceeds the exponent. The chain leaves out an integral over a polygon such a cap holds
+    /// (`sg_negligible_in_cap`).
+    pub fn negligible_in_cap(&self, m: DVec3, cap_cos: f64) -> bool {
+        let c = self.axis.dot(m);
+        if cap_cos <= 0.0 || c >= cap_cos {
+            return false;
+        }
+        let nearest = c * cap_cos + ((1.0 - c * c).max(0.0) * (1.0 - cap_cos * cap_cos).max(0.0)).sqrt();
+        self.sharpness * (1.0 - nearest) > NEGLIGIBLE_EXPONENT
+    }
+
     /// `max(n·v, 0) ≈ 1.17 · exp(2.133 (n·v − 1))`.
     pub fn clamped_cosine(n: DVec3) -> Sg {
         Sg::new(n, 2.133, 1.17)
@@ -85,6 +104,45 @@ mod tests {
         assert!((lobe_total(1e4) - 2.0 * PI / 1e4).abs() < 1e-15);
         let l: f64 = 3.0;
         assert!((lobe_total(l) - 2.0 * PI / l * (1.0 - (-2.0 * l).exp())).abs() < 1e-14);
+    }
+
+    /// Wherever `negligible_in_cap` says so, the SG is below `e^−20` of its amplitude at every
+    /// point of the cap (its rim and inside, sampled), and it does say so for lobes far off.
+    #[test]
+    fn negligible_in_cap_holds_over_the_cap() {
+        let mut rng = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut fired = 0;
+        for _ in 0..2000 {
+            let unit = |a: f64, b: f64| {
+                let z = 2.0 * a - 1.0;
+                let s = (1.0 - z * z).sqrt();
+                DVec3::new(s * (2.0 * PI * b).cos(), s * (2.0 * PI * b).sin(), z)
+            };
+            let sg = Sg::new(unit(next(), next()), 10f64.powf(4.0 * next()), 1.0);
+            let m = unit(next(), next());
+            let radius = 0.5 * PI * next();
+            if !sg.negligible_in_cap(m, radius.cos()) {
+                continue;
+            }
+            fired += 1;
+            // The cap's point nearest the axis, where the bound is tight, then points inside.
+            let toward = (sg.axis - sg.axis.dot(m) * m).normalize();
+            let nearest = radius.cos() * m + radius.sin() * toward;
+            assert!(sg.eval(nearest) <= (-NEGLIGIBLE_EXPONENT).exp() * (1.0 + 1e-9), "{sg:?} at {nearest}");
+            let (t, b) = crate::math::frame::basis(m);
+            for _ in 0..64 {
+                let (theta, phi) = (radius * next().sqrt(), 2.0 * PI * next());
+                let v = theta.sin() * (phi.cos() * t + phi.sin() * b) + theta.cos() * m;
+                assert!(sg.eval(v) <= (-NEGLIGIBLE_EXPONENT).exp() * (1.0 + 1e-9), "{sg:?} at {v}");
+            }
+        }
+        assert!(fired > 200, "the test reached too few negligible lobes: {fired}");
     }
 
     #[test]

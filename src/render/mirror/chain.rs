@@ -221,12 +221,14 @@ pub const SPLIT_DEPTH: u32 = 5;
 pub const SPLIT_BUDGET: u32 = 48;
 
 /// A reflector triangle, or a piece of one, as the receiver sees it (`Seen`): its clipped
-/// polygon `q` (receiver frame, from x), q's unit directions, their mean and their solid angle.
+/// polygon `q` (receiver frame, from x), q's unit directions, their mean, their solid angle,
+/// and the cosine of the angle from the mean to the farthest of them (`cap`).
 struct Seen {
     q: Vec<DVec3>,
     unit: Vec<DVec3>,
     omega: f64,
     mean: DVec3,
+    cap: f64,
 }
 
 impl Seen {
@@ -241,7 +243,8 @@ impl Seen {
         let omega = crate::math::broad::solid_angle(&unit).abs();
         let mean = unit.iter().sum::<DVec3>();
         let mean = mean / mean.length().max(1e-30);
-        Some(Seen { q, unit, omega, mean })
+        let cap = unit.iter().map(|u| u.dot(mean)).fold(1.0, f64::min);
+        Some(Seen { q, unit, omega, mean, cap })
     }
 }
 
@@ -257,7 +260,7 @@ fn refined_split(s: &Seen, sg_glossy: bool, lobe: &Sg) -> bool {
     if !sg_glossy || s.omega <= PI / lambda {
         return false;
     }
-    let radius = s.unit.iter().map(|u| u.dot(s.mean).clamp(-1.0, 1.0).acos()).fold(0.0, f64::max);
+    let radius = s.cap.clamp(-1.0, 1.0).acos();
     lobe.axis.dot(s.mean).clamp(-1.0, 1.0).acos() - radius < 3.0 / lambda.sqrt()
 }
 
@@ -421,8 +424,8 @@ fn piece_light(point: &Point, source: &Source, s: &Seen, terms: &mut Vec<Term>) 
         asg_table,
         ..
     } = *point;
-    let Seen { q, unit, omega, mean } = s;
-    let (omega, mean) = (*omega, *mean);
+    let Seen { q, unit, omega, mean, cap } = s;
+    let (omega, mean, cap) = (*omega, *mean, *cap);
     let ff = crate::math::ltc::clipped_integral(&crate::math::polygon::local_polygon(DVec3::Z, q), 1.0);
     let weight = if refined { refined_weight(omega) } else { 0.0 };
     // At the mean direction of q, the receiver's coupled diffuse term and (refined) the
@@ -449,8 +452,9 @@ fn piece_light(point: &Point, source: &Source, s: &Seen, terms: &mut Vec<Term>) 
                 rest_weight * reflector_rest(lobe, source.nt_local, axis, source.f0, source.alpha, unit, mean, omega);
         }
     }
+    // Refined, an SG below e^-20 of its amplitude over all of q is left out.
     let mut add = |lobe: Sg, weight: DVec3| {
-        if lobe.amplitude <= 0.0 {
+        if lobe.amplitude <= 0.0 || (method != Method::Ltc && lobe.negligible_in_cap(mean, cap)) {
             return DVec3::ZERO;
         }
         let Ok(case) = Case::new(lobe.sharpness, lobe.axis, q.clone()) else { return DVec3::ZERO };
