@@ -480,6 +480,8 @@ fn ir_piece(r: Receiver, tri: Reflector, rad: ptr<function, ReflectorRadiance>, 
     // receiver needs one integral a lobe, not three). Refined, a term whose SG is below
     // e^-SG_NEGLIGIBLE of its amplitude all over q is left out too (sg_negligible_in_cap, for
     // the cap about q's mean that holds it): 43% of the default scene's integrals at 64×48.
+    // A picked term is built again from its index below rather than stored: an array of
+    // Terms made llvmpipe's frame 24% slower.
     var picked: array<u32, MAX_PIECE_TERMS>;
     var weights: array<vec3f, MAX_PIECE_TERMS>;
     var count = 0u;

@@ -110,23 +110,12 @@ mod tests {
     /// point of the cap (its rim and inside, sampled), and it does say so for lobes far off.
     #[test]
     fn negligible_in_cap_holds_over_the_cap() {
-        let mut rng = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            rng ^= rng << 13;
-            rng ^= rng >> 7;
-            rng ^= rng << 17;
-            (rng >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::accuracy::Rng::new(41);
         let mut fired = 0;
         for _ in 0..2000 {
-            let unit = |a: f64, b: f64| {
-                let z = 2.0 * a - 1.0;
-                let s = (1.0 - z * z).sqrt();
-                DVec3::new(s * (2.0 * PI * b).cos(), s * (2.0 * PI * b).sin(), z)
-            };
-            let sg = Sg::new(unit(next(), next()), 10f64.powf(4.0 * next()), 1.0);
-            let m = unit(next(), next());
-            let radius = 0.5 * PI * next();
+            let sg = Sg::new(rng.unit_vector(), rng.log_uniform(1.0, 1e4), 1.0);
+            let m = rng.unit_vector();
+            let radius = rng.range(0.0, 0.5 * PI);
             if !sg.negligible_in_cap(m, radius.cos()) {
                 continue;
             }
@@ -137,7 +126,7 @@ mod tests {
             assert!(sg.eval(nearest) <= (-NEGLIGIBLE_EXPONENT).exp() * (1.0 + 1e-9), "{sg:?} at {nearest}");
             let (t, b) = crate::math::frame::basis(m);
             for _ in 0..64 {
-                let (theta, phi) = (radius * next().sqrt(), 2.0 * PI * next());
+                let (theta, phi) = (radius * rng.uniform().sqrt(), rng.range(0.0, 2.0 * PI));
                 let v = theta.sin() * (phi.cos() * t + phi.sin() * b) + theta.cos() * m;
                 assert!(sg.eval(v) <= (-NEGLIGIBLE_EXPONENT).exp() * (1.0 + 1e-9), "{sg:?} at {v}");
             }
